@@ -21,7 +21,10 @@ add_library(flightsim_solver STATIC
   src/assembly/least_squares.cpp
   src/assembly/residual.cpp
   src/assembly/wall_forces.cpp
-  src/time/flow_solver.cpp)
+  src/time/flow_solver.cpp
+  src/rotor/polar_file.cpp
+  src/rotor/actuator_disk.cpp
+  src/rotor/actuator_disk_set.cpp)
 add_library(flightsim::solver ALIAS flightsim_solver)
 target_include_directories(flightsim_solver PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(flightsim_solver PUBLIC flightsim::solver_numerics MPI::MPI_CXX PRIVATE Gmsh::gmsh METIS::metis flightsim::warnings)
@@ -32,7 +35,9 @@ if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/meshgen/CMakeLists.txt")
 endif()
 
 # The rank's DDS adapter and the solver_ranks process (launched through mpirun by flightsim).
-add_library(flightsim_solver_bridge STATIC src/bridge/solver_bus.cpp src/bridge/run_on_bus.cpp)
+add_library(flightsim_solver_bridge STATIC src/bridge/solver_bus.cpp src/bridge/run_on_bus.cpp src/bridge/rotor_setup.cpp)
+# The project's airfoil tables, the last place a polar is looked for.
+target_compile_definitions(flightsim_solver_bridge PRIVATE FLIGHTSIM_AIRFOIL_DIR="${PROJECT_SOURCE_DIR}/configs/airfoils")
 target_link_libraries(flightsim_solver_bridge PUBLIC flightsim::solver flightsim::bus flightsim::scenario flightsim::util Eigen3::Eigen
                       PRIVATE flightsim::warnings)
 add_executable(solver_ranks app/main.cpp)

@@ -89,8 +89,23 @@ struct EulerConfig {
   double tolerance = 1e-3;          // inner residual drop that ends a step
   int output_every = 0;             // VTU/PVTU every K steps (0: none)
   int checkpoint_every = 0;         // checkpoint every K steps (0: none)
+  // Instead of mesh_file: coarse | medium | fine. The launcher meshes the aircraft with that
+  // preset (bladeless rotor zones for actuator disks; cached) and names the file in the run's
+  // resolved scenario.
+  std::string mesh_preset;
 
   bool operator==(const EulerConfig&) const = default;
+};
+
+// Blade-element actuator disks (solver.actuator_disk): stations per disk and the slab of
+// cells that takes the loads. 0 picks a value from the mesh near the disk.
+struct ActuatorDiskConfig {
+  int radial_stations = 0;
+  int azimuthal_stations = 0;
+  double thickness_m = 0.0;         // axial thickness of the source slab
+  bool tip_loss = true;             // Prandtl's tip-loss factor on the blade-element loads
+
+  bool operator==(const ActuatorDiskConfig&) const = default;
 };
 
 struct SolverConfig {
@@ -99,6 +114,7 @@ struct SolverConfig {
   RotorModel rotor_model = RotorModel::actuator_disk;
   FixtureConfig fixture;
   EulerConfig euler;                // read when model is euler
+  ActuatorDiskConfig actuator_disk; // read when model is euler and rotor_model actuator_disk
 
   bool operator==(const SolverConfig&) const = default;
 };

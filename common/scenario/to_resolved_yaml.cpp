@@ -208,6 +208,13 @@ std::string to_resolved_yaml(const Scenario& s) {
   number(out, "tolerance", s.solver.euler.tolerance);
   out << YAML::Key << "output_every" << YAML::Value << s.solver.euler.output_every;
   out << YAML::Key << "checkpoint_every" << YAML::Value << s.solver.euler.checkpoint_every;
+  if (!s.solver.euler.mesh_preset.empty()) text(out, "mesh_preset", s.solver.euler.mesh_preset);
+  out << YAML::EndMap;
+  out << YAML::Key << "actuator_disk" << YAML::Value << YAML::BeginMap;
+  out << YAML::Key << "radial_stations" << YAML::Value << s.solver.actuator_disk.radial_stations;
+  out << YAML::Key << "azimuthal_stations" << YAML::Value << s.solver.actuator_disk.azimuthal_stations;
+  number(out, "thickness_m", s.solver.actuator_disk.thickness_m);
+  boolean(out, "tip_loss", s.solver.actuator_disk.tip_loss);
   out << YAML::EndMap << YAML::EndMap;
 
   out << YAML::Key << "bus" << YAML::Value << YAML::BeginMap;

@@ -92,3 +92,22 @@ flightsim_solver_mpi_test(test_solver_run
 flightsim_add_gtest(test_solver_bridge
   SOURCES bridge/test_solver_bus.cpp
   LIBS flightsim_solver_bridge)
+
+# Rotor models (issue 5): blade elements, polars, actuator disks in computed flow.
+add_library(flightsim_solver_rotor_cases STATIC support/stretched_box.cpp rotor/hover_case.cpp)
+target_include_directories(flightsim_solver_rotor_cases PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(flightsim_solver_rotor_cases PRIVATE FLIGHTSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(flightsim_solver_rotor_cases PUBLIC flightsim::solver PRIVATE flightsim::warnings)
+
+flightsim_add_gtest(test_solver_rotor_hover
+  SOURCES rotor/test_hover.cpp
+  LIBS flightsim_solver_rotor_cases
+  LABELS verification long)
+
+flightsim_add_gtest(test_solver_blade_element
+  SOURCES rotor/test_blade_element.cpp
+  LIBS flightsim::solver)
+target_compile_definitions(test_solver_blade_element PRIVATE FLIGHTSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+flightsim_solver_mpi_test(test_solver_actuator_disk SOURCES rotor/test_actuator_disk.cpp RANKS 1 2 3)
+target_compile_definitions(test_solver_actuator_disk PRIVATE FLIGHTSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -69,7 +69,7 @@ void read_time(const Field& field, TimeConfig& time) {
 }
 
 void read_solver(const Field& field, SolverConfig& solver) {
-  const MapReader map(field, {"model", "ranks", "rotor_model", "fixture", "euler"});
+  const MapReader map(field, {"model", "ranks", "rotor_model", "fixture", "euler", "actuator_disk"});
   (void)map.enumeration("model", solver.model);
   (void)map.integer("ranks", solver.ranks, 1, 1 << 20);
   (void)map.enumeration("rotor_model", solver.rotor_model);
@@ -80,7 +80,8 @@ void read_solver(const Field& field, SolverConfig& solver) {
     (void)fixture.boolean("rotor_thrust", solver.fixture.rotor_thrust);
   }
   if (const auto f = map.get("euler")) {
-    const MapReader euler(*f, {"mesh_file", "cfl", "max_inner", "tolerance", "output_every", "checkpoint_every"});
+    const MapReader euler(*f, {"mesh_file", "mesh_preset", "cfl", "max_inner", "tolerance", "output_every",
+                                "checkpoint_every"});
     std::string mesh;
     if (euler.text("mesh_file", mesh) && !mesh.empty()) {
       std::filesystem::path p(mesh);
@@ -92,6 +93,18 @@ void read_solver(const Field& field, SolverConfig& solver) {
     (void)euler.number("tolerance", solver.euler.tolerance, Range::positive());
     (void)euler.integer("output_every", solver.euler.output_every, 0, 1 << 30);
     (void)euler.integer("checkpoint_every", solver.euler.checkpoint_every, 0, 1 << 30);
+    if (euler.text("mesh_preset", solver.euler.mesh_preset) && solver.euler.mesh_preset != "coarse" &&
+        solver.euler.mesh_preset != "medium" && solver.euler.mesh_preset != "fine")
+      euler.get("mesh_preset")->report("one of coarse, medium, fine", "\"" + solver.euler.mesh_preset + "\"");
+    else if (!solver.euler.mesh_file.empty() && !solver.euler.mesh_preset.empty())
+      euler.get("mesh_preset")->report("mesh_file or mesh_preset, not both", "both");
+  }
+  if (const auto f = map.get("actuator_disk")) {
+    const MapReader disk(*f, {"radial_stations", "azimuthal_stations", "thickness_m", "tip_loss"});
+    (void)disk.integer("radial_stations", solver.actuator_disk.radial_stations, 0, 1000);
+    (void)disk.integer("azimuthal_stations", solver.actuator_disk.azimuthal_stations, 0, 10000);
+    (void)disk.number("thickness_m", solver.actuator_disk.thickness_m, Range::closed(0.0, 1e6));
+    (void)disk.boolean("tip_loss", solver.actuator_disk.tip_loss);
   }
 }
 

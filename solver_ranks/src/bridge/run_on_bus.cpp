@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "bridge/run_on_bus.hpp"
 
+#include "bridge/rotor_setup.hpp"
 #include "bridge/solver_bus.hpp"
 #include "mesh/gmsh_reader.hpp"
 #include "run/flow_run.hpp"
@@ -8,6 +9,7 @@
 #include <spdlog/spdlog.h>
 
 #include <chrono>
+#include <optional>
 
 namespace flightsim::solver {
 
@@ -51,12 +53,32 @@ int run_on_bus(const scenario::Scenario& s, const util::ProcessOptions& opt, int
                            scales.speed_to_nondim(s.wind.velocity_m_s[2]), scales.p_inf()};
   solver.set_state([&](double, double, double) { return still; });
   double t = scales.time_to_nondim(state.time_s());
+  // Actuator disks: forces(n) carry the loads of q^n under the last command; the command of
+  // step n then sets the sources for the step to n + 1.
+  std::optional<ActuatorDiskSet> disks;
+  std::vector<DiskCommand> commands;
+  if (s.solver.rotor_model == scenario::RotorModel::actuator_disk && !s.aircraft.rotors.empty()) {
+    disks.emplace(make_actuator_disks(s, scales, solver));
+    if (rank == 0)
+      for (const ActuatorDisk& d : disks->disks())
+        spdlog::info("actuator disk {}: {} x {} stations ({} borrow their ring's cells), slab {:.3f} m thick, {} cells",
+                     d.rotor().name, d.radial_stations(), d.azimuthal_stations(), d.borrowed_stations(),
+                     scales.length_to_si(d.thickness()), d.global_cells());
+    disk_commands(nullptr, s.aircraft, scales, commands);
+  }
   if (e.output_every > 0) run.write_output(t);
   for (std::int64_t n = 0; n < s.time.steps; ++n) {
     bus.beat("running", n);
     const RigidPose pose = solver.pose();
-    bus.publish_forces(n, state.time_s(), run.mesh(), solver.wall_forces(pose.translation), scales);
-    (void)bus.wait_rotor_cmd(n);  // rotors are not modelled by the Euler solver yet
+    std::span<const RotorLoad> rotor_loads;
+    if (disks) rotor_loads = disks->evaluate(commands, body_motion(state, pose, scales), solver, false);
+    bus.publish_forces(n, state.time_s(), run.mesh(), solver.wall_forces(pose.translation), scales, s.aircraft,
+                       rotor_loads, pose);
+    const msg::RotorCmd cmd = bus.wait_rotor_cmd(n);
+    if (disks) {
+      disk_commands(&cmd, s.aircraft, scales, commands);
+      (void)disks->evaluate(commands, body_motion(state, pose, scales), solver, true);
+    }
     state = bus.wait_state(n + 1);
     t = scales.time_to_nondim(state.time_s());
     try {

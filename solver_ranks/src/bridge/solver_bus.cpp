@@ -37,12 +37,24 @@ void SolverBus::publish_run_info(const scenario::Scenario& s, const std::string&
   info.rank_count(ranks_);
   info.mass_kg(s.aircraft.mass_kg);
   for (int k = 0; k < 9; ++k) info.inertia_kg_m2()[k] = s.aircraft.inertia_kg_m2[k];
+  for (const scenario::RotorSpec& r : s.aircraft.rotors) {
+    msg::RotorInfo ri;
+    ri.name(r.name);
+    ri.hub_body_m().x(r.hub_m[0]), ri.hub_body_m().y(r.hub_m[1]), ri.hub_body_m().z(r.hub_m[2]);
+    ri.axis_body().x(r.axis[0]), ri.axis_body().y(r.axis[1]), ri.axis_body().z(r.axis[2]);
+    ri.spin(r.spin);
+    ri.radius_m(r.radius_m);
+    ri.blades(r.blades);
+    ri.model(s.solver.rotor_model == scenario::RotorModel::actuator_disk ? "actuator_disk" : "resolved");
+    info.rotors().push_back(ri);
+  }
   run_info_.emplace(participant_);
   run_info_->write(info);
 }
 
 void SolverBus::publish_forces(std::int64_t step, double time_s, const Mesh& mesh, std::span<const PatchForce> forces,
-                               const ReferenceScales& scales) {
+                               const ReferenceScales& scales, const scenario::Aircraft& aircraft,
+                               std::span<const RotorLoad> rotor_loads, const RigidPose& pose) {
   msg::Forces f;
   f.step(step);
   f.time_s(time_s);
@@ -56,6 +68,17 @@ void SolverBus::publish_forces(std::int64_t step, double time_s, const Mesh& mes
     part.moment_inertial_nm(to_msg(forces[k].moment_inertial, scales.moment_nm()));
     part.force_body_n(to_msg(forces[k].force_body, scales.force_n()));
     part.moment_body_nm(to_msg(forces[k].moment_body, scales.moment_nm()));
+    f.parts().push_back(part);
+  }
+  const Rotation rot = rotation_of(pose.attitude);
+  for (std::size_t i = 0; i < rotor_loads.size() && i < aircraft.rotors.size(); ++i) {
+    const RotorLoad& r = rotor_loads[i];
+    msg::PartLoad part;
+    part.part(aircraft.rotors[i].name);
+    part.force_inertial_n(to_msg(apply(rot, r.force_body), scales.force_n()));
+    part.moment_inertial_nm(to_msg(apply(rot, r.moment_body), scales.moment_nm()));
+    part.force_body_n(to_msg(r.force_body, scales.force_n()));
+    part.moment_body_nm(to_msg(r.moment_body, scales.moment_nm()));
     f.parts().push_back(part);
   }
   forces_.write(f);

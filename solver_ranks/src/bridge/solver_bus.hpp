@@ -12,6 +12,7 @@
 #include "mesh/mesh.hpp"
 #include "motion/rigid_pose.hpp"
 #include "numerics/nondim.hpp"
+#include "rotor/actuator_disk.hpp"
 #include "scenario/scenario.hpp"
 
 #include <optional>
@@ -26,8 +27,10 @@ class SolverBus {
 
   // Rank 0 only: the run-wide, once-only data.
   void publish_run_info(const scenario::Scenario& s, const std::string& run_id);
+  // Wall patches by name, then each rotor's load (part = rotor name) if rotors are modelled.
   void publish_forces(std::int64_t step, double time_s, const Mesh& mesh, std::span<const PatchForce> forces,
-                      const ReferenceScales& scales);
+                      const ReferenceScales& scales, const scenario::Aircraft& aircraft,
+                      std::span<const RotorLoad> rotor_loads, const RigidPose& pose);
   [[nodiscard]] msg::State wait_state(std::int64_t step);
   [[nodiscard]] msg::RotorCmd wait_rotor_cmd(std::int64_t step);
   void beat(const std::string& state, std::int64_t step, const std::string& detail = {});

@@ -152,6 +152,12 @@ ResidualStats FlowSolver::unsteady_residual(const Field5& q, const BdfCoefficien
   stats.first_order_faces +=
       add_interior_fluxes(mesh_, geo_, prim_, grad_, scheme_, inner, interior, res_, spectral_).first_order_faces;
   stats.first_order_faces += add_boundary_fluxes(mesh_, geo_, prim_, grad_, bc_, scheme_, res_, spectral_).first_order_faces;
+  for (const CellSource& src : sources_) {
+    res_.c[1][src.cell] -= src.momentum.x;
+    res_.c[2][src.cell] -= src.momentum.y;
+    res_.c[3][src.cell] -= src.momentum.z;
+    res_.c[4][src.cell] -= src.energy;
+  }
   for (int k = 0; k < 5; ++k) {
     const auto& qk = q.c[k];
     const auto& qn = q_n_.c[k];

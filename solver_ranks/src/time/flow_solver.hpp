@@ -8,6 +8,7 @@
 // solved in pseudo-time tau by two-stage Runge-Kutta with local steps and the physical-time
 // term treated point-implicitly (Melson, Sanetrik & Atkins 1993):
 //   q^(s) = q^(0) - alpha_s dtau / V R*(q^(s-1)) / (1 + alpha_s a0 dtau / dt).
+#include "assembly/cell_sources.hpp"
 #include "assembly/gradient_limiter.hpp"
 #include "assembly/least_squares.hpp"
 #include "assembly/residual.hpp"
@@ -57,6 +58,12 @@ class FlowSolver {
 
   // One physical step of size dt ending at pose `next` (pass the current pose for a fixed grid).
   InnerStats advance(double dt, const RigidPose& next);
+
+  // Volume sources (rotor models) for the following steps, held through their inner
+  // iterations; replaces the previous set. Owned cells only. No allocation once grown.
+  void set_sources(std::span<const CellSource> sources) { sources_.assign(sources.begin(), sources.end()); }
+  [[nodiscard]] std::span<const CellSource> sources() const noexcept { return sources_; }
+  [[nodiscard]] const GasParams& gas() const noexcept { return gas_; }
 
   // Pressure force and moment on every patch (zero for non-walls) from the current state, about
   // the centre of gravity cg (inertial frame). No allocation.
@@ -112,6 +119,7 @@ class FlowSolver {
   LimiterWork limiter_;
   std::vector<double> spectral_, dtau_;
   std::vector<PatchForce> forces_;
+  std::vector<CellSource> sources_;
   RigidPose pose_{};
   long steps_ = 0;
   struct BadCell {

@@ -1,0 +1,112 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+// Blade-element actuator disk (issue 5): the rotor's blades, averaged over the azimuth, act on
+// a slab of cells about the rotor plane. Each step the flow is sampled at radial x azimuthal
+// stations (volume means over the station's cells, inertial velocity relative to the moving
+// grid), section loads come from the polar (blade_element.hpp) with the rotor's collective and
+// cyclic pitch, and each station's load goes, with opposite sign, into its cells in proportion
+// to their volume. Station loads are time averages: B blades for dpsi / 2pi of each turn.
+//
+// Azimuth psi is 0 aft (the projection of -x body on the disk) and grows with the rotation;
+// pitch theta(r, psi) = collective + twist (r/R - 0.75) / (1 - cutout)
+//                      + cyclic_lateral cos psi + cyclic_longitudinal sin psi.
+// The disk does not move on the grid (the grid is the body's), so stations and cells are found
+// once. Solver units throughout (lengths / L, speeds / c_inf).
+#include "assembly/cell_sources.hpp"
+#include "assembly/fields.hpp"
+#include "mesh/mesh.hpp"
+#include "motion/rigid_pose.hpp"
+#include "numerics/eos.hpp"
+#include "parallel/exchange.hpp"
+#include "rotor/airfoil_polar.hpp"
+
+#include <string>
+#include <vector>
+
+namespace flightsim::solver {
+
+struct DiskRotor {
+  std::string name;
+  Vec3 hub;            // body axes, from the CG
+  Vec3 axis{0, 1, 0};  // unit thrust axis
+  int spin = 1;        // +1 counter-clockwise seen from the thrust side
+  double radius = 0.0, root_cutout = 0.0;  // cutout as a fraction of the radius
+  double root_chord = 0.0, tip_chord = 0.0, twist = 0.0;
+  int blades = 0;
+  const AirfoilPolar* polar = nullptr;
+};
+
+// Stations and slab; 0 picks from the cell size near the disk (logged by the caller).
+struct DiskDiscretisation {
+  int radial = 0, azimuthal = 0;
+  double thickness = 0.0;
+  bool tip_loss = true;
+};
+
+struct DiskCommand {
+  double omega = 0.0;  // rad per solver time unit; positive turns the rotor its own `spin` way
+  double collective = 0.0, cyclic_lateral = 0.0, cyclic_longitudinal = 0.0;
+  bool stopped = false;
+};
+
+// The body's motion (the grid's): grid velocity at body point x is V + R (omega x x).
+struct BodyMotion {
+  RigidPose pose;
+  Vec3 velocity_inertial;
+  Vec3 rates_body;
+};
+
+// Force and moment on the rotor (the air's reaction to the sources), body axes, moment about
+// the CG: this rank's part, summing to the whole over ranks. The scalars are the whole rotor's.
+struct RotorLoad {
+  Vec3 force_body, moment_body;
+  double thrust = 0.0;       // along the axis
+  double torque = 0.0;       // shaft torque the air resists with (positive when turning forwards)
+  Vec3 inplane_body;         // force in the disk plane
+  double mean_inflow = 0.0;  // area mean of the inflow u_p through the annulus (against the axis)
+};
+
+class ActuatorDisk {
+ public:
+  // Finds the stations' cells among the owned cells of `mesh` (body-frame centroids). Collective.
+  ActuatorDisk(const DiskRotor& rotor, const DiskDiscretisation& d, const Mesh& mesh, Exchange* exchange);
+
+  // Samples q (owned cells), appends this rank's sources to `out` and returns its load.
+  // Collective (one sum of 5 numbers per station). No allocation once `out` has grown.
+  RotorLoad evaluate(const DiskCommand& cmd, const Field5& q, const GasParams& gas, const BodyMotion& motion,
+                     std::vector<CellSource>& out);
+
+  [[nodiscard]] const DiskRotor& rotor() const noexcept { return rotor_; }
+  [[nodiscard]] int radial_stations() const noexcept { return n_r_; }
+  [[nodiscard]] int azimuthal_stations() const noexcept { return n_psi_; }
+  [[nodiscard]] double thickness() const noexcept { return thickness_; }
+  [[nodiscard]] std::size_t global_cells() const noexcept { return global_cells_; }
+  // Stations without a cell of their own, sampled and loaded through their ring or the disk.
+  [[nodiscard]] int borrowed_stations() const noexcept { return borrowed_; }
+
+ private:
+  enum class Set : unsigned char { own, ring, disk };
+  struct DiskCell {
+    CellIdx cell;
+    int station;
+    double volume;
+  };
+
+  DiskRotor rotor_;
+  bool tip_loss_ = true;
+  Exchange* exchange_;
+  int n_r_ = 0, n_psi_ = 0, borrowed_ = 0;
+  double thickness_ = 0.0, dr_ = 0.0, dpsi_ = 0.0;
+  std::size_t global_cells_ = 0;
+  Vec3 e1_, e2_;  // disk plane: e1 aft, e2 = axis x e1; a blade at psi points along cos psi e1 + spin sin psi e2
+  std::vector<DiskCell> cells_;          // owned cells in the slab
+  std::vector<Set> set_;                 // per station
+  std::vector<double> set_volume_;       // global volume of each station's set
+  std::vector<double> local_fraction_;   // this rank's share of each station's set volume
+  std::vector<double> sums_;             // 5 per station: V, V rho, V u, V v, V w
+  std::vector<double> ring_sums_;        // 5 per ring
+  std::vector<Vec3> station_force_body_; // on the rotor
+  std::vector<Vec3> ring_density_;       // borrowed stations' force on the air per volume: per ring, then the disk
+};
+
+}  // namespace flightsim::solver

@@ -1,0 +1,37 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+// A captive rotor on a blade-element actuator disk in a box of stretched hexahedra, iterated
+// to a steady state (dual time with a very large step). Solver units with L = R: radius 1,
+// tip speed omega R in units of c_inf. The disk lies in the plane y = 0 of cell centres.
+#include "mesh/mesh.hpp"
+#include "rotor/actuator_disk.hpp"
+#include "time/flow_solver.hpp"
+
+#include <vector>
+
+namespace flightsim::solver::testing {
+
+struct HoverCase {
+  double tip_mach = 0.6;
+  double collective_deg = 14.0;
+  double climb = 0.0;          // free stream along -axis: axial climb (> 0) or descent (< 0) speed
+  int calls = 100;             // evaluations of the disk, each followed by `inner` iterations
+  int inner = 10;
+  double dt = 1e6;             // physical step: huge for a steady state
+  bool tip_loss = false;
+  int cells_per_radius = 6;    // core spacing R / n; the disk plane is a plane of cell centres
+  int radial_stations = 5, azimuthal_stations = 24;
+};
+
+struct HoverResult {
+  RotorLoad load;
+  double v_h = 0.0;            // momentum theory sqrt(T / (2 rho A)) with the computed T
+  double wake_speed = 0.0;     // downward speed on the axis, 2 R below the disk
+  std::vector<double> thrust_history;
+};
+
+Mesh hover_mesh(int cells_per_radius);
+const AirfoilPolar& naca0012();  // configs/airfoils/naca0012.csv
+HoverResult run_hover(const HoverCase& c);
+
+}  // namespace flightsim::solver::testing

@@ -1,0 +1,136 @@
+// SPDX-License-Identifier: MIT
+// Actuator disk on a partition: the same loads and sources at 1, 2 and 3 ranks, sources that
+// carry exactly the loads' reaction, and the scaling laws of a disk in still air (issue 5).
+#include "parallel/distribute.hpp"
+#include "rotor/actuator_disk.hpp"
+#include "rotor/polar_file.hpp"
+#include "support/mpi_test_mesh.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+namespace fs = flightsim::solver;
+namespace ft = flightsim::solver::testing;
+
+namespace {
+
+constexpr double deg = std::numbers::pi / 180.0;
+
+const fs::Mesh& global_mesh() {
+  static const fs::Mesh m = ft::shared_test_mesh("disk_box", [](const std::filesystem::path& p) {
+    ft::write_kuhn_tetra_box(p, 2.0, 1.0, 2.0, 14, 7, 14, 0.2, "farfield");
+  });
+  return m;
+}
+
+const fs::AirfoilPolar& polar() {
+  static const fs::AirfoilPolar p = fs::read_polar_csv(FLIGHTSIM_SOURCE_DIR "/configs/airfoils/naca0012.csv");
+  return p;
+}
+
+fs::DiskRotor rotor() {
+  return {.name = "R1", .hub = {1.0, 0.5, 1.0}, .axis = {0.1, 1.0, -0.2}, .spin = -1, .radius = 0.7,
+          .root_cutout = 0.15, .root_chord = 0.08, .tip_chord = 0.05, .twist = -8 * deg, .blades = 3,
+          .polar = &polar()};
+}
+
+// A swirling, sheared flow, so that every station sees different air.
+fs::Field5 flow(const fs::Mesh& m, double scale) {
+  fs::Field5 q(m.n_cells());
+  for (fs::CellIdx i = 0; i < m.n_cells(); ++i) {
+    const double x = m.cells.cx[i] - 1.0, y = m.cells.cy[i] - 0.5, z = m.cells.cz[i] - 1.0;
+    const fs::Primitive w{1.0 + 0.05 * x, scale * (0.02 - 0.05 * z), scale * (-0.06 + 0.03 * x * x), scale * 0.05 * x,
+                          1.0 / 1.4 + 0.01 * y};
+    fs::scatter(q, i, fs::to_conserved(w, fs::GasParams{}));
+  }
+  return q;
+}
+
+const fs::BodyMotion motion{.pose = {{0.3, -0.2, 0.1}, fs::axis_angle({0.3, 1.0, 0.2}, 0.4)},
+                            .velocity_inertial = {0.05, -0.01, 0.02},
+                            .rates_body = {0.01, 0.02, -0.03}};
+const fs::DiskCommand command{.omega = 0.6, .collective = 9 * deg, .cyclic_lateral = 2 * deg, .cyclic_longitudinal = -1 * deg};
+
+int world_rank() {
+  int r = 0;
+  MPI_Comm_rank(MPI_COMM_WORLD, &r);
+  return r;
+}
+
+}  // namespace
+
+TEST(ActuatorDisk, SourcesCarryTheReactionOfTheLoads) {
+  const fs::Mesh& m = global_mesh();
+  fs::ActuatorDisk disk(rotor(), {}, m, nullptr);
+  std::vector<fs::CellSource> src;
+  const fs::Field5 q = flow(m, 1.0);
+  const fs::RotorLoad load = disk.evaluate(command, q, fs::GasParams{}, motion, src);
+  ASSERT_GT(disk.global_cells(), 50u);
+  fs::Vec3 sum{};
+  double energy = 0.0, power = 0.0;
+  for (const fs::CellSource& s : src) {
+    sum += s.momentum;
+    energy += s.energy;
+    const fs::Primitive w = fs::to_primitive(fs::gather_conserved(q, s.cell), fs::GasParams{});
+    power += fs::dot(s.momentum, fs::Vec3{w.u, w.v, w.w});
+  }
+  const fs::Vec3 reaction = -1.0 * fs::apply(fs::rotation_of(motion.pose.attitude), load.force_body);
+  EXPECT_LE(fs::norm(sum - reaction), 1e-14 * fs::norm(reaction));
+  EXPECT_NEAR(energy, power, 1e-15);
+  EXPECT_GT(load.thrust, 0.0);
+  EXPECT_NEAR(load.thrust, fs::dot(load.force_body, (1.0 / fs::norm(rotor().axis)) * rotor().axis), 1e-14);
+  EXPECT_GT(load.torque, 0.0);
+  std::printf("%d x %d stations, %d borrowed, slab %.4f, %zu cells, thrust %.5f torque %.6f\n", disk.radial_stations(),
+              disk.azimuthal_stations(), disk.borrowed_stations(), disk.thickness(), disk.global_cells(), load.thrust,
+              load.torque);
+}
+
+TEST(ActuatorDisk, InStillAirThrustGoesWithRpmSquaredAndVanishesStoppedOrAtRest) {
+  const fs::Mesh& m = global_mesh();
+  fs::ActuatorDisk disk(rotor(), {}, m, nullptr);
+  std::vector<fs::CellSource> src;
+  const fs::Field5 still = flow(m, 0.0);
+  fs::DiskCommand c = command;
+  const double t1 = disk.evaluate(c, still, {}, {}, src).thrust;
+  c.omega *= 2.0;
+  const double t2 = disk.evaluate(c, still, {}, {}, src).thrust;
+  EXPECT_NEAR(t2 / t1, 4.0, 1e-12);
+  c.omega = -c.omega;  // reversed
+  EXPECT_LT(disk.evaluate(c, still, {}, {}, src).thrust, 0.0);
+  c.omega = 0.0;
+  EXPECT_EQ(disk.evaluate(c, still, {}, {}, src).thrust, 0.0);
+  c = command, c.stopped = true;
+  EXPECT_EQ(disk.evaluate(c, still, {}, {}, src).thrust, 0.0);
+}
+
+TEST(ActuatorDisk, RanksGiveTheSerialLoadsAndSources) {
+  const fs::Mesh& g = global_mesh();
+  fs::RankMesh rm = fs::distribute_mesh(g, MPI_COMM_WORLD);
+  fs::ActuatorDisk par(rotor(), {}, rm.mesh, rm.exchange.get());
+  std::vector<fs::CellSource> src;
+  const fs::RotorLoad lp = par.evaluate(command, flow(rm.mesh, 1.0), {}, motion, src);
+  std::vector<double> sums{lp.force_body.x, lp.force_body.y, lp.force_body.z, lp.moment_body.x, lp.moment_body.y,
+                           lp.moment_body.z, static_cast<double>(src.size())};
+  fs::Vec3 f_src{};
+  for (const fs::CellSource& s : src) f_src += s.momentum;
+  sums.insert(sums.end(), {f_src.x, f_src.y, f_src.z});
+  rm.exchange->sum(sums);
+  if (world_rank() != 0) return;
+  fs::ActuatorDisk ser(rotor(), {}, g, nullptr);
+  std::vector<fs::CellSource> src1;
+  const fs::RotorLoad l1 = ser.evaluate(command, flow(g, 1.0), {}, motion, src1);
+  const double f = fs::norm(l1.force_body), mo = fs::norm(l1.moment_body);
+  EXPECT_NEAR(sums[0], l1.force_body.x, 1e-12 * f);
+  EXPECT_NEAR(sums[1], l1.force_body.y, 1e-12 * f);
+  EXPECT_NEAR(sums[2], l1.force_body.z, 1e-12 * f);
+  EXPECT_NEAR(sums[3], l1.moment_body.x, 1e-12 * mo);
+  EXPECT_NEAR(sums[4], l1.moment_body.y, 1e-12 * mo);
+  EXPECT_NEAR(sums[5], l1.moment_body.z, 1e-12 * mo);
+  EXPECT_EQ(sums[6], static_cast<double>(src1.size()));
+  EXPECT_NEAR(lp.thrust, l1.thrust, 1e-12 * std::abs(l1.thrust));  // whole-rotor figures on every rank
+  EXPECT_NEAR(lp.torque, l1.torque, 1e-12 * std::abs(l1.torque));
+  const fs::Vec3 reaction = -1.0 * fs::apply(fs::rotation_of(motion.pose.attitude), l1.force_body);
+  EXPECT_LE(fs::norm(fs::Vec3{sums[7], sums[8], sums[9]} - reaction), 1e-12 * f);
+}
