@@ -9,6 +9,7 @@
 #include <spdlog/spdlog.h>
 
 #include <chrono>
+#include <fstream>
 #include <optional>
 
 namespace flightsim::solver {
@@ -21,6 +22,27 @@ Mesh load_scaled_mesh(const std::filesystem::path& file, double length_m) {
   for (auto* c : {&raw.nodes.x, &raw.nodes.y, &raw.nodes.z})
     for (double& v : *c) v /= length_m;
   return build_mesh(raw);
+}
+
+// Where a rank's step time goes (DESIGN §6: the flight benchmark reports the split).
+struct StepTiming {
+  double solver_s = 0.0, sources_s = 0.0, bus_s = 0.0;
+  long steps = 0, inner_iterations = 0;
+  // Adds the time since `since` to `bucket` and restarts the clock.
+  void add(double& bucket, std::chrono::steady_clock::time_point& since) {
+    const auto now = std::chrono::steady_clock::now();
+    bucket += std::chrono::duration<double>(now - since).count();
+    since = now;
+  }
+  [[nodiscard]] double per_step(double total) const { return steps ? total / steps : 0.0; }
+};
+
+void write_timing(const std::filesystem::path& file, const StepTiming& t, std::size_t cells, int ranks) {
+  std::ofstream out(file);
+  out << "{\"steps\": " << t.steps << ", \"cells\": " << cells << ", \"ranks\": " << ranks
+      << ", \"inner_iterations_per_step\": " << (t.steps ? double(t.inner_iterations) / t.steps : 0.0)
+      << ", \"solver_s_per_step\": " << t.per_step(t.solver_s) << ", \"sources_s_per_step\": "
+      << t.per_step(t.sources_s) << ", \"bus_wait_s_per_step\": " << t.per_step(t.bus_s) << "}\n";
 }
 
 }  // namespace
@@ -67,22 +89,32 @@ int run_on_bus(const scenario::Scenario& s, const util::ProcessOptions& opt, int
     disk_commands(nullptr, s.aircraft, scales, commands);
   }
   if (e.output_every > 0) run.write_output(t);
+  StepTiming timing;
   for (std::int64_t n = 0; n < s.time.steps; ++n) {
     bus.beat("running", n);
     const RigidPose pose = solver.pose();
     std::span<const RotorLoad> rotor_loads;
+    auto clock = std::chrono::steady_clock::now();
     if (disks) rotor_loads = disks->evaluate(commands, body_motion(state, pose, scales), solver, false);
-    bus.publish_forces(n, state.time_s(), run.mesh(), solver.wall_forces(pose.translation), scales, s.aircraft,
-                       rotor_loads, pose);
+    timing.add(timing.sources_s, clock);
+    const auto wall = solver.wall_forces(pose.translation);
+    timing.add(timing.solver_s, clock);
+    bus.publish_forces(n, state.time_s(), run.mesh(), wall, scales, s.aircraft, rotor_loads, pose);
     const msg::RotorCmd cmd = bus.wait_rotor_cmd(n);
+    timing.add(timing.bus_s, clock);
     if (disks) {
       disk_commands(&cmd, s.aircraft, scales, commands);
       (void)disks->evaluate(commands, body_motion(state, pose, scales), solver, true);
     }
+    timing.add(timing.sources_s, clock);
     state = bus.wait_state(n + 1);
+    timing.add(timing.bus_s, clock);
     t = scales.time_to_nondim(state.time_s());
     try {
       const InnerStats st = run.advance(dt, pose_of(state, scales), t);
+      timing.add(timing.solver_s, clock);
+      timing.inner_iterations += st.iterations;
+      ++timing.steps;
       if (rank == 0)
         spdlog::info("step {}: {} inner iterations, residual {:.3e} -> {:.3e}", n + 1, st.iterations,
                      st.residual_first, st.residual_last);
@@ -97,6 +129,13 @@ int run_on_bus(const scenario::Scenario& s, const util::ProcessOptions& opt, int
   }
   bus.beat("done", s.time.steps);
   bus.flush();
+  if (rank == 0) {
+    spdlog::info("step time split (rank 0, {} steps, {:.2f} inner iterations per step): solver {:.4f} s, rotor "
+                 "sources {:.4f} s, bus wait {:.4f} s per step",
+                 timing.steps, timing.steps ? double(timing.inner_iterations) / timing.steps : 0.0,
+                 timing.per_step(timing.solver_s), timing.per_step(timing.sources_s), timing.per_step(timing.bus_s));
+    if (!opt.out_dir.empty()) write_timing(opt.out_dir / "solver_timing.json", timing, run.global_cells(), ranks);
+  }
   return 0;
 }
 
