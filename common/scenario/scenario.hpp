@@ -20,6 +20,10 @@ using Mat3 = std::array<double, 9>;        // row-major
 enum class AircraftKind { multicopter, tiltrotor };
 enum class SolverModel { fixture, euler };
 enum class RotorModel { resolved, actuator_disk };
+// MUSCL reconstruction: limited (Barth-Jespersen, for flows with shocks), unlimited (smooth
+// low-Mach flows: rotor wakes, where the limiter's clipping at the disk and the slipstream
+// edge adds numerical dissipation), or first order.
+enum class Reconstruction { limited, unlimited, first_order };
 enum class ControlLaw { open_loop, octorotor_pd, tiltrotor };
 // prescribed: only in mission phases (the rate comes from the phase's `prescribed`).
 enum class DofMode { free, fixed, prescribed };
@@ -84,6 +88,7 @@ struct FixtureConfig {
 struct EulerConfig {
   std::filesystem::path mesh_file;  // Gmsh .msh v4 in metres (walls "wall*", far field "farfield*");
                                     // a relative path is taken from the scenario file's folder
+  Reconstruction reconstruction = Reconstruction::limited;
   double cfl = 2.5;                 // pseudo-time CFL of the inner iterations
   int max_inner = 20;               // inner iterations per physical step, at most
   double tolerance = 1e-3;          // inner residual drop that ends a step

@@ -203,6 +203,7 @@ std::string to_resolved_yaml(const Scenario& s) {
   out << YAML::EndMap;
   out << YAML::Key << "euler" << YAML::Value << YAML::BeginMap;
   text(out, "mesh_file", s.solver.euler.mesh_file.string());
+  enumeration(out, "reconstruction", s.solver.euler.reconstruction);
   number(out, "cfl", s.solver.euler.cfl);
   out << YAML::Key << "max_inner" << YAML::Value << s.solver.euler.max_inner;
   number(out, "tolerance", s.solver.euler.tolerance);

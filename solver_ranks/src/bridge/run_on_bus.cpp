@@ -45,13 +45,23 @@ void write_timing(const std::filesystem::path& file, const StepTiming& t, std::s
       << t.per_step(t.sources_s) << ", \"bus_wait_s_per_step\": " << t.per_step(t.bus_s) << "}\n";
 }
 
+SchemeParams scheme_of(const scenario::EulerConfig& e) {
+  SchemeParams p;
+  switch (e.reconstruction) {
+    case scenario::Reconstruction::limited: p.reconstruction = Reconstruction::limited; break;
+    case scenario::Reconstruction::unlimited: p.reconstruction = Reconstruction::unlimited; break;
+    case scenario::Reconstruction::first_order: p.reconstruction = Reconstruction::first_order; break;
+  }
+  return p;
+}
+
 }  // namespace
 
 int run_on_bus(const scenario::Scenario& s, const util::ProcessOptions& opt, int rank, int ranks) {
   const scenario::EulerConfig& e = s.solver.euler;
   const ReferenceScales scales{.length_m = s.aircraft.reference_length_m};
   const auto t0 = std::chrono::steady_clock::now();
-  FlowRun run(load_scaled_mesh(e.mesh_file, scales.length_m), MPI_COMM_WORLD, SchemeParams{},
+  FlowRun run(load_scaled_mesh(e.mesh_file, scales.length_m), MPI_COMM_WORLD, scheme_of(e),
               DualTimeParams{.cfl = e.cfl, .max_inner = e.max_inner, .tolerance = e.tolerance},
               BoundaryData{{1.0, scales.speed_to_nondim(s.wind.velocity_m_s[0]),
                             scales.speed_to_nondim(s.wind.velocity_m_s[1]),

@@ -28,8 +28,8 @@ const AirfoilPolar& naca0012() {
 HoverResult run_hover(const HoverCase& c) {
   const Mesh mesh = hover_mesh(c.cells_per_radius);
   const GasParams gas{};
-  const Primitive still{1.0, 0.0, c.climb, 0.0, 1.0 / gas.gamma};  // air moving up: the rotor climbs... see below
-  FlowSolver solver(mesh, SchemeParams{}, DualTimeParams{.cfl = 2.5, .max_inner = c.inner, .tolerance = 1e-30},
+  const Primitive still{1.0, 0.0, c.descent, 0.0, 1.0 / gas.gamma};  // the rotor descends: air comes up
+  FlowSolver solver(mesh, SchemeParams{.reconstruction = c.reconstruction}, DualTimeParams{.cfl = 2.5, .max_inner = c.inner, .tolerance = 1e-30},
                     BoundaryData{still});
   solver.set_pose(RigidPose{});
   solver.set_state([&](double, double, double) { return still; });
@@ -58,7 +58,7 @@ HoverResult run_hover(const HoverCase& c) {
     const double dx = mesh.cells.cx[i], dy = mesh.cells.cy[i] + 2.0, dz = mesh.cells.cz[i];
     if (dx * dx + dy * dy + dz * dz > 0.04) continue;
     const Primitive w = solver.primitive(i);
-    sum -= mesh.cells.volume[i] * (w.v - c.climb), vol += mesh.cells.volume[i];
+    sum -= mesh.cells.volume[i] * (w.v - c.descent), vol += mesh.cells.volume[i];
   }
   res.wake_speed = sum / vol;
   if (std::getenv("FLIGHTSIM_HOVER_PROFILES")) {

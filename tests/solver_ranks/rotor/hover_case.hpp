@@ -14,13 +14,14 @@ namespace flightsim::solver::testing {
 struct HoverCase {
   double tip_mach = 0.6;
   double collective_deg = 14.0;
-  double climb = 0.0;          // free stream along -axis: axial climb (> 0) or descent (< 0) speed
+  double descent = 0.0;        // axial descent speed: the air comes up through the disk (solver units)
   int calls = 100;             // evaluations of the disk, each followed by `inner` iterations
   int inner = 10;
   double dt = 1e6;             // physical step: huge for a steady state
   bool tip_loss = false;
   int cells_per_radius = 6;    // core spacing R / n; the disk plane is a plane of cell centres
   int radial_stations = 5, azimuthal_stations = 24;
+  Reconstruction reconstruction = Reconstruction::limited;
 };
 
 struct HoverResult {

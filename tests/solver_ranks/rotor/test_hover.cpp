@@ -14,6 +14,7 @@ TEST(ActuatorDiskHover, InducedVelocityFollowsMomentumTheory) {
   const int calls = std::getenv("HOVER_CALLS") ? std::atoi(std::getenv("HOVER_CALLS")) : 150;
   HoverCase c{.calls = calls};
   if (const char* n = std::getenv("HOVER_N")) c.cells_per_radius = std::atoi(n), c.radial_stations = std::atoi(n) * 85 / 100;
+  if (std::getenv("HOVER_UNLIMITED")) c.reconstruction = Reconstruction::unlimited;
   const HoverResult r = run_hover(c);
   std::printf("cells %u\n", hover_mesh(c.cells_per_radius).n_owned);
   for (std::size_t k = 0; k < r.thrust_history.size(); k += 10) std::printf("call %zu thrust %.6f\n", k, r.thrust_history[k]);
