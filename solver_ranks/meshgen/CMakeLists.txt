@@ -3,11 +3,13 @@
 # cached by a hash of the parameters (issue 4, part 1). No DDS, no MPI.
 add_library(flightsim_meshgen STATIC
   src/meshgen/aircraft_file.cpp
+  src/meshgen/conformal_model.cpp
   src/meshgen/generate.cpp
   src/meshgen/gmsh_scope.cpp
   src/meshgen/inspect_mesh.cpp
   src/meshgen/mesh_cache.cpp
   src/meshgen/mesh_request.cpp
+  src/meshgen/model_tools.cpp
   src/meshgen/naca4.cpp
   src/meshgen/naming.cpp
   src/meshgen/occ_body.cpp

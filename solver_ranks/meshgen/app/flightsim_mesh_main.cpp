@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
-// flightsim_mesh AIRCRAFT.yaml --preset coarse --out FILE.msh [--blades|--no-blades] [--rotor NAME]
+// flightsim_mesh AIRCRAFT.yaml --preset coarse --out FILE.msh [--blades|--no-blades] [--sliding-zones]
+//                [--rotor NAME]
 // Meshes an aircraft (or one of its rotors alone) through the cache and copies the mesh to --out;
 // --check FILE.msh only checks a mesh against the naming contract. Exit 2 on bad input.
 #include <meshgen/aircraft_file.hpp>
@@ -22,7 +23,7 @@ int check(const std::string& file) {
   const mg::MeshInventory inv = mg::inspect_mesh(file);
   for (const auto& z : inv.zones) std::cout << "zone " << z.name << ": " << z.cells << " cells\n";
   for (const auto& g : inv.groups) std::cout << "group " << g.name << ": " << g.faces << " faces in " << g.zone << '\n';
-  std::cout << inv.interface_pairs << " interface pairs\n";
+  std::cout << inv.interface_pairs << " interface pairs, " << inv.conformal_zones << " conformal rotor zones\n";
   for (const auto& i : inv.issues) std::cerr << "issue: " << i << '\n';
   return inv.issues.empty() ? 0 : 1;
 }
@@ -32,13 +33,15 @@ int check(const std::string& file) {
 int main(int argc, char** argv) {
   CLI::App app{"Mesh an aircraft or one rotor (Gmsh, cached by parameters)"};
   std::string aircraft_file, out, preset = "coarse", rotor, cache_dir, check_file;
-  bool blades = false, no_blades = false, no_hub = false, no_cache = false, verbose = false;
+  bool blades = false, no_blades = false, no_hub = false, no_cache = false, verbose = false, sliding = false;
   int threads = 1;
   app.add_option("aircraft", aircraft_file, "aircraft or scenario file (YAML)");
   app.add_option("--preset", preset, "coarse | medium | fine")->check(CLI::IsMember({"coarse", "medium", "fine"}));
   app.add_option("--out", out, "where to write the .msh (v4.1)");
   app.add_flag("--blades", blades, "resolved blades in every rotor zone");
   app.add_flag("--no-blades", no_blades, "bladeless rotor zones for the actuator-disk model (default)");
+  app.add_flag("--sliding-zones", sliding,
+               "bladeless zones meshed apart behind sliding interfaces (default: one conformal mesh)");
   app.add_flag("--no-hub", no_hub, "blades end in flat roots at the cutout, no hub body");
   app.add_option("--rotor", rotor, "mesh only this rotor, alone in a far field");
   app.add_option("--threads", threads, "Gmsh threads")->check(CLI::PositiveNumber);
@@ -70,6 +73,8 @@ int main(int argc, char** argv) {
       }
       req = mg::single_rotor_mesh_request(*it, mg::parse_preset(preset), opt);
     }
+    // Actuator disks do not turn: one conformal mesh unless the sliding layout is asked for.
+    if (!blades && !sliding) req = mg::conformal(req);
     req.threads = threads;
     mg::CacheOptions cache{.dir = cache_dir};
     if (no_cache) {

@@ -15,6 +15,10 @@ flightsim_add_gtest(test_meshgen_cache
   SOURCES test_cache.cpp
   LIBS flightsim_meshgen_test_support)
 
+flightsim_add_gtest(test_meshgen_conformal
+  SOURCES test_conformal.cpp
+  LIBS flightsim_meshgen_test_support Gmsh::gmsh)
+
 # Whole aircraft: minutes on a laptop core. The reduced octorotor (test_aircraft.cpp) is here
 # too: at its sizes Gmsh 4.8's surface mesher (delaunayizeBDS) did not finish.
 flightsim_add_gtest(test_meshgen_presets_long

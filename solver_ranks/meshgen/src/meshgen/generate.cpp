@@ -1,8 +1,10 @@
 // SPDX-License-Identifier: MIT
 #include "meshgen/generate.hpp"
 
+#include "meshgen/conformal_model.hpp"
 #include "meshgen/geometry_error.hpp"
 #include "meshgen/gmsh_scope.hpp"
+#include "meshgen/model_tools.hpp"
 #include "meshgen/naming.hpp"
 #include "meshgen/occ_body.hpp"
 #include "meshgen/occ_rotor.hpp"
@@ -20,74 +22,13 @@ namespace flightsim::meshgen {
 
 namespace {
 
+using namespace detail;
+
 std::atomic<std::size_t> runs{0};
-
-// Points on a surface's underlying geometry (3 x 3 in its parameter box).
-std::vector<Vec3> sample_surface(int tag) {
-  std::vector<double> lo, hi;
-  gmsh::model::getParametrizationBounds(2, tag, lo, hi);
-  std::vector<double> uv;
-  for (const double a : {0.2, 0.5, 0.8})
-    for (const double b : {0.2, 0.5, 0.8}) uv.push_back(lo[0] + a * (hi[0] - lo[0])), uv.push_back(lo[1] + b * (hi[1] - lo[1]));
-  std::vector<double> xyz;
-  gmsh::model::getValue(2, tag, uv, xyz);
-  std::vector<Vec3> pts;
-  for (std::size_t i = 0; i + 2 < xyz.size(); i += 3) pts.push_back({xyz[i], xyz[i + 1], xyz[i + 2]});
-  return pts;
-}
-
-// On the zone's cylinder side or on one of its caps (to tol).
-bool on_zone_boundary(const RotorZoneSpec& z, const Vec3& p, double tol) {
-  const Vec3 d = p - z.hub_m;
-  const double ax = dot(d, z.axis), rad = norm(d - ax * z.axis);
-  const bool side = std::abs(rad - z.zone_radius_m) < tol && std::abs(ax) < z.zone_half_height_m + tol;
-  const bool cap = std::abs(std::abs(ax) - z.zone_half_height_m) < tol && rad < z.zone_radius_m + tol;
-  return side || cap;
-}
-
-std::vector<int> boundary_surfaces(int volume) {
-  gmsh::vectorpair out;
-  gmsh::model::getBoundary({{3, volume}}, out, false, false, false);
-  std::vector<int> s;
-  for (const auto& [dim, tag] : out)
-    if (dim == 2) s.push_back(std::abs(tag));
-  std::sort(s.begin(), s.end());
-  s.erase(std::unique(s.begin(), s.end()), s.end());
-  return s;
-}
-
-bool all_on(const std::vector<Vec3>& pts, auto pred) { return std::all_of(pts.begin(), pts.end(), pred); }
-
-void physical(int dim, const std::vector<int>& tags, const std::string& name) {
-  if (tags.empty()) throw GeometryError("no entity for physical group '" + name + "'");
-  const int g = gmsh::model::addPhysicalGroup(dim, tags);
-  gmsh::model::setPhysicalName(dim, g, name);
-}
-
-// Sized surfaces: h(d) = min(h_far, h0 + growth d) with d the distance to them.
-int threshold_field(const std::vector<int>& surfaces, double h0, const MeshSizes& s) {
-  const int d = gmsh::model::mesh::field::add("Distance");
-  std::vector<double> list(surfaces.begin(), surfaces.end());
-  gmsh::model::mesh::field::setNumbers(d, "SurfacesList", list);
-  gmsh::model::mesh::field::setNumber(d, "NumPointsPerCurve", 80);
-  const int t = gmsh::model::mesh::field::add("Threshold");
-  gmsh::model::mesh::field::setNumber(t, "InField", d);
-  gmsh::model::mesh::field::setNumber(t, "SizeMin", h0);
-  gmsh::model::mesh::field::setNumber(t, "SizeMax", s.far_m);
-  gmsh::model::mesh::field::setNumber(t, "DistMin", 0.0);
-  gmsh::model::mesh::field::setNumber(t, "DistMax", std::max(1e-9, (s.far_m - h0) / s.growth));
-  return t;
-}
 
 void check_sizes(const MeshSizes& s) {
   if (!(s.far_field_radius_m > 0.0) || !(s.far_m > 0.0) || !(s.interface_m > 0.0) || !(s.growth > 0.0))
     throw GeometryError("mesh sizes, growth and far-field radius must be > 0");
-}
-
-void set_background(const std::vector<double>& fields) {
-  const int min_field = gmsh::model::mesh::field::add("Min");
-  gmsh::model::mesh::field::setNumbers(min_field, "FieldsList", fields);
-  gmsh::model::mesh::field::setAsBackgroundMesh(min_field);
 }
 
 // The body zone in the current model: the far-field sphere minus the aircraft and a copy of
@@ -229,6 +170,15 @@ void mesh_options(const MeshRequest& r, const GenerateOptions& opt) {
   gmsh::option::setNumber("Mesh.MaxNumThreads3D", std::max(1, r.threads));
 }
 
+// The current model's groups (only they: Mesh.SaveAll off) as binary .msh 4.1.
+void write_current(const std::filesystem::path& out_file) {
+  gmsh::option::setNumber("Mesh.MshFileVersion", 4.1);
+  gmsh::option::setNumber("Mesh.Binary", 1);
+  gmsh::option::setNumber("Mesh.SaveAll", 0);
+  if (!out_file.parent_path().empty()) std::filesystem::create_directories(out_file.parent_path());
+  gmsh::write(out_file.string());
+}
+
 // All pieces in one discrete model (node tags offset per piece), written as .msh 4.1.
 void write_merged(const std::vector<MeshPiece>& pieces, const std::filesystem::path& out_file) {
   gmsh::model::add("merged");
@@ -252,11 +202,38 @@ void write_merged(const std::vector<MeshPiece>& pieces, const std::filesystem::p
     offset += top;
   }
   for (const auto& [key, ents] : entities_of_group) physical(key.first, ents, key.second);
-  gmsh::option::setNumber("Mesh.MshFileVersion", 4.1);
-  gmsh::option::setNumber("Mesh.Binary", 1);
-  gmsh::option::setNumber("Mesh.SaveAll", 0);
-  if (!out_file.parent_path().empty()) std::filesystem::create_directories(out_file.parent_path());
-  gmsh::write(out_file.string());
+  write_current(out_file);
+}
+
+// The conformal layout: one model, meshed at once; cells counted per 3-D group.
+MeshStats mesh_conformal(const MeshRequest& r, const std::filesystem::path& out_file) {
+  gmsh::model::add("conformal");
+  build_conformal_model(r);
+  gmsh::model::mesh::generate(3);
+  MeshStats st;
+  gmsh::vectorpair groups;
+  gmsh::model::getPhysicalGroups(groups, 3);
+  for (const auto& [dim, tag] : groups) {
+    ZoneCells z;
+    gmsh::model::getPhysicalName(dim, tag, z.zone);
+    std::vector<int> ents;
+    gmsh::model::getEntitiesForPhysicalGroup(dim, tag, ents);
+    for (const int e : ents) {
+      std::vector<int> types;
+      std::vector<std::vector<std::size_t>> etags, enodes;
+      gmsh::model::mesh::getElements(types, etags, enodes, 3, e);
+      for (const auto& t : etags) z.cells += t.size();
+    }
+    if (z.cells == 0) throw GeometryError("zone '" + z.zone + "' has no cells after meshing");
+    st.cells += z.cells;
+    st.zones.push_back(z);
+  }
+  std::vector<std::size_t> node_tags;
+  std::vector<double> coords, param;
+  gmsh::model::mesh::getNodes(node_tags, coords, param, -1, -1, false, false);
+  st.nodes = node_tags.size();
+  write_current(out_file);
+  return st;
 }
 
 MeshStats generate_mesh_unguarded(const MeshRequest& r, const std::filesystem::path& out_file,
@@ -266,6 +243,11 @@ MeshStats generate_mesh_unguarded(const MeshRequest& r, const std::filesystem::p
   check_sizes(r.sizes);
   GmshScope scope(r.threads, opt.verbose);
   mesh_options(r, opt);
+  if (r.conformal_zones) {
+    MeshStats st = mesh_conformal(r, out_file);
+    st.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return st;
+  }
   std::vector<MeshPiece> pieces;
   for (std::size_t i = 0; i <= r.rotors.size(); ++i) {
     const bool body = i == r.rotors.size();

@@ -3,10 +3,12 @@
 // Builds the CAD model of a MeshRequest, names it by the contract (naming.hpp), meshes it and
 // writes .msh v4.1 (binary). No cache here (mesh_cache.hpp).
 //
-// Each zone is built and meshed in a Gmsh model of its own, then all are copied into one
-// discrete model that is written. So the two sides of an interface never share nodes, and
-// Gmsh's OpenCASCADE attribute lookup (by bounding box) cannot hand a rotor zone's extrusion
-// layers to the body zone's coincident copy of its surface.
+// Sliding layout (default): each zone is built and meshed in a Gmsh model of its own, then all
+// are copied into one discrete model that is written. So the two sides of an interface never
+// share nodes, and Gmsh's OpenCASCADE attribute lookup (by bounding box) cannot hand a rotor
+// zone's extrusion layers to the body zone's coincident copy of its surface.
+// Conformal layout (MeshRequest::conformal_zones, bladeless only): one model, tetrahedra
+// everywhere, the zones share their faces and nodes (conformal_model.hpp).
 #include "meshgen/mesh_request.hpp"
 
 #include <cstddef>

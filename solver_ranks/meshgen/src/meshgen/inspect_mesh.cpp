@@ -7,7 +7,9 @@
 #include <gmsh.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdint>
 #include <map>
 #include <set>
 #include <unordered_map>
@@ -21,6 +23,43 @@ constexpr int gmsh_tetra = 4;
 struct NodeTable {
   std::unordered_map<std::size_t, Vec3> xyz;
   Vec3 at(std::size_t t) const { return xyz.at(t); }
+};
+
+// A face by its sorted node tags (a triangle's fourth is 0).
+using FaceKey = std::array<std::size_t, 4>;
+struct FaceKeyHash {
+  std::size_t operator()(const FaceKey& k) const noexcept {
+    std::size_t h = 1469598103934665603ull;
+    for (const std::size_t v : k) h = (h ^ v) * 1099511628211ull;
+    return h;
+  }
+};
+FaceKey face_key(std::array<std::size_t, 4> n, int count) {
+  if (count == 3) n[3] = 0;
+  std::sort(n.begin(), n.end());  // a triangle's 0 sorts first, the same for every copy
+  return n;
+}
+
+// Local faces of the linear 3-D shapes (Gmsh node order); -1 ends a triangle.
+using LocalFaces = std::vector<std::array<int, 4>>;
+const LocalFaces* faces_of(int gmsh_type) {
+  static const LocalFaces tet{{0, 1, 2, -1}, {0, 1, 3, -1}, {0, 2, 3, -1}, {1, 2, 3, -1}};
+  static const LocalFaces hex{{0, 1, 2, 3}, {4, 5, 6, 7}, {0, 1, 5, 4}, {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 0, 4, 7}};
+  static const LocalFaces prism{{0, 1, 2, -1}, {3, 4, 5, -1}, {0, 1, 4, 3}, {1, 2, 5, 4}, {2, 0, 3, 5}};
+  static const LocalFaces pyramid{{0, 1, 2, 3}, {0, 1, 4, -1}, {1, 2, 4, -1}, {2, 3, 4, -1}, {3, 0, 4, -1}};
+  switch (gmsh_type) {
+    case 4: return &tet;
+    case 5: return &hex;
+    case 6: return &prism;
+    case 7: return &pyramid;
+    default: return nullptr;
+  }
+}
+
+struct FaceUse {
+  int cells = 0;
+  int zone = -1;     // index of the zone of the (last) cell it bounds
+  bool grouped = false;
 };
 
 }  // namespace
@@ -41,17 +80,19 @@ MeshInventory inspect_mesh(const std::filesystem::path& file) {
     gmsh::model::mesh::getNodes(tags, c, p, -1, -1, false, false);
     for (std::size_t i = 0; i < tags.size(); ++i) nodes.xyz[tags[i]] = {c[3 * i], c[3 * i + 1], c[3 * i + 2]};
   }
-  std::unordered_map<std::size_t, std::string> zone_of_node;
-  std::set<std::size_t> shared;
+  std::unordered_map<std::size_t, std::uint64_t> zones_of_node;  // bit z: used by zone z (first 64 zones)
+  std::unordered_map<FaceKey, FaceUse, FaceKeyHash> faces;
   gmsh::vectorpair groups;
   gmsh::model::getPhysicalGroups(groups, 3);
-  int bodies = 0;
-  std::set<std::string> rotor_zones;
+  int bodies = 0, body_index = -1;
+  std::map<std::string, int> rotor_zones;  // rotor -> zone index
   for (const auto& [dim, tag] : groups) {
     ZoneInfo z;
     gmsh::model::getPhysicalName(dim, tag, z.name);
-    if (z.name == body_zone_name) ++bodies;
-    else if (const auto r = rotor_of_zone(z.name)) rotor_zones.insert(*r);
+    const int index = static_cast<int>(inv.zones.size());
+    const std::uint64_t bit = index < 64 ? std::uint64_t{1} << index : 0;
+    if (z.name == body_zone_name) ++bodies, body_index = index;
+    else if (const auto r = rotor_of_zone(z.name)) rotor_zones[*r] = index;
     else inv.issues.push_back("volume group '" + z.name + "' is neither 'body' nor 'rotor_<name>'");
     std::vector<int> ents;
     gmsh::model::getEntitiesForPhysicalGroup(dim, tag, ents);
@@ -61,16 +102,24 @@ MeshInventory inspect_mesh(const std::filesystem::path& file) {
       gmsh::model::mesh::getElements(types, etags, enodes, 3, e);
       for (std::size_t t = 0; t < types.size(); ++t) {
         z.cells += etags[t].size();
-        std::string name;
-        int edim = 0, order = 0, nn = 0, np = 0;
-        std::vector<double> local;
-        gmsh::model::mesh::getElementProperties(types[t], name, edim, order, nn, local, np);
-        for (std::size_t k = 0; k < enodes[t].size(); ++k) {
-          auto [it, fresh] = zone_of_node.emplace(enodes[t][k], z.name);
-          if (!fresh && it->second != z.name) shared.insert(enodes[t][k]);
+        const LocalFaces* local = faces_of(types[t]);
+        if (!local) {
+          inv.issues.push_back("zone '" + z.name + "' holds elements of Gmsh type " + std::to_string(types[t]) +
+                               " (expected linear tetrahedra, hexahedra, prisms or pyramids)");
+          continue;
         }
-        if (types[t] != gmsh_tetra) continue;
-        for (std::size_t k = 0; k + 3 < enodes[t].size(); k += 4) {
+        const std::size_t nn = enodes[t].size() / etags[t].size();
+        for (const std::size_t n : enodes[t]) zones_of_node[n] |= bit;
+        for (std::size_t k = 0; k + nn <= enodes[t].size(); k += nn) {
+          for (const auto& f : *local) {
+            const int count = f[3] < 0 ? 3 : 4;
+            std::array<std::size_t, 4> n{};
+            for (int q = 0; q < count; ++q) n[static_cast<std::size_t>(q)] = enodes[t][k + static_cast<std::size_t>(f[static_cast<std::size_t>(q)])];
+            FaceUse& use = faces[face_key(n, count)];
+            ++use.cells;
+            use.zone = index;
+          }
+          if (types[t] != gmsh_tetra) continue;
           const Vec3 a = nodes.at(enodes[t][k]), b = nodes.at(enodes[t][k + 1]), c = nodes.at(enodes[t][k + 2]),
                      d = nodes.at(enodes[t][k + 3]);
           z.volume_m3 += std::abs(dot(b - a, cross(c - a, d - a))) / 6.0;
@@ -80,9 +129,13 @@ MeshInventory inspect_mesh(const std::filesystem::path& file) {
     inv.zones.push_back(z);
   }
   if (bodies != 1) inv.issues.push_back("expected exactly one volume group 'body', found " + std::to_string(bodies));
-  if (!shared.empty())
-    inv.issues.push_back(std::to_string(shared.size()) + " nodes are shared by two zones (interfaces must be "
-                         "meshed independently on each side)");
+  if (inv.zones.size() > 64) inv.issues.push_back("more than 64 zones: node sharing checked for the first 64 only");
+  auto shared_between = [&](int a, int b) {
+    if (a < 0 || b < 0 || a >= 64 || b >= 64) return std::size_t{0};
+    const std::uint64_t both = (std::uint64_t{1} << a) | (std::uint64_t{1} << b);
+    return static_cast<std::size_t>(std::count_if(zones_of_node.begin(), zones_of_node.end(),
+                                                  [&](const auto& kv) { return (kv.second & both) == both; }));
+  };
 
   gmsh::model::getPhysicalGroups(groups, 2);
   std::map<std::string, int> inner, outer;
@@ -91,6 +144,7 @@ MeshInventory inspect_mesh(const std::filesystem::path& file) {
     gmsh::model::getPhysicalName(dim, tag, g.name);
     g.meaning = parse_surface_group(g.name);
     std::set<std::string> zones;
+    std::size_t inside = 0, loose = 0;
     std::vector<int> ents;
     gmsh::model::getEntitiesForPhysicalGroup(dim, tag, ents);
     for (const int e : ents) {
@@ -98,23 +152,34 @@ MeshInventory inspect_mesh(const std::filesystem::path& file) {
       std::vector<std::vector<std::size_t>> etags, enodes;
       gmsh::model::mesh::getElements(types, etags, enodes, 2, e);
       for (std::size_t t = 0; t < types.size(); ++t) {
-        const std::size_t nn = types[t] == 2 ? 3 : types[t] == 3 ? 4 : 0;
+        const int nn = types[t] == 2 ? 3 : types[t] == 3 ? 4 : 0;
         if (nn == 0) {
           inv.issues.push_back("group '" + g.name + "' holds elements that are neither triangles nor quads");
           continue;
         }
+        const auto un = static_cast<std::size_t>(nn);
         g.faces += etags[t].size();
-        for (std::size_t k = 0; k + nn - 1 < enodes[t].size(); k += nn) {
+        for (std::size_t k = 0; k + un <= enodes[t].size(); k += un) {
           const Vec3 a = nodes.at(enodes[t][k]), b = nodes.at(enodes[t][k + 1]), c = nodes.at(enodes[t][k + 2]);
           g.area_m2 += 0.5 * norm(cross(b - a, c - a));
           if (nn == 4) g.area_m2 += 0.5 * norm(cross(c - a, nodes.at(enodes[t][k + 3]) - a));
-          for (std::size_t q = 0; q < nn; ++q) {
-            const auto it = zone_of_node.find(enodes[t][k + q]);
-            zones.insert(it == zone_of_node.end() ? std::string("(none)") : it->second);
+          std::array<std::size_t, 4> n{};
+          for (std::size_t q = 0; q < un; ++q) n[q] = enodes[t][k + q];
+          const auto it = faces.find(face_key(n, nn));
+          if (it == faces.end()) {
+            ++loose, zones.insert("(none)");
+            continue;
           }
+          it->second.grouped = true;
+          if (it->second.cells > 1) ++inside;
+          zones.insert(inv.zones[static_cast<std::size_t>(it->second.zone)].name);
         }
       }
     }
+    if (inside > 0)
+      inv.issues.push_back("group '" + g.name + "': " + std::to_string(inside) +
+                           " faces lie inside the mesh (between two cells); the solver takes grouped faces as boundaries");
+    if (loose > 0) inv.issues.push_back("group '" + g.name + "': " + std::to_string(loose) + " faces bound no cell");
     if (zones.size() == 1) g.zone = *zones.begin();
     else inv.issues.push_back("group '" + g.name + "' is not in exactly one zone");
     const std::string rotor_zone = rotor_zone_name(g.meaning.rotor);
@@ -137,12 +202,31 @@ MeshInventory inspect_mesh(const std::filesystem::path& file) {
     if (g.meaning.role == GroupRole::interface_outer) outer[g.meaning.rotor] = static_cast<int>(inv.groups.size());
     inv.groups.push_back(g);
   }
-  for (const std::string& r : rotor_zones) {
+  const std::size_t open = static_cast<std::size_t>(
+      std::count_if(faces.begin(), faces.end(), [](const auto& kv) { return kv.second.cells == 1 && !kv.second.grouped; }));
+  if (open > 0) inv.issues.push_back(std::to_string(open) + " boundary faces are in no surface group");
+
+  for (const auto& [r, zone] : rotor_zones) {
     const auto i = inner.find(r), o = outer.find(r);
+    const std::size_t with_body = shared_between(zone, body_index);
+    for (const auto& [other, other_zone] : rotor_zones)
+      if (other > r && shared_between(zone, other_zone) > 0)
+        inv.issues.push_back("rotor zones '" + rotor_zone_name(r) + "' and '" + rotor_zone_name(other) + "' share nodes");
+    if (i == inner.end() && o == outer.end()) {
+      // Conformal: the zone is part of one mesh with the body zone.
+      if (with_body == 0)
+        inv.issues.push_back("rotor zone '" + rotor_zone_name(r) + "' has no interface groups and shares no node with "
+                             "'body' (neither sliding nor conformal)");
+      else ++inv.conformal_zones;
+      continue;
+    }
     if (i == inner.end() || o == outer.end()) {
       inv.issues.push_back("rotor zone '" + rotor_zone_name(r) + "' lacks interface_" + r + "_inner or _outer");
       continue;
     }
+    if (with_body > 0)
+      inv.issues.push_back(std::to_string(with_body) + " nodes are shared by '" + rotor_zone_name(r) +
+                           "' and 'body' (a sliding interface must be meshed independently on each side)");
     // The two sides discretise one surface: their areas agree to the chord error of the
     // coarser side (well under 1 % for 20+ faces around the circumference).
     const double ai = inv.groups[static_cast<std::size_t>(i->second)].area_m2;

@@ -2,6 +2,10 @@
 #pragma once
 // Reads any .msh (generated or a user's own) and checks it against the naming contract
 // (naming.hpp): zones, their cells, each 2-D group's faces, area and zone, and every breach.
+// A rotor zone is either sliding (both interface groups, no node shared with another zone) or
+// conformal (no interface group, nodes shared with `body`). In both layouts every face of a
+// 2-D group bounds exactly one cell (no group inside the mesh) and every boundary face of the
+// mesh is in a group.
 #include "meshgen/naming.hpp"
 
 #include <cstddef>
@@ -29,7 +33,8 @@ struct MeshInventory {
   std::vector<ZoneInfo> zones;
   std::vector<SurfaceGroupInfo> groups;
   std::vector<std::string> issues;  // empty: the mesh follows the contract
-  std::size_t interface_pairs = 0;
+  std::size_t interface_pairs = 0;   // sliding rotor zones (interface_<R>_inner/_outer)
+  std::size_t conformal_zones = 0;   // rotor zones without interface groups, sharing nodes with body
 };
 
 // Opens its own Gmsh scope. Throws std::runtime_error if the file cannot be read.

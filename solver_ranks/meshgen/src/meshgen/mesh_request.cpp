@@ -175,6 +175,7 @@ std::string request_key_text(const MeshRequest& r) {
   put(os, "h_body", s.body_m), put(os, "h_blade", s.blade_m), put(os, "h_interface", s.interface_m);
   put(os, "h_far", s.far_m), put(os, "growth", s.growth), put(os, "far_field_radius", s.far_field_radius_m);
   os << "disk_layers=" << s.disk_layers << '\n';
+  os << "layout=" << (r.conformal_zones ? "conformal" : "sliding") << '\n';
   for (const RotorZoneSpec& z : r.rotors) {
     os << "rotor=" << z.name << " spin=" << z.spin << " resolved=" << z.resolved << " blades=" << z.blade.blades << '\n';
     put(os, " hub", z.hub_m), put(os, " axis", z.axis);
@@ -188,6 +189,25 @@ std::string request_key_text(const MeshRequest& r) {
     put(os, " blade_start", z.blade_start_m);
   }
   return os.str();
+}
+
+}  // namespace flightsim::meshgen
+
+namespace flightsim::meshgen {
+
+MeshRequest conformal(MeshRequest r) {
+  for (const RotorZoneSpec& z : r.rotors)
+    if (z.resolved)
+      throw GeometryError("rotor '" + z.name + "': conformal zones need bladeless rotors (actuator disks)");
+  r.conformal_zones = true;
+  // Measured on the octorotor (README): with the sliding sizes the far field and the growth
+  // around eight disks made 232k cells. Disks at R/10 (10 cells across R), growth 0.3 and a
+  // far field at 20 L give 115k, the size a 2-rank demo flies in minutes; body walls keep
+  // 2.5 % L (the arms, 4 cm radius, break Gmsh 4.8's surface mesher at 5 % L).
+  r.sizes.interface_m *= 0.10 / 0.09;
+  r.sizes.growth = 0.3;
+  r.sizes.far_field_radius_m = 20.0 * r.reference_length_m;
+  return r;
 }
 
 }  // namespace flightsim::meshgen

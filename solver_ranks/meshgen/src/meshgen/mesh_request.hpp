@@ -72,6 +72,9 @@ struct MeshRequest {
   double reference_length_m = 0.0;
   std::vector<RotorZoneSpec> rotors;
   MeshSizes sizes;
+  // Bladeless zones only: one conformal mesh (zones share faces and nodes with the body zone,
+  // no interface groups) instead of separately meshed zones behind sliding interfaces.
+  bool conformal_zones = false;
   int threads = 1;              // Gmsh threads (not part of the cache key)
 };
 
@@ -92,5 +95,9 @@ struct MeshRequest {
 // Canonical text of every parameter that shapes the mesh (doubles as hexfloat, so the text
 // and its hash change with any bit of any input), without the thread count.
 [[nodiscard]] std::string request_key_text(const MeshRequest& r);
+
+// The request with conformal zones and the conformal sizes: disks at R/10 (x 1/1.6 per finer
+// preset), growth 0.3, far field at 20 L. Throws GeometryError if a zone is resolved.
+[[nodiscard]] MeshRequest conformal(MeshRequest r);
 
 }  // namespace flightsim::meshgen
