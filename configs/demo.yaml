@@ -1,20 +1,30 @@
-# The demo run of the README's main command (001 §4.1): the SD-03-like octorotor hovers
-# under PD control at 0.5 m, then rotor FLU stops suddenly and the other seven hold the
-# attitude. The flow solver's stand-in is the fixture (rotor forces T = A n² on 2 ranks)
-# until the actuator-disk solver lands. Units: SI; a key's suffix names its unit (_deg, _deg_s, _km_h are
+# The demo run of the README's main command (001 §4.1): the SD-03-like octorotor spins up
+# held captive while its wake develops and the rpm is trimmed until lift balances weight, is
+# released to hover under PD control at 0.5 m, then rotor FLU stops suddenly and the other
+# seven hold the attitude. The air is computed: Euler solver on 2 MPI ranks, coarse mesh,
+# blade-element actuator disks (laptop scale; resolved blades need a cluster). Units: SI; a key's suffix names its unit (_deg, _deg_s, _km_h are
 # converted on loading). `flightsim_check_scenario FILE` prints any file fully resolved.
 name: demo                                   # run name, used in the run folder and logs
-description: octorotor PD hover at 0.5 m, then FLU stops (001 4.1), fixture solver on 2 ranks
+description: octorotor captive spin-up, PD hover at 0.5 m, then FLU stops (001 4.1); Euler + actuator disks on 2 ranks
 aircraft: aircraft/sd03_octorotor.yaml       # aircraft file, relative to this file
 
 time:
-  dt_s: 0.002                                # physical time step
-  duration_s: 5.0                            # flight time; or `steps:` (exactly one of them)
+  dt_s: 0.02                                 # physical time step (dual time: not limited by the cells)
+  duration_s: 10.0                           # flight time; or `steps:` (exactly one of them)
 
 solver:
-  model: fixture                             # fixture | euler
+  model: euler                               # fixture | euler
   ranks: 2                                   # MPI ranks of the solver
   rotor_model: actuator_disk                 # actuator_disk | resolved
+  euler:
+    mesh_file: /tmp/ad/octo_coarse.msh
+    reconstruction: limited                  # limited | unlimited | first_order
+    cfl: 2.5                                 # pseudo-time CFL of the inner iterations
+    max_inner: 4                             # inner iterations per step, at most
+    tolerance: 1e-2                          # inner residual drop that ends a step early
+    output_every: 25                         # VTU/PVTU of the flow every K steps (flow/flow.pvd)
+  actuator_disk:
+    tip_loss: true                           # Prandtl tip loss on the blade-element loads
   fixture:                                   # the fixture's load, split over the ranks
     force_body_n: [0.0, 0.0, 0.0]            # constant force, body axes
     moment_body_nm: [0.0, 0.0, 0.0]          # constant moment, body axes
@@ -45,7 +55,8 @@ control:
     rpm_per_rotor: {}                        # overrides by rotor name, e.g. {FLU: 0}
   octorotor_pd:                              # 001 eqs. 7-13; u in rpm, mixed by M = M̄ᵀ(M̄M̄ᵀ)⁻¹
     allocation: fixed                        # fixed (as 001) | failure_aware (re-solved without stopped rotors)
-    trim_rpm: 0                              # 0: from T = A n² at the weight (1930 rpm here)
+    trim_rpm: 2300                           # start of the captive trim: the computed air needs more than
+                                             # T = A n² (1930 rpm): coaxial pairs, cabin download
     # Gains placed for the linearised SD-03 (dT/dn = 2 A n = 0.51 N/rpm per rotor):
     # attitude ω ≈ 4 rad/s, ζ ≈ 0.8; altitude ω ≈ 3 rad/s; yaw ω ≈ 2 rad/s.
     roll:       {kp: 8000, kd: 2200}         # rpm/rad, rpm/(rad/s)
@@ -57,11 +68,16 @@ control:
 
 mission:                                     # phases in order; each but the last ends on `until`
   phases:
+    - name: spin_up                          # held captive while the wake develops; rpm trimmed to the weight
+      kind: captive_trim
+      trim_by: rpm
+      trim_rate_per_s: 4.0                   # relative rpm change per s per relative lift error
+      until: {lift_balanced: {tolerance: 0.02, hold_s: 0.3}}
     - name: hover                            # 001 §3.3: attitude 0, altitude 0.5 m, until stable
       kind: hover                            # captive_trim | hover | descent | forward | turn
       altitude_m: 0.5
       attitude_deg: {roll: 0, yaw: 0, pitch: 0}
-      until: {stable: {hold_s: 1.0, attitude_deg: 0.5, rate_deg_s: 1.0, altitude_m: 0.02}}
+      until: {stable: {hold_s: 0.5, attitude_deg: 0.5, rate_deg_s: 1.0, altitude_m: 0.05}}
     - name: flu_stop                         # 001 §4.1: sudden stop of FLU, the others hold on
       kind: hover
       stop_rotors: [FLU]

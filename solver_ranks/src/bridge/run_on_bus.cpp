@@ -26,7 +26,7 @@ Mesh load_scaled_mesh(const std::filesystem::path& file, double length_m) {
 
 // Where a rank's step time goes (DESIGN §6: the flight benchmark reports the split).
 struct StepTiming {
-  double solver_s = 0.0, sources_s = 0.0, bus_s = 0.0;
+  double solver_s = 0.0, sources_s = 0.0, bus_s = 0.0, imbalance_s = 0.0;
   long steps = 0, inner_iterations = 0;
   // Adds the time since `since` to `bucket` and restarts the clock.
   void add(double& bucket, std::chrono::steady_clock::time_point& since) {
@@ -42,7 +42,8 @@ void write_timing(const std::filesystem::path& file, const StepTiming& t, std::s
   out << "{\"steps\": " << t.steps << ", \"cells\": " << cells << ", \"ranks\": " << ranks
       << ", \"inner_iterations_per_step\": " << (t.steps ? double(t.inner_iterations) / t.steps : 0.0)
       << ", \"solver_s_per_step\": " << t.per_step(t.solver_s) << ", \"sources_s_per_step\": "
-      << t.per_step(t.sources_s) << ", \"bus_wait_s_per_step\": " << t.per_step(t.bus_s) << "}\n";
+      << t.per_step(t.sources_s) << ", \"bus_wait_s_per_step\": " << t.per_step(t.bus_s)
+      << ", \"rank_wait_s_per_step\": " << t.per_step(t.imbalance_s) << "}\n";
 }
 
 SchemeParams scheme_of(const scenario::EulerConfig& e) {
@@ -105,6 +106,11 @@ int run_on_bus(const scenario::Scenario& s, const util::ProcessOptions& opt, int
     const RigidPose pose = solver.pose();
     std::span<const RotorLoad> rotor_loads;
     auto clock = std::chrono::steady_clock::now();
+    if (solver.exchange()) {  // waits for the slowest rank: kept out of the other buckets
+      double none = 0.0;
+      solver.exchange()->sum(std::span<double>(&none, 1));
+    }
+    timing.add(timing.imbalance_s, clock);
     if (disks) rotor_loads = disks->evaluate(commands, body_motion(state, pose, scales), solver, false);
     timing.add(timing.sources_s, clock);
     const auto wall = solver.wall_forces(pose.translation);
@@ -141,9 +147,10 @@ int run_on_bus(const scenario::Scenario& s, const util::ProcessOptions& opt, int
   bus.flush();
   if (rank == 0) {
     spdlog::info("step time split (rank 0, {} steps, {:.2f} inner iterations per step): solver {:.4f} s, rotor "
-                 "sources {:.4f} s, bus wait {:.4f} s per step",
+                 "sources {:.4f} s, bus wait {:.4f} s, waiting for the other ranks {:.4f} s per step",
                  timing.steps, timing.steps ? double(timing.inner_iterations) / timing.steps : 0.0,
-                 timing.per_step(timing.solver_s), timing.per_step(timing.sources_s), timing.per_step(timing.bus_s));
+                 timing.per_step(timing.solver_s), timing.per_step(timing.sources_s), timing.per_step(timing.bus_s),
+                 timing.per_step(timing.imbalance_s));
     if (!opt.out_dir.empty()) write_timing(opt.out_dir / "solver_timing.json", timing, run.global_cells(), ranks);
   }
   return 0;

@@ -118,8 +118,13 @@ ActuatorDisk::ActuatorDisk(const DiskRotor& rotor, const DiskDiscretisation& d, 
 
 RotorLoad ActuatorDisk::evaluate(const DiskCommand& cmd, const Field5& q, const GasParams& gas,
                                  const BodyMotion& motion, std::vector<CellSource>& out) {
-  const int n_st = n_r_ * n_psi_;
-  // Volume means of density and inertial velocity per station, over all ranks.
+  sample(q, gas);
+  if (exchange_) exchange_->sum(sums_);
+  return loads(cmd, q, gas, motion, out);
+}
+
+void ActuatorDisk::sample(const Field5& q, const GasParams& gas) {
+  // Volume sums of density and inertial velocity per station (this rank's cells).
   std::fill(sums_.begin(), sums_.end(), 0.0);
   for (const DiskCell& dc : cells_) {
     const Primitive w = to_primitive(gather_conserved(q, dc.cell), gas);
@@ -127,7 +132,11 @@ RotorLoad ActuatorDisk::evaluate(const DiskCommand& cmd, const Field5& q, const 
     s[0] += dc.volume, s[1] += dc.volume * w.rho, s[2] += dc.volume * w.u, s[3] += dc.volume * w.v,
         s[4] += dc.volume * w.w;
   }
-  if (exchange_) exchange_->sum(sums_);
+}
+
+RotorLoad ActuatorDisk::loads(const DiskCommand& cmd, const Field5& q, const GasParams& gas, const BodyMotion& motion,
+                              std::vector<CellSource>& out) {
+  const int n_st = n_r_ * n_psi_;
   std::fill(ring_sums_.begin(), ring_sums_.end(), 0.0);
   double disk_sums[5] = {0, 0, 0, 0, 0};
   for (int s = 0; s < n_st; ++s)

@@ -20,6 +20,7 @@
 #include "parallel/exchange.hpp"
 #include "rotor/airfoil_polar.hpp"
 
+#include <span>
 #include <string>
 #include <vector>
 
@@ -75,6 +76,14 @@ class ActuatorDisk {
   // Collective (one sum of 5 numbers per station). No allocation once `out` has grown.
   RotorLoad evaluate(const DiskCommand& cmd, const Field5& q, const GasParams& gas, const BodyMotion& motion,
                      std::vector<CellSource>& out);
+
+  // evaluate() in two halves, so that several disks share one reduction: sample() fills
+  // station_sums() with this rank's volume sums, the caller sums them over the ranks in place,
+  // then loads() computes the rest (q as sampled).
+  void sample(const Field5& q, const GasParams& gas);
+  [[nodiscard]] std::span<double> station_sums() noexcept { return sums_; }
+  RotorLoad loads(const DiskCommand& cmd, const Field5& q, const GasParams& gas, const BodyMotion& motion,
+                  std::vector<CellSource>& out);
 
   [[nodiscard]] const DiskRotor& rotor() const noexcept { return rotor_; }
   [[nodiscard]] int radial_stations() const noexcept { return n_r_; }

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "rotor/actuator_disk_set.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace flightsim::solver {
@@ -18,8 +19,21 @@ std::span<const RotorLoad> ActuatorDiskSet::evaluate(std::span<const DiskCommand
     throw std::invalid_argument("actuator disks: " + std::to_string(cmds.size()) + " commands for " +
                                 std::to_string(disks_.size()) + " rotors");
   sources_.clear();
+  sums_.clear();
+  for (ActuatorDisk& d : disks_) {
+    d.sample(solver.conserved(), solver.gas());
+    sums_.insert(sums_.end(), d.station_sums().begin(), d.station_sums().end());
+  }
+  if (solver.exchange()) solver.exchange()->sum(sums_);
+  std::size_t at = 0;
+  for (ActuatorDisk& d : disks_) {
+    const std::span<double> s = d.station_sums();
+    std::copy(sums_.begin() + static_cast<std::ptrdiff_t>(at), sums_.begin() + static_cast<std::ptrdiff_t>(at + s.size()),
+              s.begin());
+    at += s.size();
+  }
   for (std::size_t i = 0; i < disks_.size(); ++i)
-    loads_[i] = disks_[i].evaluate(cmds[i], solver.conserved(), solver.gas(), motion, sources_);
+    loads_[i] = disks_[i].loads(cmds[i], solver.conserved(), solver.gas(), motion, sources_);
   if (apply) solver.set_sources(sources_);
   return loads_;
 }

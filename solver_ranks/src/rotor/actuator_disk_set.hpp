@@ -29,6 +29,7 @@ class ActuatorDiskSet {
   std::vector<ActuatorDisk> disks_;
   std::vector<RotorLoad> loads_;
   std::vector<CellSource> sources_;
+  std::vector<double> sums_;  // every disk's station sums: one reduction per evaluation
 };
 
 }  // namespace flightsim::solver
