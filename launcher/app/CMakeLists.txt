@@ -1,8 +1,17 @@
 # SPDX-License-Identifier: MIT
+# The meshing step (scenario -> cached mesh), a library of its own so that it is tested without DDS.
+add_library(flightsim_launcher_mesh STATIC prepare_mesh.cpp)
+target_include_directories(flightsim_launcher_mesh PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+target_link_libraries(flightsim_launcher_mesh PUBLIC flightsim::scenario PRIVATE flightsim::warnings)
+if(TARGET flightsim::meshgen)
+  target_link_libraries(flightsim_launcher_mesh PRIVATE flightsim::meshgen)
+  target_compile_definitions(flightsim_launcher_mesh PRIVATE FLIGHTSIM_HAVE_MESHGEN)
+endif()
+
 add_library(flightsim_launcher_app STATIC run_command.cpp run_folder.cpp progress.cpp bench_command.cpp)
 target_include_directories(flightsim_launcher_app PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(flightsim_launcher_app PUBLIC flightsim::launcher_core flightsim::bus flightsim::scenario
-                      flightsim::util PRIVATE flightsim::warnings)
+                      flightsim::util flightsim_launcher_mesh PRIVATE flightsim::warnings)
 target_compile_definitions(flightsim_launcher_app PRIVATE
   FLIGHTSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" MPIEXEC_EXECUTABLE="${MPIEXEC_EXECUTABLE}")
 

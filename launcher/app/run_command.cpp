@@ -12,6 +12,7 @@
 #include <regex>
 
 #include "bus/reader.hpp"
+#include "prepare_mesh.hpp"
 #include "process_group.hpp"
 #include "program_lookup.hpp"
 #include "progress.hpp"
@@ -147,6 +148,16 @@ int run_command(const RunOptions& options) {
   const std::string run_id = options.run_id.empty() ? util::make_run_id() : options.run_id;
   if (!std::regex_match(run_id, std::regex("[A-Za-z0-9._-]+"))) {
     say("--run-id: expected letters, digits, '.', '_' or '-', found '" + run_id + "'");
+    return 2;
+  }
+  // The flow solver's mesh, before the run folder or any process exists: a mesh_preset becomes
+  // the cached mesh's path in mesh_file, which the resolved scenario hands every process.
+  try {
+    PrepareMeshOptions mesh_options;
+    if (!options.quiet) mesh_options.say = [](const std::string& text) { say(text); };
+    (void)prepare_mesh(s, mesh_options);
+  } catch (const MeshPreparationError& e) {
+    say(e.what());
     return 2;
   }
   const fs::path out = fs::absolute(options.out_dir.empty() ? fs::path("runs") / run_id : options.out_dir);

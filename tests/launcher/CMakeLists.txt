@@ -10,3 +10,11 @@ flightsim_add_gtest(test_launcher_core
     test_program_lookup.cpp
     test_stop_signals.cpp
   LIBS flightsim::launcher_core)
+
+# The meshing step (prepare_mesh): one real single-rotor mesh, a few seconds.
+if(TARGET flightsim::meshgen)
+  flightsim_add_gtest(test_launcher_mesh
+    SOURCES test_prepare_mesh.cpp
+    LIBS flightsim_launcher_mesh flightsim::meshgen)
+  target_compile_definitions(test_launcher_mesh PRIVATE FLIGHTSIM_CONFIGS_DIR="${PROJECT_SOURCE_DIR}/configs")
+endif()

@@ -1,0 +1,132 @@
+// SPDX-License-Identifier: MIT
+#include "prepare_mesh.hpp"
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <cstring>
+#include <thread>
+
+#ifdef FLIGHTSIM_HAVE_MESHGEN
+#include <meshgen/geometry_error.hpp>
+#include <meshgen/mesh_cache.hpp>
+#endif
+
+namespace flightsim::launcher {
+
+namespace {
+
+// "123 456" (thin groups, as the meshgen README writes cell counts).
+std::string grouped(std::size_t n) {
+  std::string digits = std::to_string(n), out;
+  for (std::size_t i = 0; i < digits.size(); ++i) {
+    if (i > 0 && (digits.size() - i) % 3 == 0) out += ' ';
+    out += digits[i];
+  }
+  return out;
+}
+
+struct ChildOutcome {
+  std::string failure;  // "" or why: the child's exception text, its exit, or the limit it ran past
+  int code = 0;         // the child's exit status (work's return value) when it did not fail
+};
+
+// Runs `work` in a forked child (the launcher has no threads yet) with a time limit; work's
+// return value (0..99) is the child's exit status.
+ChildOutcome run_in_child(const std::function<int()>& work, double limit_s) {
+  int fds[2];
+  if (::pipe(fds) != 0) return {std::string("pipe: ") + std::strerror(errno)};
+  const pid_t pid = ::fork();
+  if (pid < 0) return {std::string("fork: ") + std::strerror(errno)};
+  if (pid == 0) {
+    ::close(fds[0]);
+    int code = 100;
+    try {
+      code = work();
+    } catch (const std::exception& e) {
+      const std::string what = e.what();
+      (void)!::write(fds[1], what.data(), what.size());
+    }
+    ::_exit(code);  // no atexit handlers, no parent state flushed twice
+  }
+  ::close(fds[1]);
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(limit_s);
+  int status = 0;
+  std::string failure;
+  while (::waitpid(pid, &status, WNOHANG) == 0) {
+    if (std::chrono::steady_clock::now() > deadline) {
+      ::kill(pid, SIGKILL);
+      ::waitpid(pid, &status, 0);
+      char text[96];
+      std::snprintf(text, sizeof text, "Gmsh did not finish within %.3g s (killed)", limit_s);
+      failure = text;
+      break;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  std::string message;
+  char buf[512];
+  for (ssize_t n; (n = ::read(fds[0], buf, sizeof buf)) > 0;) message.append(buf, static_cast<std::size_t>(n));
+  ::close(fds[0]);
+  if (!failure.empty()) return {failure};
+  if (WIFEXITED(status) && WEXITSTATUS(status) < 100) return {{}, WEXITSTATUS(status)};
+  if (!message.empty()) return {message};
+  if (WIFSIGNALED(status)) return {"the meshing process died of signal " + std::to_string(WTERMSIG(status))};
+  return {"the meshing process exited with status " + std::to_string(WEXITSTATUS(status))};
+}
+
+}  // namespace
+
+std::optional<PreparedMesh> prepare_mesh(scenario::Scenario& s, const PrepareMeshOptions& options) {
+  if (s.solver.model != scenario::SolverModel::euler) return std::nullopt;
+  scenario::EulerConfig& euler = s.solver.euler;
+  if (!euler.mesh_file.empty()) return std::nullopt;
+  if (euler.mesh_preset.empty())
+    throw MeshPreparationError("solver.euler: model euler needs a mesh: set mesh_file (a Gmsh .msh) or mesh_preset "
+                               "(coarse, medium or fine; the launcher meshes the aircraft)");
+  const std::string aircraft_file =
+      s.aircraft.source_file.empty() ? std::string("(scenario's inline aircraft)") : s.aircraft.source_file.string();
+#ifdef FLIGHTSIM_HAVE_MESHGEN
+  namespace mg = flightsim::meshgen;
+  const bool disks = s.solver.rotor_model == scenario::RotorModel::actuator_disk;
+  try {
+    mg::MeshRequest req = mg::aircraft_mesh_request(s.aircraft, mg::parse_preset(euler.mesh_preset), {.resolved = !disks});
+    if (disks) req = mg::conformal(req);
+    if (options.say)
+      options.say("meshing " + s.aircraft.name + ", " + euler.mesh_preset + (disks ? " (actuator disks)" : " (resolved blades)") +
+                  " ...");
+    // Meshed (and stored in the cache) by a child; then read back here as a cache hit.
+    const mg::CacheOptions cache{.dir = options.cache_dir};
+    const ChildOutcome child = run_in_child([&] { return mg::cached_mesh(req, cache).from_cache ? 1 : 0; },
+                                            options.time_limit_s);
+    if (!child.failure.empty()) throw std::runtime_error(child.failure);
+    mg::MeshResult res = mg::cached_mesh(req, cache);
+    if (!res.from_cache) throw std::runtime_error("the mesh made by the meshing process is not in the cache " +
+                                                  (options.cache_dir.empty() ? mg::default_cache_dir() : options.cache_dir).string());
+    res.from_cache = child.code == 1;
+    PreparedMesh out{res.file, res.stats.cells, res.stats.seconds, res.from_cache};
+    if (options.say) {
+      char secs[32];
+      std::snprintf(secs, sizeof secs, "%.0f s", res.stats.seconds);
+      options.say(res.from_cache ? "mesh from cache: " + grouped(res.stats.cells) + " cells, " + res.file.string()
+                                 : grouped(res.stats.cells) + " cells in " + secs + ", " + res.file.string());
+    }
+    euler.mesh_file = res.file;
+    euler.mesh_preset.clear();
+    return out;
+  } catch (const std::exception& e) {
+    throw MeshPreparationError("meshing aircraft " + aircraft_file + " (solver.euler.mesh_preset " + euler.mesh_preset +
+                               ") failed: " + e.what());
+  }
+#else
+  (void)options;
+  throw MeshPreparationError("solver.euler.mesh_preset: this build has no mesh generator (solver_ranks/meshgen); "
+                             "set mesh_file to mesh aircraft " + aircraft_file + " yourself");
+#endif
+}
+
+}  // namespace flightsim::launcher
