@@ -206,6 +206,10 @@ MeshRequest conformal(MeshRequest r) {
   // 2.5 % L (the arms, 4 cm radius, break Gmsh 4.8's surface mesher at 5 % L).
   r.sizes.interface_m *= 0.10 / 0.09;
   r.sizes.growth = 0.3;
+  // The far field holds a large share of these cells: finer presets refine it too (octorotor
+  // medium: 2.6x coarse with it, 2.1x with a fixed far_m; the disks and walls, refined by 1.6
+  // on a surface, give 1.6^2 each, not the 4x of a volume).
+  r.sizes.far_m *= r.preset == Preset::coarse ? 1.0 : r.preset == Preset::medium ? 1.0 / 1.6 : 1.0 / (1.6 * 1.6);
   r.sizes.far_field_radius_m = 20.0 * r.reference_length_m;
   return r;
 }

@@ -96,8 +96,8 @@ struct MeshRequest {
 // and its hash change with any bit of any input), without the thread count.
 [[nodiscard]] std::string request_key_text(const MeshRequest& r);
 
-// The request with conformal zones and the conformal sizes: disks at R/10 (x 1/1.6 per finer
-// preset), growth 0.3, far field at 20 L. Throws GeometryError if a zone is resolved.
+// The request with conformal zones and the conformal sizes: disks at R/10 and far_m (x 1/1.6
+// per finer preset), growth 0.3, far field at 20 L. Throws GeometryError if a zone is resolved.
 [[nodiscard]] MeshRequest conformal(MeshRequest r);
 
 }  // namespace flightsim::meshgen
