@@ -37,7 +37,7 @@ struct ChildOutcome {
 
 // Runs `work` in a forked child (the launcher has no threads yet) with a time limit; work's
 // return value (0..99) is the child's exit status.
-ChildOutcome run_in_child(const std::function<int()>& work, double limit_s) {
+ChildOutcome run_in_child(const std::function<int()>& work, double limit_s, const std::function<bool()>& interrupted) {
   int fds[2];
   if (::pipe(fds) != 0) return {std::string("pipe: ") + std::strerror(errno)};
   const pid_t pid = ::fork();
@@ -58,6 +58,12 @@ ChildOutcome run_in_child(const std::function<int()>& work, double limit_s) {
   int status = 0;
   std::string failure;
   while (::waitpid(pid, &status, WNOHANG) == 0) {
+    if (interrupted && interrupted()) {
+      ::kill(pid, SIGKILL);
+      ::waitpid(pid, &status, 0);
+      failure = "interrupted";
+      break;
+    }
     if (std::chrono::steady_clock::now() > deadline) {
       ::kill(pid, SIGKILL);
       ::waitpid(pid, &status, 0);
@@ -102,7 +108,7 @@ std::optional<PreparedMesh> prepare_mesh(scenario::Scenario& s, const PrepareMes
     // Meshed (and stored in the cache) by a child; then read back here as a cache hit.
     const mg::CacheOptions cache{.dir = options.cache_dir};
     const ChildOutcome child = run_in_child([&] { return mg::cached_mesh(req, cache).from_cache ? 1 : 0; },
-                                            options.time_limit_s);
+                                            options.time_limit_s, options.interrupted);
     if (!child.failure.empty()) throw std::runtime_error(child.failure);
     mg::MeshResult res = mg::cached_mesh(req, cache);
     if (!res.from_cache) throw std::runtime_error("the mesh made by the meshing process is not in the cache " +

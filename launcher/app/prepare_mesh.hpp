@@ -34,6 +34,7 @@ struct PrepareMeshOptions {
   // Meshing runs in a child process killed after this long: Gmsh 4.8 can hang (a multicopter
   // with a single arm never leaves its surface mesher), and a hang must not hold the run.
   double time_limit_s = 1200.0;
+  std::function<bool()> interrupted = {};  // polled while meshing (Ctrl-C): true kills the child
 };
 
 // Nothing to do (nullopt) unless the model is euler. Euler with mesh_file: that file, untouched

@@ -155,10 +155,11 @@ int run_command(const RunOptions& options) {
   try {
     PrepareMeshOptions mesh_options;
     if (!options.quiet) mesh_options.say = [](const std::string& text) { say(text); };
+    mesh_options.interrupted = [&stop] { return stop.requested(); };
     (void)prepare_mesh(s, mesh_options);
   } catch (const MeshPreparationError& e) {
     say(e.what());
-    return 2;
+    return stop.requested() ? 130 : 2;
   }
   const fs::path out = fs::absolute(options.out_dir.empty() ? fs::path("runs") / run_id : options.out_dir);
   std::vector<ProcessSpec> specs;

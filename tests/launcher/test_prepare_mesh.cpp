@@ -97,6 +97,19 @@ TEST_F(PrepareMesh, MeshingPastTheTimeLimitIsKilledAndReported) {
   EXPECT_TRUE(s.solver.euler.mesh_file.empty());
 }
 
+TEST_F(PrepareMesh, InterruptionKillsTheMeshingProcess) {
+  sc::Scenario s = front_pair_euler_scenario();
+  const auto t0 = std::chrono::steady_clock::now();
+  auto after_200ms = [&] { return std::chrono::steady_clock::now() - t0 > std::chrono::milliseconds(200); };
+  try {
+    (void)fl::prepare_mesh(s, {.cache_dir = cache_, .interrupted = after_200ms});
+    FAIL() << "no error";
+  } catch (const fl::MeshPreparationError& e) {
+    EXPECT_NE(std::string(e.what()).find("interrupted"), std::string::npos) << e.what();
+  }
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 3.0);
+}
+
 TEST_F(PrepareMesh, PresetBecomesTheCachedMeshFileInTheResolvedScenario) {
   sc::Scenario s = front_pair_euler_scenario();
   std::vector<std::string> said;
