@@ -33,6 +33,7 @@ std::string grouped(std::size_t n) {
 struct ChildOutcome {
   std::string failure;  // "" or why: the child's exception text, its exit, or the limit it ran past
   int code = 0;         // the child's exit status (work's return value) when it did not fail
+  pid_t pid = -1;
 };
 
 // Runs `work` in a forked child (the launcher has no threads yet) with a time limit; work's
@@ -78,11 +79,11 @@ ChildOutcome run_in_child(const std::function<int()>& work, double limit_s, cons
   char buf[512];
   for (ssize_t n; (n = ::read(fds[0], buf, sizeof buf)) > 0;) message.append(buf, static_cast<std::size_t>(n));
   ::close(fds[0]);
-  if (!failure.empty()) return {failure};
-  if (WIFEXITED(status) && WEXITSTATUS(status) < 100) return {{}, WEXITSTATUS(status)};
-  if (!message.empty()) return {message};
-  if (WIFSIGNALED(status)) return {"the meshing process died of signal " + std::to_string(WTERMSIG(status))};
-  return {"the meshing process exited with status " + std::to_string(WEXITSTATUS(status))};
+  if (!failure.empty()) return {failure, 0, pid};
+  if (WIFEXITED(status) && WEXITSTATUS(status) < 100) return {{}, WEXITSTATUS(status), pid};
+  if (!message.empty()) return {message, 0, pid};
+  if (WIFSIGNALED(status)) return {"the meshing process died of signal " + std::to_string(WTERMSIG(status)), 0, pid};
+  return {"the meshing process exited with status " + std::to_string(WEXITSTATUS(status)), 0, pid};
 }
 
 }  // namespace
@@ -109,7 +110,18 @@ std::optional<PreparedMesh> prepare_mesh(scenario::Scenario& s, const PrepareMes
     const mg::CacheOptions cache{.dir = options.cache_dir};
     const ChildOutcome child = run_in_child([&] { return mg::cached_mesh(req, cache).from_cache ? 1 : 0; },
                                             options.time_limit_s, options.interrupted);
-    if (!child.failure.empty()) throw std::runtime_error(child.failure);
+    if (!child.failure.empty()) {
+      // A killed child leaves its half-written .tmp-<hash>-<pid>.msh in the cache.
+      const std::filesystem::path dir = options.cache_dir.empty() ? mg::default_cache_dir() : options.cache_dir;
+      const std::string tail = "-" + std::to_string(child.pid) + ".msh";
+      std::error_code ec;
+      for (const auto& entry : std::filesystem::directory_iterator(dir, ec)) {
+        const std::string name = entry.path().filename().string();
+        if (name.rfind(".tmp-", 0) == 0 && name.size() > tail.size() && name.ends_with(tail))
+          std::filesystem::remove(entry.path(), ec);
+      }
+      throw std::runtime_error(child.failure);
+    }
     mg::MeshResult res = mg::cached_mesh(req, cache);
     if (!res.from_cache) throw std::runtime_error("the mesh made by the meshing process is not in the cache " +
                                                   (options.cache_dir.empty() ? mg::default_cache_dir() : options.cache_dir).string());
