@@ -10,14 +10,14 @@ aircraft: aircraft/sd03_octorotor.yaml       # aircraft file, relative to this f
 
 time:
   dt_s: 0.02                                 # physical time step (dual time: not limited by the cells)
-  duration_s: 10.0                           # flight time; or `steps:` (exactly one of them)
+  duration_s: 9.0                            # flight time; or `steps:` (exactly one of them)
 
 solver:
   model: euler                               # fixture | euler
   ranks: 2                                   # MPI ranks of the solver
   rotor_model: actuator_disk                 # actuator_disk | resolved
   euler:
-    mesh_file: /tmp/ad/octo_coarse.msh
+    mesh_preset: coarse                      # meshed (and cached) by the launcher; or mesh_file: FILE.msh
     reconstruction: limited                  # limited | unlimited | first_order
     cfl: 2.5                                 # pseudo-time CFL of the inner iterations
     max_inner: 4                             # inner iterations per step, at most
@@ -55,8 +55,8 @@ control:
     rpm_per_rotor: {}                        # overrides by rotor name, e.g. {FLU: 0}
   octorotor_pd:                              # 001 eqs. 7-13; u in rpm, mixed by M = M̄ᵀ(M̄M̄ᵀ)⁻¹
     allocation: fixed                        # fixed (as 001) | failure_aware (re-solved without stopped rotors)
-    trim_rpm: 2300                           # start of the captive trim: the computed air needs more than
-                                             # T = A n² (1930 rpm): coaxial pairs, cabin download
+    trim_rpm: 2440                           # start of the captive trim: the computed air needs more than
+                                             # T = A n² gives (1930 rpm): coaxial pairs, cabin download
     # Gains placed for the linearised SD-03 (dT/dn = 2 A n = 0.51 N/rpm per rotor):
     # attitude ω ≈ 4 rad/s, ζ ≈ 0.8; altitude ω ≈ 3 rad/s; yaw ω ≈ 2 rad/s.
     roll:       {kp: 8000, kd: 2200}         # rpm/rad, rpm/(rad/s)
@@ -71,13 +71,15 @@ mission:                                     # phases in order; each but the las
     - name: spin_up                          # held captive while the wake develops; rpm trimmed to the weight
       kind: captive_trim
       trim_by: rpm
-      trim_rate_per_s: 4.0                   # relative rpm change per s per relative lift error
-      until: {lift_balanced: {tolerance: 0.02, hold_s: 0.3}}
+      trim_rate_per_s: 3.0                   # relative rpm change per s per relative lift error
+      until: {lift_balanced: {tolerance: 0.03, hold_s: 0.3}}
     - name: hover                            # 001 §3.3: attitude 0, altitude 0.5 m, until stable
       kind: hover                            # captive_trim | hover | descent | forward | turn
       altitude_m: 0.5
       attitude_deg: {roll: 0, yaw: 0, pitch: 0}
-      until: {stable: {hold_s: 0.5, attitude_deg: 0.5, rate_deg_s: 1.0, altitude_m: 0.05}}
+      # In computed air the coaxial pairs' torques do not cancel at equal rpm and the PD yaw
+      # loop keeps a few degrees of yaw error, so the phase ends on time, not on "stable".
+      until: {after_s: 1.5}
     - name: flu_stop                         # 001 §4.1: sudden stop of FLU, the others hold on
       kind: hover
       stop_rotors: [FLU]

@@ -89,12 +89,61 @@ int bench_loop(bool quick) {
   return 0;
 }
 
+// A number after "key": in a flat JSON object (summary.json, solver_timing.json).
+double json_number(const fs::path& file, const std::string& key) {
+  std::ifstream in(file);
+  std::stringstream text;
+  text << in.rdbuf();
+  const std::string json = text.str();
+  const auto at = json.find("\"" + key + "\": ");
+  return at == std::string::npos ? 0.0 : std::stod(json.substr(at + key.size() + 4));
+}
+
+// The octorotor hovering on actuator disks in computed air, the whole loop through DDS: wall
+// time per simulated second and where a step's time goes (solver rank 0's split).
+int bench_flight(bool quick) {
+  const fs::path scenario = fs::path(FLIGHTSIM_SOURCE_DIR) / "configs" / "bench" / "flight.yaml";
+  const fs::path out = fs::temp_directory_path() / ("flightsim-bench-flight-" + util::make_run_id());
+  RunOptions run{scenario, 2, out, "bench-flight-" + std::to_string(getpid()), std::nullopt, true};
+  (void)quick;
+  const auto t0 = std::chrono::steady_clock::now();
+  const int code = run_command(run);
+  if (code != 0) return code;
+  const double total_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const fs::path summary = out / "summary.json", timing = out / "solver_timing.json";
+  const double steps = json_number(summary, "steps"), wall_s = json_number(summary, "wall_s"),
+               sim_s = json_number(summary, "sim_s");
+  const double solver = json_number(timing, "solver_s_per_step"), sources = json_number(timing, "sources_s_per_step"),
+               bus = json_number(timing, "bus_wait_s_per_step"), ranks_wait = json_number(timing, "rank_wait_s_per_step");
+  const double step = solver + sources + bus + ranks_wait;
+  JsonObject figures;
+  figures.add("benchmark", "flight")
+      .add("scenario", scenario.string())
+      .add("cells", static_cast<long long>(json_number(timing, "cells")))
+      .add("ranks", 2)
+      .add("steps", static_cast<long long>(steps))
+      .add("sim_s", sim_s)
+      .add("wall_s", wall_s)
+      .add("wall_s_including_mesh_and_startup", total_s)
+      .add("wall_s_per_sim_s", sim_s > 0 ? wall_s / sim_s : 0.0)
+      .add("minutes_for_10_s_of_flight", sim_s > 0 ? wall_s / sim_s * 10.0 / 60.0 : 0.0)
+      .add("inner_iterations_per_step", json_number(timing, "inner_iterations_per_step"))
+      .add("step_s", step)
+      .add("solver_share", step > 0 ? solver / step : 0.0)
+      .add("sources_share", step > 0 ? sources / step : 0.0)
+      .add("bus_wait_share", step > 0 ? bus / step : 0.0)
+      .add("rank_wait_share", step > 0 ? ranks_wait / step : 0.0);
+  std::printf("%s\n", figures.str().c_str());
+  fs::remove_all(out);
+  return 0;
+}
+
 constexpr std::array<Bench, 7> benches{{
     {"loop", "lock-step loop through DDS with the solver fixture (2 ranks)", bench_loop, nullptr, nullptr},
     {"solver", "flow solver cell-stage updates per second per core, 1 and 2 ranks (issue 3)", nullptr, "solver_bench", nullptr},
     {"interface", "sliding-interface share of a step (issue 4)", nullptr, nullptr, nullptr},
     {"mesh", "aircraft meshing time and cell counts per preset (issue 4)", nullptr, "mesh_bench", nullptr},
-    {"flight", "wall time per simulated second, octorotor hover (issue 5)", nullptr, nullptr, nullptr},
+    {"flight", "wall time per simulated second, octorotor hover on actuator disks (issue 5)", bench_flight, nullptr, nullptr},
     {"recorder", "recorder write rate without loss on loopback (issue 7)", nullptr, "recorder", "bench"},
     {"viewer", "ms per frame at 1280x720, 128x96x128 lattice (issue 8)", nullptr, "bench_viewer", nullptr},
 }};

@@ -102,7 +102,7 @@ target_link_libraries(flightsim_solver_rotor_cases PUBLIC flightsim::solver PRIV
 flightsim_add_gtest(test_solver_rotor_hover
   SOURCES rotor/test_hover.cpp
   LIBS flightsim_solver_rotor_cases
-  LABELS verification long)
+  LABELS verification)
 
 flightsim_add_gtest(test_solver_blade_element
   SOURCES rotor/test_blade_element.cpp

@@ -5,6 +5,7 @@
 #include "rotor/polar_file.hpp"
 #include "support/stretched_box.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -34,7 +35,7 @@ HoverResult run_hover(const HoverCase& c) {
   solver.set_pose(RigidPose{});
   solver.set_state([&](double, double, double) { return still; });
   DiskRotor rotor{.name = "test", .hub = {}, .axis = {0, 1, 0}, .spin = 1, .radius = 1.0, .root_cutout = 0.15,
-                  .root_chord = 0.15, .tip_chord = 0.15, .twist = -10.0 * std::numbers::pi / 180.0, .blades = 4,
+                  .root_chord = 0.15, .tip_chord = 0.15, .twist = c.twist_deg * std::numbers::pi / 180.0, .blades = 4,
                   .polar = &naca0012()};
   ActuatorDisk disk(rotor, DiskDiscretisation{.radial = c.radial_stations, .azimuthal = c.azimuthal_stations,
                                        .thickness = 1.0 / c.cells_per_radius, .tip_loss = c.tip_loss},
@@ -61,6 +62,17 @@ HoverResult run_hover(const HoverCase& c) {
     sum -= mesh.cells.volume[i] * (w.v - c.descent), vol += mesh.cells.volume[i];
   }
   res.wake_speed = sum / vol;
+  // Ring means (width R / 6) on the planes 1 and 2 R below the disk.
+  for (const double yp : {-1.0, -2.0})
+    for (double rb = 0.0; rb < 1.5; rb += 1.0 / 6.0) {
+      double s2 = 0.0, v2 = 0.0;
+      for (CellIdx i = 0; i < mesh.n_owned; ++i) {
+        const double r = std::hypot(mesh.cells.cx[i], mesh.cells.cz[i]);
+        if (std::abs(mesh.cells.cy[i] - yp) > 0.09 || r < rb || r >= rb + 1.0 / 6.0) continue;
+        s2 -= mesh.cells.volume[i] * (solver.primitive(i).v - c.descent), v2 += mesh.cells.volume[i];
+      }
+      if (v2 > 0.0) res.wake_peak = std::max(res.wake_peak, s2 / v2);
+    }
   if (std::getenv("FLIGHTSIM_HOVER_PROFILES")) {
     for (const double yp : {0.0, -0.5, -1.0, -2.0, -4.0, -8.0}) {
       std::printf("y = %5.1f:", yp);

@@ -19,6 +19,7 @@ struct HoverCase {
   int inner = 10;
   double dt = 1e6;             // physical step: huge for a steady state
   bool tip_loss = false;
+  double twist_deg = -10.0;
   int cells_per_radius = 6;    // core spacing R / n; the disk plane is a plane of cell centres
   int radial_stations = 5, azimuthal_stations = 24;
   Reconstruction reconstruction = Reconstruction::limited;
@@ -28,6 +29,7 @@ struct HoverResult {
   RotorLoad load;
   double v_h = 0.0;            // momentum theory sqrt(T / (2 rho A)) with the computed T
   double wake_speed = 0.0;     // downward speed on the axis, 2 R below the disk
+  double wake_peak = 0.0;      // largest ring-mean downward speed 1 to 2 R below the disk
   std::vector<double> thrust_history;
 };
 
