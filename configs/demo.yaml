@@ -10,7 +10,7 @@ aircraft: aircraft/sd03_octorotor.yaml       # aircraft file, relative to this f
 
 time:
   dt_s: 0.02                                 # physical time step (dual time: not limited by the cells)
-  duration_s: 9.0                            # flight time; or `steps:` (exactly one of them)
+  duration_s: 10.0                           # flight time; or `steps:` (exactly one of them)
 
 solver:
   model: euler                               # fixture | euler
@@ -71,6 +71,7 @@ mission:                                     # phases in order; each but the las
     - name: spin_up                          # held captive while the wake develops; rpm trimmed to the weight
       kind: captive_trim
       trim_by: rpm
+      spin_up_s: 1.0                         # rotor speeds ramp up from 0 first (soft start)
       trim_rate_per_s: 3.0                   # relative rpm change per s per relative lift error
       until: {lift_balanced: {tolerance: 0.03, hold_s: 0.3}}
     - name: hover                            # 001 §3.3: attitude 0, altitude 0.5 m, until stable

@@ -259,6 +259,8 @@ struct MissionPhase {
   TurnMode turn_mode = TurnMode::accelerating;
   TrimBy trim_by = TrimBy::rpm;
   double trim_rate_per_s = 2.0;     // relative trim change per second per relative lift error
+  double spin_up_s = 0.0;           // captive_trim: rotor speeds ramp up from 0 over this time first
+                                    // (an impulsive start sends a pressure pulse through the domain)
   PhaseUntil until;
 
   bool operator==(const MissionPhase&) const = default;
@@ -275,6 +277,10 @@ struct OutputConfig {
   bool record = true;               // MCAP recording of every topic
   bool video = true;
   LogLevel log_level = LogLevel::info;
+  // Flow sampled for the viewer (field_slice) every K steps, 0: never; on a body-axes lattice
+  // of field_dims points over a cube of side 1.5 L centred 0.25 L below the CG (the wake side).
+  int field_every = 0;
+  std::array<int, 3> field_dims{64, 64, 64};
 
   bool operator==(const OutputConfig&) const = default;
 };

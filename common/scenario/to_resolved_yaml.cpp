@@ -171,6 +171,7 @@ void phase(YAML::Emitter& out, const MissionPhase& p) {
   if (p.kind == PhaseKind::captive_trim) {
     enumeration(out, "trim_by", p.trim_by);
     number(out, "trim_rate_per_s", p.trim_rate_per_s);
+    number(out, "spin_up_s", p.spin_up_s);
   }
   if (p.kind == PhaseKind::descent) number(out, "descent_rate_m_s", p.descent_rate_m_s);
   if (p.kind == PhaseKind::forward || p.kind == PhaseKind::turn) number(out, "speed_m_s", p.speed_m_s);
@@ -273,6 +274,9 @@ std::string to_resolved_yaml(const Scenario& s) {
   boolean(out, "record", s.output.record);
   boolean(out, "video", s.output.video);
   enumeration(out, "log_level", s.output.log_level);
+  out << YAML::Key << "field_every" << YAML::Value << s.output.field_every;
+  out << YAML::Key << "field_dims" << YAML::Value << YAML::Flow << YAML::BeginSeq << s.output.field_dims[0]
+      << s.output.field_dims[1] << s.output.field_dims[2] << YAML::EndSeq;
   out << YAML::EndMap;
 
   out << YAML::EndMap;

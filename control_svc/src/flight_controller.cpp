@@ -49,6 +49,7 @@ ControlOutput FlightController::step(const VehicleState& s) {
     const TiltrotorTrim t{trim_rpm_, tiltrotor_->default_trim().collective_rad * collective_scale_};
     law = tiltrotor_->step(s, cmd.setpoint, t, dt_s_);
   }
+  for (RotorSetpoint& r : law.rotors) r.rpm *= cmd.rpm_scale;
   ControlOutput out;
   out.phase_index = cmd.index;
   out.phase = mission_.phase().name;

@@ -112,6 +112,7 @@ bool Mission::finished(const VehicleState& s, const FlightAngles& f, std::option
     case PhaseEnd::at_s: return s.time_s >= u.value - time_margin_s;
     case PhaseEnd::stable: return held(is_stable(s, f), u.stable.hold_s);
     case PhaseEnd::lift_balanced:
+      if (p.kind == PhaseKind::captive_trim && s.time_s - phase_start_s_ < p.spin_up_s) return false;
       return held(lift_n.has_value() && std::abs(*lift_n - weight_n_) <= u.value * weight_n_, u.hold_s);
     case PhaseEnd::speed_reached: return std::abs(p.speed_m_s - f.forward_speed_m_s) <= u.value;
     case PhaseEnd::yaw_beyond: return std::abs(f.euler.yaw_rad) >= u.value;
@@ -177,7 +178,10 @@ PhaseCommand Mission::step(const VehicleState& s, std::optional<double> lift_n, 
   cmd.setpoint = setpoint(s, f, dt_s);
   cmd.dofs = p.dofs;
   cmd.prescribed = p.prescribed;
-  cmd.trimming = p.kind == PhaseKind::captive_trim;
+  // Spin-up: speeds ramp from 0; no trimming (nor end of the phase) until they are up.
+  const bool spinning_up = p.kind == PhaseKind::captive_trim && s.time_s - phase_start_s_ < p.spin_up_s;
+  if (spinning_up) cmd.rpm_scale = std::max(0.0, (s.time_s - phase_start_s_) / p.spin_up_s);
+  cmd.trimming = p.kind == PhaseKind::captive_trim && !spinning_up;
   cmd.trim_by = p.trim_by;
   cmd.trim_rate_per_s = p.trim_rate_per_s;
   return cmd;

@@ -37,6 +37,7 @@ struct PhaseCommand {
   bool trimming = false;                     // captive_trim: adjust the trim this step
   scenario::TrimBy trim_by = scenario::TrimBy::rpm;
   double trim_rate_per_s = 0.0;
+  double rpm_scale = 1.0;                    // captive_trim spin-up: every rotor speed times this
   std::vector<MissionEvent> events;          // what happened at this step
 };
 

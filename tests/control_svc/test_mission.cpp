@@ -126,6 +126,22 @@ TEST(Mission, CaptiveTrimByRpmFindsTheWeightRpmThenReleasesIntoHover) {
   EXPECT_LT(worst, 0.01);  // released in trim: the hover barely notices
 }
 
+TEST(Mission, CaptiveSpinUpRampsTheRotorsBeforeTrimming) {
+  const scenario::Scenario s = octo("1.5", "mission:\n  phases:\n"
+                                           "    - {name: spin_up, kind: captive_trim, trim_by: rpm, spin_up_s: 1.0,\n"
+                                           "       until: {lift_balanced: {tolerance: 0.5, hold_s: 0.0}}}\n"
+                                           "    - {name: hover, kind: hover, altitude_m: 0.5}\n");
+  const auto samples = testing::fly(s, {.thrust_scale = 0.8});
+  const auto t = transitions(samples);
+  ASSERT_EQ(t.size(), 1u);
+  // The lift is within 50 % of the weight from 0.71 s of the ramp on, but the phase waits for it.
+  EXPECT_NEAR(samples[t[0]].time_s, 1.0, 1e-9);
+  for (std::size_t n = 0; n < t[0]; ++n) {
+    const double ramp = samples[n].time_s / 1.0;
+    ASSERT_NEAR(samples[n].control.rotors[0].rpm, ramp * 1930.0, 1e-6 * 1930.0) << n;  // trim untouched
+  }
+}
+
 struct TurnResult {
   double forward_end_s = -1.0, speed_at_turn_km_h = 0.0, turn_end_s = -1.0, z_travel_m = 0.0;
   double min_turn_speed_km_h = 1e9, max_turn_speed_km_h = 0.0, max_altitude_error_m = 0.0;

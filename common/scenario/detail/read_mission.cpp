@@ -117,6 +117,7 @@ struct KindKeys {
 const KindKeys kind_keys[] = {
     {"trim_by", {PhaseKind::captive_trim}},
     {"trim_rate_per_s", {PhaseKind::captive_trim}},
+    {"spin_up_s", {PhaseKind::captive_trim}},
     {"altitude_m", {PhaseKind::hover, PhaseKind::forward, PhaseKind::turn}},
     {"descent_rate_m_s", {PhaseKind::descent}},
     {"descent_rate_mach", {PhaseKind::descent}},
@@ -143,7 +144,7 @@ void check_kind_keys(const MapReader& map, PhaseKind kind) {
 void read_phase(const Field& field, MissionPhase& phase, MissionRefs& refs) {
   const MapReader map(field, {"name", "kind", "dofs", "prescribed", "stop_rotors", "altitude_m", "attitude_deg",
                               "attitude_rad", "descent_rate_m_s", "descent_rate_mach", "speed_m_s", "speed_km_h",
-                              "turn_mode", "trim_by", "trim_rate_per_s", "until"});
+                              "turn_mode", "trim_by", "trim_rate_per_s", "spin_up_s", "until"});
   if (!map.valid()) return;
   (void)map.text("name", phase.name, true);
   (void)map.enumeration("kind", phase.kind, true);
@@ -212,6 +213,7 @@ void read_phase(const Field& field, MissionPhase& phase, MissionRefs& refs) {
   (void)read_speed(map, "speed_m_s", "speed_km_h", phase.speed_m_s, needs_speed);
   (void)map.enumeration("trim_by", phase.trim_by);
   (void)map.number("trim_rate_per_s", phase.trim_rate_per_s, Range::positive());
+  (void)map.number("spin_up_s", phase.spin_up_s, Range::closed(0.0, 1e6));
   if (const auto f = map.get("until")) read_until(*f, phase.kind, phase.until);
 }
 

@@ -223,7 +223,21 @@ void read_wind(const Field& field, WindConfig& wind) {
 }
 
 void read_output(const Field& field, OutputConfig& output) {
-  const MapReader map(field, {"record", "video", "log_level"});
+  const MapReader map(field, {"record", "video", "log_level", "field_every", "field_dims"});
+  (void)map.integer("field_every", output.field_every, 0, 1 << 30);
+  if (const auto f = map.get("field_dims")) {
+    std::array<double, 3> d{};
+    if (map.vec3("field_dims", d)) {
+      for (int a = 0; a < 3; ++a) {
+        if (d[a] < 2 || d[a] > 1024 || d[a] != std::floor(d[a])) {
+          f->report("three whole numbers from 2 to 1024", "[" + format_number(d[0]) + ", " + format_number(d[1]) + ", " +
+                                                               format_number(d[2]) + "]");
+          break;
+        }
+        output.field_dims[a] = static_cast<int>(d[a]);
+      }
+    }
+  }
   (void)map.boolean("record", output.record);
   (void)map.boolean("video", output.video);
   (void)map.enumeration("log_level", output.log_level);
