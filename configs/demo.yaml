@@ -94,3 +94,5 @@ output:
   record: true                               # MCAP recording of every topic
   video: true                                # viewer video
   log_level: info                            # trace | debug | info | warn | error
+  field_every: 5                             # flow sampled for the viewer (field_slice) every K steps
+  field_dims: [48, 48, 48]                   # lattice points over a 1.5 L cube about the aircraft

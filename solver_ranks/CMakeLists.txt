@@ -24,7 +24,8 @@ add_library(flightsim_solver STATIC
   src/time/flow_solver.cpp
   src/rotor/polar_file.cpp
   src/rotor/actuator_disk.cpp
-  src/rotor/actuator_disk_set.cpp)
+  src/rotor/actuator_disk_set.cpp
+  src/sampling/lattice_sampler.cpp)
 add_library(flightsim::solver ALIAS flightsim_solver)
 target_include_directories(flightsim_solver PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(flightsim_solver PUBLIC flightsim::solver_numerics MPI::MPI_CXX PRIVATE Gmsh::gmsh METIS::metis flightsim::warnings)

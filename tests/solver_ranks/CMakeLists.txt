@@ -116,3 +116,6 @@ flightsim_add_gtest(test_solver_rotor_descent_long
   SOURCES rotor/test_vortex_ring_long.cpp
   LIBS flightsim_solver_rotor_cases
   LABELS verification long)
+
+# The viewer's lattice sampled from the flow (issue 8).
+flightsim_solver_mpi_test(test_solver_lattice_sampler SOURCES sampling/test_lattice_sampler.cpp RANKS 1 2 3)

@@ -26,7 +26,7 @@ Mesh load_scaled_mesh(const std::filesystem::path& file, double length_m) {
 
 // Where a rank's step time goes (DESIGN §6: the flight benchmark reports the split).
 struct StepTiming {
-  double solver_s = 0.0, sources_s = 0.0, bus_s = 0.0, imbalance_s = 0.0;
+  double solver_s = 0.0, sources_s = 0.0, bus_s = 0.0, imbalance_s = 0.0, field_s = 0.0;
   long steps = 0, inner_iterations = 0;
   // Adds the time since `since` to `bucket` and restarts the clock.
   void add(double& bucket, std::chrono::steady_clock::time_point& since) {
@@ -43,7 +43,8 @@ void write_timing(const std::filesystem::path& file, const StepTiming& t, std::s
       << ", \"inner_iterations_per_step\": " << (t.steps ? double(t.inner_iterations) / t.steps : 0.0)
       << ", \"solver_s_per_step\": " << t.per_step(t.solver_s) << ", \"sources_s_per_step\": "
       << t.per_step(t.sources_s) << ", \"bus_wait_s_per_step\": " << t.per_step(t.bus_s)
-      << ", \"rank_wait_s_per_step\": " << t.per_step(t.imbalance_s) << "}\n";
+      << ", \"rank_wait_s_per_step\": " << t.per_step(t.imbalance_s)
+      << ", \"field_sampling_s_per_step\": " << t.per_step(t.field_s) << "}\n";
 }
 
 SchemeParams scheme_of(const scenario::EulerConfig& e) {
@@ -100,6 +101,14 @@ int run_on_bus(const scenario::Scenario& s, const util::ProcessOptions& opt, int
     disk_commands(nullptr, s.aircraft, scales, commands);
   }
   if (e.output_every > 0) run.write_output(t);
+  // The viewer's lattice: a cube of side 1.5 L centred 0.25 L below the CG.
+  std::optional<LatticeSampler> sampler;
+  if (s.output.field_every > 0) {
+    const auto& d = s.output.field_dims;
+    const Vec3 lo{-0.75, -1.0, -0.75};
+    const Vec3 sp{1.5 / (d[0] - 1), 1.5 / (d[1] - 1), 1.5 / (d[2] - 1)};
+    sampler.emplace(run.mesh(), LatticeGeometry{lo, sp, {d[0], d[1], d[2]}}, solver.exchange());
+  }
   StepTiming timing;
   for (std::int64_t n = 0; n < s.time.steps; ++n) {
     bus.beat("running", n);
@@ -116,6 +125,11 @@ int run_on_bus(const scenario::Scenario& s, const util::ProcessOptions& opt, int
     const auto wall = solver.wall_forces(pose.translation);
     timing.add(timing.solver_s, clock);
     bus.publish_forces(n, state.time_s(), run.mesh(), wall, scales, s.aircraft, rotor_loads, pose);
+    if (sampler && n % s.output.field_every == 0) {
+      sampler->sample(solver.conserved(), solver.gas(), pose, solver.state_gradients());
+      bus.publish_field(n, state.time_s(), *sampler, scales);
+      timing.add(timing.field_s, clock);
+    }
     const msg::RotorCmd cmd = bus.wait_rotor_cmd(n);
     timing.add(timing.bus_s, clock);
     if (disks) {
@@ -147,10 +161,10 @@ int run_on_bus(const scenario::Scenario& s, const util::ProcessOptions& opt, int
   bus.flush();
   if (rank == 0) {
     spdlog::info("step time split (rank 0, {} steps, {:.2f} inner iterations per step): solver {:.4f} s, rotor "
-                 "sources {:.4f} s, bus wait {:.4f} s, waiting for the other ranks {:.4f} s per step",
+                 "sources {:.4f} s, bus wait {:.4f} s, waiting for the other ranks {:.4f} s, field sampling {:.4f} s per step",
                  timing.steps, timing.steps ? double(timing.inner_iterations) / timing.steps : 0.0,
                  timing.per_step(timing.solver_s), timing.per_step(timing.sources_s), timing.per_step(timing.bus_s),
-                 timing.per_step(timing.imbalance_s));
+                 timing.per_step(timing.imbalance_s), timing.per_step(timing.field_s));
     if (!opt.out_dir.empty()) write_timing(opt.out_dir / "solver_timing.json", timing, run.global_cells(), ranks);
   }
   return 0;

@@ -4,6 +4,9 @@
 #include "bus/eigen_conversions.hpp"
 #include "scenario/to_resolved_yaml.hpp"
 
+#include <algorithm>
+#include <cmath>
+
 namespace flightsim::solver {
 
 namespace {
@@ -82,6 +85,42 @@ void SolverBus::publish_forces(std::int64_t step, double time_s, const Mesh& mes
     f.parts().push_back(part);
   }
   forces_.write(f);
+}
+
+void SolverBus::publish_field(std::int64_t step, double time_s, const LatticeSampler& sampler,
+                              const ReferenceScales& scales) {
+  if (!field_) field_.emplace(participant_);
+  const LatticeGeometry& g = sampler.geometry();
+  const auto [z0, z1] = sampler.slab();
+  msg::FieldSlice f;
+  f.step(step);
+  f.time_s(time_s);
+  f.rank(rank_);
+  f.rank_count(ranks_);
+  const double l = scales.length_m;
+  f.origin_m({float(l * g.origin.x), float(l * g.origin.y), float(l * g.origin.z)});
+  f.spacing_m({float(l * g.spacing.x), float(l * g.spacing.y), float(l * g.spacing.z)});
+  f.dims({g.dims[0], g.dims[1], g.dims[2]});
+  f.block_begin({0, 0, z0});
+  f.block_end({g.dims[0], g.dims[1], z1});
+  const std::size_t n = g.size(), plane = static_cast<std::size_t>(g.dims[0]) * g.dims[1];
+  const std::size_t begin = plane * static_cast<std::size_t>(z0), end = plane * static_cast<std::size_t>(z1);
+  for (std::size_t k = 0; k < LatticeSampler::quantities.size(); ++k) {
+    const double scale = k <= 3 ? scales.c_m_s : 1.0;  // speed, u, v, w in m/s
+    const double* v = sampler.values().data() + k * n;
+    double lo = v[begin], hi = v[begin];
+    for (std::size_t p = begin; p < end; ++p) lo = std::min(lo, v[p]), hi = std::max(hi, v[p]);
+    msg::QuantisedField q;
+    q.quantity(LatticeSampler::quantities[k]);
+    q.min(float(scale * lo));
+    q.max(float(scale * hi));
+    q.values().resize(end - begin);
+    const double inv = hi > lo ? 65535.0 / (hi - lo) : 0.0;
+    for (std::size_t p = begin; p < end; ++p)
+      q.values()[p - begin] = static_cast<std::uint16_t>(std::lround((v[p] - lo) * inv));
+    f.fields().push_back(std::move(q));
+  }
+  field_->write(f);
 }
 
 msg::State SolverBus::wait_state(std::int64_t step) { return states_.wait(step, timeouts_.for_step(step)).front(); }

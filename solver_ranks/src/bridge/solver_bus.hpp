@@ -13,6 +13,7 @@
 #include "motion/rigid_pose.hpp"
 #include "numerics/nondim.hpp"
 #include "rotor/actuator_disk.hpp"
+#include "sampling/lattice_sampler.hpp"
 #include "scenario/scenario.hpp"
 
 #include <optional>
@@ -31,6 +32,9 @@ class SolverBus {
   void publish_forces(std::int64_t step, double time_s, const Mesh& mesh, std::span<const PatchForce> forces,
                       const ReferenceScales& scales, const scenario::Aircraft& aircraft,
                       std::span<const RotorLoad> rotor_loads, const RigidPose& pose);
+  // This rank's slab of the sampled lattice, 16-bit quantised per quantity (speeds in m/s,
+  // p and the Q-criterion in solver units, as the viewer's iso values are given).
+  void publish_field(std::int64_t step, double time_s, const LatticeSampler& sampler, const ReferenceScales& scales);
   [[nodiscard]] msg::State wait_state(std::int64_t step);
   [[nodiscard]] msg::RotorCmd wait_rotor_cmd(std::int64_t step);
   void beat(const std::string& state, std::int64_t step, const std::string& detail = {});
@@ -40,6 +44,7 @@ class SolverBus {
   int rank_, ranks_;
   bus::Participant participant_;
   bus::Writer<msg::Forces> forces_;
+  std::optional<bus::Writer<msg::FieldSlice>> field_;
   bus::Heartbeat heartbeat_;
   bus::StepCollector<msg::State> states_;
   bus::StepCollector<msg::RotorCmd> commands_;

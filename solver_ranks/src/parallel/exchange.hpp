@@ -19,6 +19,8 @@ class Exchange {
   virtual void finish() = 0;
   // In place: element-wise sum over all ranks (deterministic: the same on every rank).
   virtual void sum(std::span<double> values) = 0;
+  // In place: element-wise minimum over all ranks.
+  virtual void min(std::span<double> values) = 0;
   // True on every rank if `flag` is true on any rank.
   virtual bool any(bool flag) = 0;
   [[nodiscard]] virtual int rank() const noexcept = 0;

@@ -56,6 +56,11 @@ void MpiExchange::sum(std::span<double> values) {
   MPI_Allreduce(reduce_buffer_.data(), values.data(), static_cast<int>(values.size()), MPI_DOUBLE, MPI_SUM, comm_);
 }
 
+void MpiExchange::min(std::span<double> values) {
+  reduce_buffer_.assign(values.begin(), values.end());
+  MPI_Allreduce(reduce_buffer_.data(), values.data(), static_cast<int>(values.size()), MPI_DOUBLE, MPI_MIN, comm_);
+}
+
 bool MpiExchange::any(bool flag) {
   int in = flag ? 1 : 0, out = 0;
   MPI_Allreduce(&in, &out, 1, MPI_INT, MPI_MAX, comm_);

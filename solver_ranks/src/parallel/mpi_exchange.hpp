@@ -23,6 +23,7 @@ class MpiExchange final : public Exchange {
   void start(std::byte* rows, std::size_t row_bytes) override;
   void finish() override;
   void sum(std::span<double> values) override;
+  void min(std::span<double> values) override;
   bool any(bool flag) override;
   [[nodiscard]] int rank() const noexcept override { return rank_; }
   [[nodiscard]] int size() const noexcept override { return size_; }

@@ -1,0 +1,55 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+// Samples the flow onto a regular lattice in body axes for the viewer (issue 8, field_slice):
+// each lattice point takes the values of the cell whose centre is nearest (over all ranks;
+// ties to the lower rank), found once since the grid is the body's. Rank r then holds the
+// whole lattice summed over ranks and publishes its slab of z-planes (slab()). Values: speed
+// and u, v, w of the air in the inertial frame, u v w in body axes, p, and the Q-criterion
+// from the cell's velocity gradient, all in solver units.
+#include "assembly/fields.hpp"
+#include "mesh/mesh.hpp"
+#include "motion/rigid_pose.hpp"
+#include "numerics/eos.hpp"
+#include "parallel/exchange.hpp"
+
+#include <array>
+#include <string>
+#include <vector>
+
+namespace flightsim::solver {
+
+struct LatticeGeometry {
+  Vec3 origin;                 // solver units, body axes
+  Vec3 spacing;
+  std::array<int, 3> dims{};   // x fastest, then y, then z
+  [[nodiscard]] std::size_t size() const noexcept {
+    return static_cast<std::size_t>(dims[0]) * dims[1] * dims[2];
+  }
+};
+
+class LatticeSampler {
+ public:
+  static constexpr std::array<const char*, 6> quantities{"speed", "u", "v", "w", "p", "q_criterion"};
+
+  // Collective (two reductions over the lattice).
+  LatticeSampler(const Mesh& mesh, const LatticeGeometry& g, Exchange* exchange);
+
+  // Fills values() for the whole lattice (quantity-major: values()[q * size + point]).
+  // `grad`: the owned cells' gradients of the primitives (inertial). Collective.
+  void sample(const Field5& q, const GasParams& gas, const RigidPose& pose, const GradientField& grad);
+
+  [[nodiscard]] const std::vector<double>& values() const noexcept { return values_; }
+  [[nodiscard]] const LatticeGeometry& geometry() const noexcept { return geometry_; }
+  // This rank's slab of z-planes [begin, end) for publishing.
+  [[nodiscard]] std::array<int, 2> slab() const noexcept { return slab_; }
+
+ private:
+  LatticeGeometry geometry_;
+  Exchange* exchange_;
+  std::vector<std::uint32_t> point_;  // lattice points this rank owns
+  std::vector<CellIdx> cell_;         // and their cells
+  std::vector<double> values_;
+  std::array<int, 2> slab_{};
+};
+
+}  // namespace flightsim::solver
