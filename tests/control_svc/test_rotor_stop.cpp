@@ -51,12 +51,21 @@ void print(const char* label, const StopResult& r) {
   std::cout << '\n';
 }
 
+// The study's FLU-stop case (001 §4.1) on the thrust model T = A n², at the fixture demo's
+// former step of 2 ms (the study's 8e-5 s is for the flow solver; the loop is the same).
+scenario::Scenario flu_stop_case() {
+  scenario::Scenario s = testing::config("studies/001_flu_stop.yaml");
+  s.time.dt_s = 0.002;
+  s.time.steps = 2500;
+  return s;
+}
+
 TEST(RotorStop, FluStopWithTheStudysFixedMixingTiltsAboutFourDegreesInPitch) {
   // 001 §4.1 / Fig. 8: after the stop the attitude is kept with a 4° pitch tilt, a larger
   // roll ("due to the control gain") and some yaw; FLL, FRL and RLL speed up, RRL slows.
-  const StopResult r = fly_stop(testing::config("demo.yaml"));
-  print("demo FLU stop (fixed allocation)", r);
-  EXPECT_NEAR(r.stop_time_s, 1.0, 1e-9);  // stable from the start, held for 1 s
+  const StopResult r = fly_stop(flu_stop_case());
+  print("001 FLU stop (fixed allocation)", r);
+  EXPECT_NEAR(r.stop_time_s, 0.5, 1e-9);  // stable from the start, held for 0.5 s
   EXPECT_LT(r.max_abs_deg[1], 5.0);
   EXPECT_GT(r.max_abs_deg[1], 3.0);
   EXPECT_NEAR(r.final_deg[1], -3.9, 0.3);  // nose down toward the lost front-left thrust
@@ -75,10 +84,10 @@ TEST(RotorStop, FluStopWithTheStudysFixedMixingTiltsAboutFourDegreesInPitch) {
 TEST(RotorStop, FailureAwareAllocationHoldsAttitudeAndAltitudeExactlyAgainstTheThrustModel) {
   // Re-allocating thrust over the seven turning rotors cancels the stop at once when the
   // controller's T = A n² is the truth (as with the fixture): round-off only.
-  scenario::Scenario s = testing::config("demo.yaml");
+  scenario::Scenario s = flu_stop_case();
   s.control.octorotor_pd.allocation = scenario::Allocation::failure_aware;
   const StopResult r = fly_stop(s);
-  print("demo FLU stop (failure aware)", r);
+  print("001 FLU stop (failure aware)", r);
   for (int k = 0; k < 3; ++k) EXPECT_LT(r.max_abs_deg[k], 1e-9) << k;
   EXPECT_NEAR(r.final_altitude_m, 0.5, 1e-9);
   EXPECT_EQ(r.final_rpm[0], 0.0);

@@ -44,7 +44,7 @@ TEST(ScenarioConfigs, EveryScenarioAndAircraftFileInConfigsLoads) {
   EXPECT_GE(scenarios, 20);  // demo + 19 reference-study flights
 }
 
-TEST(ScenarioConfigs, DemoIsOctorotorPdHoverThenFluStopOnFixtureSolver) {
+TEST(ScenarioConfigs, DemoIsOctorotorSpinUpHoverThenFluStopOnActuatorDisks) {
   const Scenario s = load_scenario(configs_dir / "demo.yaml");
   EXPECT_EQ(s.name, "demo");
   EXPECT_EQ(s.aircraft.kind, AircraftKind::multicopter);
@@ -52,21 +52,27 @@ TEST(ScenarioConfigs, DemoIsOctorotorPdHoverThenFluStopOnFixtureSolver) {
   EXPECT_EQ(s.aircraft.reference_length_m, 4.0);
   EXPECT_EQ(s.aircraft.size_m, (Vec3{4.0, 2.0, 4.0}));
   EXPECT_EQ(s.aircraft.rotors.size(), 8u);
-  EXPECT_EQ(s.solver.model, SolverModel::fixture);
+  EXPECT_EQ(s.solver.model, SolverModel::euler);
+  EXPECT_EQ(s.solver.rotor_model, RotorModel::actuator_disk);
+  EXPECT_EQ(s.solver.euler.mesh_preset, "coarse");
+  EXPECT_TRUE(s.solver.euler.mesh_file.empty());
   EXPECT_EQ(s.solver.ranks, 2);
   EXPECT_EQ(s.control.law, ControlLaw::octorotor_pd);
   EXPECT_EQ(s.control.octorotor_pd.allocation, Allocation::fixed);
   EXPECT_EQ(s.control.rpm_max, 4000.0);
-  EXPECT_EQ(s.time.dt_s, 0.002);
-  EXPECT_EQ(s.time.steps, 2500);  // 5 s at 0.002 s
+  EXPECT_EQ(s.time.dt_s, 0.02);
+  EXPECT_EQ(s.time.steps, 500);  // 10 s at 0.02 s
   EXPECT_EQ(s.initial.position_m, (Vec3{0.0, 0.5, 0.0}));
-  // 001 §3.3 / §4.1: hover at 0.5 m until stable, then FLU stops.
-  ASSERT_EQ(s.mission.phases.size(), 2u);
-  EXPECT_EQ(s.mission.phases[0].kind, PhaseKind::hover);
-  EXPECT_EQ(s.mission.phases[0].altitude_m, 0.5);
-  EXPECT_EQ(s.mission.phases[0].until.kind, PhaseEnd::stable);
-  EXPECT_EQ(s.mission.phases[1].stop_rotors, (std::vector<std::string>{"FLU"}));
-  EXPECT_EQ(s.mission.phases[1].until.kind, PhaseEnd::never);
+  // Captive spin-up and trim, release into the 001 §3.3 hover at 0.5 m, then FLU stops (§4.1).
+  ASSERT_EQ(s.mission.phases.size(), 3u);
+  EXPECT_EQ(s.mission.phases[0].kind, PhaseKind::captive_trim);
+  EXPECT_EQ(s.mission.phases[0].spin_up_s, 1.0);
+  EXPECT_EQ(s.mission.phases[0].until.kind, PhaseEnd::lift_balanced);
+  EXPECT_EQ(s.mission.phases[1].kind, PhaseKind::hover);
+  EXPECT_EQ(s.mission.phases[1].altitude_m, 0.5);
+  EXPECT_EQ(s.mission.phases[2].stop_rotors, (std::vector<std::string>{"FLU"}));
+  EXPECT_EQ(s.mission.phases[2].until.kind, PhaseEnd::never);
+  EXPECT_EQ(s.output.field_every, 5);
   EXPECT_EQ(s.aircraft.source_file, (configs_dir / "aircraft" / "sd03_octorotor.yaml").lexically_normal());
 }
 
