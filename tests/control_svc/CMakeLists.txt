@@ -26,3 +26,16 @@ target_compile_definitions(test_demo_flight_integration PRIVATE
   FLIGHTSIM_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
   FLIGHTSIM_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 add_dependencies(test_demo_flight_integration flightsim solver_fixture dynamics_svc control_svc)
+
+# The FLU stop on the real solver (actuator disks, coarse mesh): long.
+flightsim_add_gtest(test_rotor_stop_euler_long
+  SOURCES test_rotor_stop_euler_long.cpp ${PROJECT_SOURCE_DIR}/tests/integration/run_helpers.cpp
+  LIBS flightsim::bus flightsim::scenario flightsim::util flightsim_plot_lib
+  LABELS integration long)
+target_include_directories(test_rotor_stop_euler_long PRIVATE
+  "${CMAKE_CURRENT_SOURCE_DIR}" "${PROJECT_SOURCE_DIR}/tests/integration" "${PROJECT_SOURCE_DIR}/control_svc")
+target_compile_definitions(test_rotor_stop_euler_long PRIVATE
+  FLIGHTSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  FLIGHTSIM_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
+  FLIGHTSIM_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+add_dependencies(test_rotor_stop_euler_long flightsim solver_ranks dynamics_svc control_svc)
