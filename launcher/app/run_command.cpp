@@ -213,6 +213,7 @@ int run_command(const RunOptions& options) {
     std::int64_t last_step = -1;
     while (failure.empty() && group.running() > 0) {
       if (auto exited = group.wait_any(std::chrono::milliseconds(200), stop.fd())) {
+        summary.cpu_s[exited->name] += exited->cpu_s;
         if (exited->exit_code != 0) {
           failure = describe(*exited);
           break;
@@ -247,6 +248,7 @@ int run_command(const RunOptions& options) {
     if (!failure.empty()) {
       say("stopping every process: " + failure);
       for (const auto& e : group.stop_all()) {
+        summary.cpu_s[e.name] += e.cpu_s;
         if (!e.stopped_by_us && e.exit_code != 0) say("also: " + describe(e));
       }
       if (exit_code == 0) exit_code = 1;
@@ -256,6 +258,7 @@ int run_command(const RunOptions& options) {
     // Everyone else has ended (their writers waited for acknowledgments): the recorder has
     // received everything; SIGTERM makes it write the rest and close the file.
     for (const auto& e : recorder_group.stop_all()) {
+      summary.cpu_s[e.name] += e.cpu_s;
       if (e.signal == SIGKILL) {
         say("the recorder did not close recording.mcap within 30 s and was killed; `recorder recover` repairs it");
       } else if (e.exit_code != 0) {

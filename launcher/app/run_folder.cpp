@@ -42,6 +42,12 @@ std::map<std::string, std::vector<std::string>> list_outputs(const fs::path& dir
 void write_summary(const fs::path& dir, const RunSummary& s) {
   JsonObject files;
   for (const auto& [kind, list] : s.files) files.add(kind, list);
+  // CPU time of each process and its share of one core over the run's wall time.
+  JsonObject cpu, share;
+  for (const auto& [name, seconds] : s.cpu_s) {
+    cpu.add(name, seconds);
+    share.add(name, s.wall_s > 0.0 ? seconds / s.wall_s : 0.0);
+  }
   JsonObject json;
   json.add("scenario", s.scenario)
       .add("run_id", s.run_id)
@@ -50,6 +56,8 @@ void write_summary(const fs::path& dir, const RunSummary& s) {
       .add("sim_s", s.sim_s)
       .add("wall_s", s.wall_s)
       .add("ranks", s.ranks)
+      .add("cpu_s", cpu)
+      .add("cpu_share_of_one_core", share)
       .add("files", files);
   const fs::path tmp = dir / "summary.json.tmp";
   {

@@ -23,6 +23,7 @@ struct RunSummary {
   double wall_s = 0.0;
   int ranks = 0;
   std::map<std::string, std::vector<std::string>> files;  // by kind, paths relative to the folder
+  std::map<std::string, double> cpu_s;  // by process (solver_ranks: mpirun and its ranks)
 };
 
 // Lists what the folder holds (logs, trajectory, recording, video, ...) by kind.

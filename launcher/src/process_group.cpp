@@ -7,6 +7,7 @@
 
 #include <poll.h>
 #include <signal.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -53,7 +54,8 @@ pid_t ProcessGroup::start(const ProcessSpec& spec) {
 void ProcessGroup::reap(pid_t which) {
   for (;;) {
     int status = 0;
-    const pid_t pid = ::waitpid(which, &status, WNOHANG);
+    struct rusage usage {};
+    const pid_t pid = ::wait4(which, &status, WNOHANG, &usage);
     if (pid < 0 && errno == EINTR) continue;
     if (pid <= 0) return;  // 0: none ended; ECHILD: none of ours there
     const auto it = std::find_if(children_.begin(), children_.end(),
@@ -65,6 +67,8 @@ void ProcessGroup::reap(pid_t which) {
     e.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
     e.signal = WIFSIGNALED(status) ? WTERMSIG(status) : 0;
     e.stopped_by_us = it->signalled;
+    e.cpu_s = static_cast<double>(usage.ru_utime.tv_sec + usage.ru_stime.tv_sec) +
+              1e-6 * static_cast<double>(usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);
     e.log_file = it->log_file;
     if (!it->log_file.empty()) e.last_log_lines = tail_lines(it->log_file, exit_log_lines);
     if (it->pidfd >= 0) ::close(it->pidfd);

@@ -25,6 +25,8 @@ struct ProcessExit {
   int exit_code = -1;                       // -1 when killed by a signal
   int signal = 0;                           // 0 when it exited normally
   bool stopped_by_us = false;               // we sent it SIGTERM/SIGKILL during stop_all
+  double cpu_s = 0.0;                       // user + system CPU time, with the children it waited
+                                            // for (mpirun: its ranks)
   std::vector<std::string> last_log_lines;  // last 20 lines of its log
   std::filesystem::path log_file;           // where the whole log is (empty if none)
 };

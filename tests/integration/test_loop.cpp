@@ -123,6 +123,12 @@ TEST(LoopIntegration, EveryStepArrivesInOrderFromEveryRankAndTrajectoryIsAnalyti
   const std::string summary = read_file(run.out / "summary.json");
   EXPECT_NE(summary.find("\"outcome\": \"completed\""), std::string::npos) << summary;
   EXPECT_NE(summary.find("\"steps\": 100"), std::string::npos) << summary;
+  // CPU time of every process (wait4), e.g. "solver_ranks": 0.53 (mpirun with its ranks).
+  for (const char* who : {"\"solver_ranks\": ", "\"dynamics_svc\": ", "\"control_svc\": "}) {
+    const auto at = summary.find(who, summary.find("\"cpu_s\""));
+    ASSERT_NE(at, std::string::npos) << who << summary;
+    EXPECT_GT(std::stod(summary.substr(at + std::string(who).size())), 0.0) << who;
+  }
   for (const char* log : {"logs/dynamics_svc.log", "logs/control_svc.log", "logs/solver_rank_0.log",
                           "logs/solver_rank_1.log", "scenario.yaml"}) {
     EXPECT_TRUE(fs::exists(run.out / log)) << log;

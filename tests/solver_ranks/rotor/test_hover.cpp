@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: MIT
 // Captive actuator disk in hover (issue 5): induced velocity against momentum theory, far
 // wake, thrust against rpm and reversed rotation. Steady states on a 43 k hexahedra box with
-// R / 6 cells at the disk (about 90 s each on one core).
+// R / 6 cells at the disk (about 90 s each on one core). One test, so that ctest's one
+// process per test computes the hover once.
 #include "rotor/hover_case.hpp"
 
 #include <gtest/gtest.h>
@@ -21,7 +22,7 @@ const HoverResult& hover() {
 // 21 % at R / 10, 18 % unlimited): the slipstream edge is smeared over two cells, the wake
 // does not contract fully (w / v_d = 1.5 instead of 2) and the disk draws more air for its
 // thrust. The issue's 5 % is not reached; the bound below holds the measured figure.
-TEST(ActuatorDiskHover, InducedVelocityAndWakeAgainstMomentumTheory) {
+TEST(ActuatorDiskHover, MomentumTheoryRpmSquaredAndReversedRotation) {
   const HoverResult& r = hover();
   const double ratio = r.load.mean_inflow / r.v_h, wake = r.wake_peak / r.v_h;
   std::printf("thrust %.6f (solver units), v_h %.5f, mean inflow at the disk %.5f = %.3f v_h, wake peak %.5f = %.3f v_h\n",
@@ -31,17 +32,15 @@ TEST(ActuatorDiskHover, InducedVelocityAndWakeAgainstMomentumTheory) {
   EXPECT_GT(ratio, 1.0);
   EXPECT_LT(ratio, 1.3);
   EXPECT_NEAR(wake, 2.0, 0.2);
-}
 
-TEST(ActuatorDiskHover, ThrustGoesWithRpmSquared) {
+  // Thrust with rpm squared at fixed collective (the flow is self-similar up to Mach effects).
   const HoverResult slow = run_hover(HoverCase{.tip_mach = 0.42, .calls = 150});
-  const double ratio = slow.load.thrust / hover().load.thrust / (0.7 * 0.7);
-  std::printf("T(0.7 rpm) / T(rpm) / 0.49 = %.4f\n", ratio);
-  RecordProperty("thrust_ratio_over_rpm_squared", std::to_string(ratio));
-  EXPECT_NEAR(ratio, 1.0, 0.02);
-}
+  const double rpm_ratio = slow.load.thrust / r.load.thrust / (0.7 * 0.7);
+  std::printf("T(0.7 rpm) / T(rpm) / 0.49 = %.4f\n", rpm_ratio);
+  RecordProperty("thrust_ratio_over_rpm_squared", std::to_string(rpm_ratio));
+  EXPECT_NEAR(rpm_ratio, 1.0, 0.02);
 
-TEST(ActuatorDiskHover, ReversedRotationGivesNegativeThrustAndBlowsUp) {
+  // Reversed rotation: negative thrust (the octorotor study, Fig. 14), the air blown upwards.
   const HoverResult rev = run_hover(HoverCase{.tip_mach = -0.6, .calls = 60});
   std::printf("reversed: thrust %.6f (hover %.6f), mean inflow %.5f\n", rev.load.thrust, hover().load.thrust,
               rev.load.mean_inflow);
