@@ -227,51 +227,61 @@ struct BusRecorder::Impl : dds::DomainParticipantListener {
     return schema_ids[type] = id;
   }
 
+  // Bookkeeping under state_mutex; the DDS entities are created after it is released: a
+  // reader's creation waits for Fast DDS locks that a reception thread may hold while its
+  // on_data_available waits for state_mutex (take()), which deadlocked the recorder when a
+  // topic appeared while others were flowing.
   void subscribe(const Discovered& d) {
-    const std::lock_guard lock(state_mutex);
-    if (stopping || writers.contains(d.guid)) return;
-    const ReaderKey key{d.topic, d.qos.dds_type_name, d.qos.reliable, d.qos.transient_local, d.qos.keyed};
-    const auto ckey = std::make_tuple(d.topic, d.qos.dds_type_name, d.qos.partition, d.qos.reliable,
-                                      d.qos.transient_local, d.qos.keyed);
-    auto cit = channel_ids.find(ckey);
-    if (cit == channel_ids.end()) {
-      const std::uint16_t schema = schema_for(d.qos.dds_type_name);
-      cit = channel_ids.emplace(ckey, mcap.add_channel(d.topic, "cdr", schema, channel_metadata(d.qos))).first;
-      spdlog::info("recording {} ({}, {}, {}, partition '{}')", d.topic, d.qos.dds_type_name,
-                   d.qos.reliable ? "reliable" : "best effort", d.qos.transient_local ? "transient local" : "volatile",
-                   d.qos.partition);
-    }
-    ReaderEntry* entry = nullptr;
-    if (auto it = readers.find(key); it != readers.end()) entry = it->second.get();
-    WriterTally& t = writers[d.guid];
-    t.topic = d.topic;
-    t.channel = cit->second;
-    t.reliable = d.qos.reliable;
-    if (entry == nullptr) {
-      auto owned = std::make_unique<ReaderEntry>();
-      entry = owned.get();
-      entry->owner = this;
-      entry->key = key;
-      readers.emplace(key, std::move(owned));
-    }
-    t.reader = entry;
-    // Samples that arrived before this callback: keep the ones of this writer's own reader.
-    for (auto& [k, r] : readers) {
-      auto p = r->pending.find(d.guid);
-      if (p == r->pending.end()) continue;
-      if (r.get() == entry) {
-        for (Item& item : p->second) {
-          item.channel = t.channel;
-          account(t, item);
-          enqueue(std::move(item));
-        }
+    ReaderEntry* to_create = nullptr;
+    {
+      const std::lock_guard lock(state_mutex);
+      if (stopping || writers.contains(d.guid)) return;
+      const ReaderKey key{d.topic, d.qos.dds_type_name, d.qos.reliable, d.qos.transient_local, d.qos.keyed};
+      const auto ckey = std::make_tuple(d.topic, d.qos.dds_type_name, d.qos.partition, d.qos.reliable,
+                                        d.qos.transient_local, d.qos.keyed);
+      auto cit = channel_ids.find(ckey);
+      if (cit == channel_ids.end()) {
+        const std::uint16_t schema = schema_for(d.qos.dds_type_name);
+        cit = channel_ids.emplace(ckey, mcap.add_channel(d.topic, "cdr", schema, channel_metadata(d.qos))).first;
+        spdlog::info("recording {} ({}, {}, {}, partition '{}')", d.topic, d.qos.dds_type_name,
+                     d.qos.reliable ? "reliable" : "best effort", d.qos.transient_local ? "transient local" : "volatile",
+                     d.qos.partition);
       }
-      r->pending.erase(p);
+      ReaderEntry* entry = nullptr;
+      if (auto it = readers.find(key); it != readers.end()) entry = it->second.get();
+      WriterTally& t = writers[d.guid];
+      t.topic = d.topic;
+      t.channel = cit->second;
+      t.reliable = d.qos.reliable;
+      if (entry == nullptr) {
+        auto owned = std::make_unique<ReaderEntry>();
+        entry = owned.get();
+        entry->owner = this;
+        entry->key = key;
+        readers.emplace(key, std::move(owned));
+      }
+      t.reader = entry;
+      if (entry->reader == nullptr) to_create = entry;  // new, or its creation failed before
+      // Samples that arrived before this callback: keep the ones of this writer's own reader.
+      for (auto& [k, r] : readers) {
+        auto p = r->pending.find(d.guid);
+        if (p == r->pending.end()) continue;
+        if (r.get() == entry) {
+          for (Item& item : p->second) {
+            item.channel = t.channel;
+            account(t, item);
+            enqueue(std::move(item));
+          }
+        }
+        r->pending.erase(p);
+      }
     }
-    if (entry->reader == nullptr) create_reader(*entry);
+    if (to_create != nullptr) create_reader(*to_create);
   }
 
-  void create_reader(ReaderEntry& e) {  // state_mutex held
+  // Discovery thread only, without state_mutex (dds_topics and e.reader are this thread's
+  // until finish() has joined it).
+  void create_reader(ReaderEntry& e) {
     dds::Topic* topic = nullptr;
     if (auto it = dds_topics.find(e.key.topic); it != dds_topics.end()) {
       topic = it->second;

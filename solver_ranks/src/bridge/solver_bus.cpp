@@ -25,7 +25,11 @@ SolverBus::SolverBus(const scenario::Scenario& s, int domain_id, const std::stri
       heartbeat_(participant_),
       states_(participant_, {"dynamics_svc"}, [](const msg::State&) { return 0u; }),
       commands_(participant_, {"control_svc"}, [](const msg::RotorCmd&) { return 0u; }),
-      timeouts_(bus::step_timeouts(s.bus.startup_timeout_s, s.bus.peer_timeout_s)) {}
+      timeouts_(bus::step_timeouts(s.bus.startup_timeout_s, s.bus.peer_timeout_s)) {
+  // Announced with the others at start-up, so that readers (the viewer, the recorder) have
+  // matched before the first slice, not while the lock-step topics are flowing.
+  if (s.output.field_every > 0) field_.emplace(participant_);
+}
 
 void SolverBus::publish_run_info(const scenario::Scenario& s, const std::string& run_id) {
   msg::RunInfo info;
