@@ -9,6 +9,7 @@ add_library(flightsim_scenario STATIC
   detail/read_aircraft.cpp
   detail/read_mission.cpp
   detail/read_sections.cpp
+  detail/read_viewer.cpp
   detail/yaml_reader.cpp)
 add_library(flightsim::scenario ALIAS flightsim_scenario)
 target_include_directories(flightsim_scenario PUBLIC "${PROJECT_SOURCE_DIR}/common")

@@ -18,6 +18,7 @@
 #include "scenario/detail/read_aircraft.hpp"
 #include "scenario/detail/read_mission.hpp"
 #include "scenario/detail/read_sections.hpp"
+#include "scenario/detail/read_viewer.hpp"
 #include "scenario/detail/yaml_reader.hpp"
 
 namespace flightsim::scenario {
@@ -113,7 +114,7 @@ void cross_check(const Scenario& s, const detail::ControlRefs& control, const de
 
 void read_scenario(const Field& root, Scenario& s, std::deque<SourceFile>& files, detail::Diagnostics& diagnostics) {
   const MapReader top(root, {"name", "description", "aircraft", "time", "solver", "bus", "initial", "dynamics",
-                             "control", "mission", "wind", "output"});
+                             "control", "mission", "wind", "output", "viewer"});
   if (!top.valid()) return;
   (void)top.text("name", s.name, true);
   (void)top.text("description", s.description);
@@ -131,6 +132,7 @@ void read_scenario(const Field& root, Scenario& s, std::deque<SourceFile>& files
   if (const auto f = top.get("mission")) mission = detail::read_mission(*f, s.mission);
   if (const auto f = top.get("wind")) detail::read_wind(*f, s.wind);
   if (const auto f = top.get("output")) detail::read_output(*f, s.output);
+  if (const auto f = top.get("viewer")) detail::read_viewer(*f, s.viewer);
   if (aircraft_ok) cross_check(s, control, mission);
 }
 

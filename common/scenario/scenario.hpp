@@ -285,6 +285,41 @@ struct OutputConfig {
   bool operator==(const OutputConfig&) const = default;
 };
 
+// The viewer's picture (viewer_svc; its command-line flags override these). Quantities:
+// speed, u, v, w (m/s), p and q_criterion (solver units, as the studies give them).
+struct ViewerIsoSurface {
+  std::string quantity;
+  double value = 0.0;
+  std::string colour_by;                        // "" : a fixed colour
+  std::array<double, 2> colour_range{0.0, 50.0};
+  double opacity = 1.0;
+  bool operator==(const ViewerIsoSurface&) const = default;
+};
+struct ViewerPlane {
+  std::string normal = "z";                     // x | y | z | none (body axes)
+  double offset_m = 0.0;                        // along the normal
+  std::string quantity = "speed";
+  std::array<double, 2> colour_range{0.0, 50.0};
+  int vector_stride = 6;                        // a velocity vector every n lattice points (0: none)
+  bool operator==(const ViewerPlane&) const = default;
+};
+struct ViewerSettings {
+  int width = 1280;
+  int height = 720;
+  double fps = 25.0;
+  std::string codec = "avc1";                   // fourcc: avc1 = H.264 in MP4
+  std::string camera = "chase";                 // chase | side | top
+  double camera_distance_m = 0.0;               // 0: 3 x the reference length
+  int render_every = 1;                         // draw every K-th complete field
+  std::vector<ViewerIsoSurface> iso_surfaces{{"q_criterion", 0.01, "speed", {0.0, 50.0}, 1.0},
+                                             {"speed", 25.0, "p", {0.6, 0.8}, 0.35}};
+  ViewerPlane plane;
+  double chart_window_s = 10.0;
+  bool hud = true;
+  int live_port = 0;                            // 0: no live page
+  bool operator==(const ViewerSettings&) const = default;
+};
+
 struct Scenario {
   std::filesystem::path source_file;
   std::string name;
@@ -299,6 +334,7 @@ struct Scenario {
   MissionConfig mission;
   WindConfig wind;
   OutputConfig output;
+  ViewerSettings viewer;
 
   bool operator==(const Scenario&) const = default;
 };

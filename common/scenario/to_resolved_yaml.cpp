@@ -279,6 +279,41 @@ std::string to_resolved_yaml(const Scenario& s) {
       << s.output.field_dims[1] << s.output.field_dims[2] << YAML::EndSeq;
   out << YAML::EndMap;
 
+  const ViewerSettings& v = s.viewer;
+  const auto range = [&](std::string_view key, const std::array<double, 2>& r) {
+    out << YAML::Key << std::string(key) << YAML::Value << YAML::Flow << YAML::BeginSeq << format_number(r[0]) << format_number(r[1]) << YAML::EndSeq;
+  };
+  out << YAML::Key << "viewer" << YAML::Value << YAML::BeginMap;
+  out << YAML::Key << "width" << YAML::Value << v.width;
+  out << YAML::Key << "height" << YAML::Value << v.height;
+  number(out, "fps", v.fps);
+  text(out, "codec", v.codec);
+  text(out, "camera", v.camera);
+  number(out, "camera_distance_m", v.camera_distance_m);
+  out << YAML::Key << "render_every" << YAML::Value << v.render_every;
+  out << YAML::Key << "iso_surfaces" << YAML::Value << YAML::BeginSeq;
+  for (const ViewerIsoSurface& iso : v.iso_surfaces) {
+    out << YAML::Flow << YAML::BeginMap;
+    text(out, "quantity", iso.quantity);
+    number(out, "value", iso.value);
+    text(out, "colour_by", iso.colour_by);
+    range("colour_range", iso.colour_range);
+    number(out, "opacity", iso.opacity);
+    out << YAML::EndMap;
+  }
+  out << YAML::EndSeq;
+  out << YAML::Key << "plane" << YAML::Value << YAML::BeginMap;
+  text(out, "normal", v.plane.normal);
+  number(out, "offset_m", v.plane.offset_m);
+  text(out, "quantity", v.plane.quantity);
+  range("colour_range", v.plane.colour_range);
+  out << YAML::Key << "vector_stride" << YAML::Value << v.plane.vector_stride;
+  out << YAML::EndMap;
+  number(out, "chart_window_s", v.chart_window_s);
+  boolean(out, "hud", v.hud);
+  out << YAML::Key << "live_port" << YAML::Value << v.live_port;
+  out << YAML::EndMap;
+
   out << YAML::EndMap;
   return "# flightsim resolved scenario: every default filled in; SI units and radians.\n"
          "# scenario file: " + s.source_file.string() + "\n# aircraft file: " + s.aircraft.source_file.string() +

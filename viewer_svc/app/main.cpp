@@ -24,7 +24,8 @@ int main(int argc, char** argv) {
   std::filesystem::path scenario_file, out_dir, from;
   std::string run_id, log_level = "info";
   int domain_id = -1;
-  app.add_option("--scenario", scenario_file, "scenario YAML file (live runs)")->check(CLI::ExistingFile);
+  app.add_option("--scenario", scenario_file, "scenario YAML file (live runs; with --from, its viewer: section)")
+      ->check(CLI::ExistingFile);
   app.add_option("--run-id", run_id, "run id; the DDS partition is run/<run-id> (live runs)");
   app.add_option("--domain", domain_id, "DDS domain id (default: the scenario's bus.domain_id)");
   app.add_option("--out", out_dir, "run folder for the video and the log");
@@ -49,11 +50,14 @@ int main(int argc, char** argv) {
     log_file = out_dir / "logs" / "viewer_svc.log";
   }
   std::optional<scenario::Scenario> s;
-  if (from.empty()) s = scenario::load_scenario_or_exit(scenario_file);  // exit 2 before any DDS or EGL work
+  if (!scenario_file.empty()) {
+    s = scenario::load_scenario_or_exit(scenario_file);  // exit 2 before any DDS or EGL work
+    viewer::apply_scenario_viewer(s->viewer, app, config);  // flags given win
+  }
   util::init_logging("viewer_svc", log_level, log_file);
   try {
     std::filesystem::path video;
-    if (config.video && (!s || s->output.video)) {
+    if (config.video && (!from.empty() || s->output.video)) {  // a re-render always makes its video
       video = config.video_file;
       if (video.is_relative() && !out_dir.empty()) video = out_dir / video;
     }

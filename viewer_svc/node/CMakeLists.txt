@@ -9,5 +9,5 @@ add_library(flightsim_viewer_node STATIC
   viewer_pipeline.cpp)
 add_library(flightsim::viewer_node ALIAS flightsim_viewer_node)
 target_link_libraries(flightsim_viewer_node PUBLIC flightsim::viewer_render flightsim::viewer_live flightsim::msgs
-                      flightsim::bus flightsim::util flightsim::mcap CLI11::CLI11 spdlog::spdlog
+                      flightsim::bus flightsim::util flightsim::mcap flightsim::scenario CLI11::CLI11 spdlog::spdlog
                       PRIVATE flightsim::warnings)

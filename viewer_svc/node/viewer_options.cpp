@@ -78,4 +78,41 @@ void finish_viewer_options(const ViewerOptionText& t, ViewerConfig& c, EglPlatfo
   }
 }
 
+void apply_scenario_viewer(const scenario::ViewerSettings& v, const CLI::App& app, ViewerConfig& c) {
+  const auto unset = [&](const char* flag) { return app.count(flag) == 0; };
+  if (unset("--width")) c.width = v.width;
+  if (unset("--height")) c.height = v.height;
+  if (unset("--fps")) c.fps = v.fps;
+  if (unset("--codec")) c.codec = v.codec;
+  if (unset("--every")) c.render_every = v.render_every;
+  if (unset("--camera"))
+    c.camera = v.camera == "side" ? CameraMode::side : v.camera == "top" ? CameraMode::top : CameraMode::chase;
+  if (unset("--camera-distance")) c.camera_distance_m = v.camera_distance_m;
+  if (unset("--iso")) {
+    c.iso_layers.clear();
+    for (const scenario::ViewerIsoSurface& s : v.iso_surfaces) {
+      IsoLayerConfig layer;
+      layer.quantity = s.quantity;
+      layer.value = static_cast<float>(s.value);
+      layer.colour_by = s.colour_by;
+      layer.colour_range = {static_cast<float>(s.colour_range[0]), static_cast<float>(s.colour_range[1])};
+      layer.opacity = static_cast<float>(s.opacity);
+      c.iso_layers.push_back(layer);
+    }
+  }
+  if (unset("--plane"))
+    c.plane.normal = v.plane.normal == "x"    ? PlaneAxis::x
+                     : v.plane.normal == "y"  ? PlaneAxis::y
+                     : v.plane.normal == "none" ? PlaneAxis::none
+                                                : PlaneAxis::z;
+  if (unset("--plane-offset")) c.plane.offset_m = static_cast<float>(v.plane.offset_m);
+  if (unset("--plane-quantity")) c.plane.quantity = v.plane.quantity;
+  if (unset("--plane-range"))
+    c.plane.colour_range = {static_cast<float>(v.plane.colour_range[0]), static_cast<float>(v.plane.colour_range[1])};
+  if (unset("--vector-stride")) c.plane.vector_stride = v.plane.vector_stride;
+  if (unset("--chart-window")) c.chart_window_s = v.chart_window_s;
+  if (unset("--no-hud")) c.hud = v.hud;
+  if (unset("--live-port")) c.live_port = v.live_port;
+}
+
 }  // namespace flightsim::viewer

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
-// viewer_svc's own command-line flags onto ViewerConfig (until the scenario has a viewer
-// section). Each flag's help names its default.
+// viewer_svc's command-line flags and the scenario's `viewer:` section onto ViewerConfig.
+// Each flag's help names its default.
 #pragma once
 
 #include <string>
@@ -8,6 +8,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "scenario/scenario.hpp"
 #include "viewer_svc/render/egl_context.hpp"
 #include "viewer_svc/src/viewer_config.hpp"
 
@@ -25,5 +26,8 @@ void add_viewer_options(CLI::App& app, ViewerConfig& config, ViewerOptionText& t
 
 // Applies the text options; throws CLI::ValidationError naming the bad one.
 void finish_viewer_options(const ViewerOptionText& text, ViewerConfig& config, EglPlatform& platform);
+
+// The scenario's `viewer:` section, for every setting whose flag was not given (flags win).
+void apply_scenario_viewer(const scenario::ViewerSettings& v, const CLI::App& app, ViewerConfig& config);
 
 }  // namespace flightsim::viewer
