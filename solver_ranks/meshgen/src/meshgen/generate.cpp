@@ -140,16 +140,9 @@ MeshPiece extract_current_model() {
       std::string name;
       gmsh::model::getPhysicalName(d, tag, name);
       if (dim == 3) piece.zone = name;
-      std::vector<int> ents;
-      gmsh::model::getEntitiesForPhysicalGroup(d, tag, ents);
-      for (const int e : ents) {
-        std::vector<int> types;
-        std::vector<std::vector<std::size_t>> etags, enodes;
-        gmsh::model::mesh::getElements(types, etags, enodes, dim, e);
-        for (std::size_t t = 0; t < types.size(); ++t) {
-          if (dim == 3) piece.cells += etags[t].size();
-          piece.blocks.push_back({dim, types[t], name, std::move(enodes[t])});
-        }
+      for (ElementBlock& b : group_elements(d, tag)) {
+        if (dim == 3) piece.cells += b.tags.size();
+        piece.blocks.push_back({dim, b.type, name, std::move(b.nodes)});
       }
     }
   }
@@ -216,14 +209,7 @@ MeshStats mesh_conformal(const MeshRequest& r, const std::filesystem::path& out_
   for (const auto& [dim, tag] : groups) {
     ZoneCells z;
     gmsh::model::getPhysicalName(dim, tag, z.zone);
-    std::vector<int> ents;
-    gmsh::model::getEntitiesForPhysicalGroup(dim, tag, ents);
-    for (const int e : ents) {
-      std::vector<int> types;
-      std::vector<std::vector<std::size_t>> etags, enodes;
-      gmsh::model::mesh::getElements(types, etags, enodes, 3, e);
-      for (const auto& t : etags) z.cells += t.size();
-    }
+    for (const ElementBlock& b : group_elements(dim, tag)) z.cells += b.tags.size();
     if (z.cells == 0) throw GeometryError("zone '" + z.zone + "' has no cells after meshing");
     st.cells += z.cells;
     st.zones.push_back(z);

@@ -2,6 +2,7 @@
 #include "meshgen/inspect_mesh.hpp"
 
 #include "meshgen/gmsh_scope.hpp"
+#include "meshgen/model_tools.hpp"
 #include "meshgen/vec3.hpp"
 
 #include <gmsh.h>
@@ -94,36 +95,29 @@ MeshInventory inspect_mesh(const std::filesystem::path& file) {
     if (z.name == body_zone_name) ++bodies, body_index = index;
     else if (const auto r = rotor_of_zone(z.name)) rotor_zones[*r] = index;
     else inv.issues.push_back("volume group '" + z.name + "' is neither 'body' nor 'rotor_<name>'");
-    std::vector<int> ents;
-    gmsh::model::getEntitiesForPhysicalGroup(dim, tag, ents);
-    for (const int e : ents) {
-      std::vector<int> types;
-      std::vector<std::vector<std::size_t>> etags, enodes;
-      gmsh::model::mesh::getElements(types, etags, enodes, 3, e);
-      for (std::size_t t = 0; t < types.size(); ++t) {
-        z.cells += etags[t].size();
-        const LocalFaces* local = faces_of(types[t]);
-        if (!local) {
-          inv.issues.push_back("zone '" + z.name + "' holds elements of Gmsh type " + std::to_string(types[t]) +
-                               " (expected linear tetrahedra, hexahedra, prisms or pyramids)");
-          continue;
+    for (const detail::ElementBlock& blk : detail::group_elements(dim, tag)) {
+      z.cells += blk.tags.size();
+      const LocalFaces* local = faces_of(blk.type);
+      if (!local) {
+        inv.issues.push_back("zone '" + z.name + "' holds elements of Gmsh type " + std::to_string(blk.type) +
+                             " (expected linear tetrahedra, hexahedra, prisms or pyramids)");
+        continue;
+      }
+      const std::size_t nn = blk.nodes.size() / blk.tags.size();
+      for (const std::size_t n : blk.nodes) zones_of_node[n] |= bit;
+      for (std::size_t k = 0; k + nn <= blk.nodes.size(); k += nn) {
+        for (const auto& f : *local) {
+          const int count = f[3] < 0 ? 3 : 4;
+          std::array<std::size_t, 4> n{};
+          for (int q = 0; q < count; ++q) n[static_cast<std::size_t>(q)] = blk.nodes[k + static_cast<std::size_t>(f[static_cast<std::size_t>(q)])];
+          FaceUse& use = faces[face_key(n, count)];
+          ++use.cells;
+          use.zone = index;
         }
-        const std::size_t nn = enodes[t].size() / etags[t].size();
-        for (const std::size_t n : enodes[t]) zones_of_node[n] |= bit;
-        for (std::size_t k = 0; k + nn <= enodes[t].size(); k += nn) {
-          for (const auto& f : *local) {
-            const int count = f[3] < 0 ? 3 : 4;
-            std::array<std::size_t, 4> n{};
-            for (int q = 0; q < count; ++q) n[static_cast<std::size_t>(q)] = enodes[t][k + static_cast<std::size_t>(f[static_cast<std::size_t>(q)])];
-            FaceUse& use = faces[face_key(n, count)];
-            ++use.cells;
-            use.zone = index;
-          }
-          if (types[t] != gmsh_tetra) continue;
-          const Vec3 a = nodes.at(enodes[t][k]), b = nodes.at(enodes[t][k + 1]), c = nodes.at(enodes[t][k + 2]),
-                     d = nodes.at(enodes[t][k + 3]);
-          z.volume_m3 += std::abs(dot(b - a, cross(c - a, d - a))) / 6.0;
-        }
+        if (blk.type != gmsh_tetra) continue;
+        const Vec3 a = nodes.at(blk.nodes[k]), b = nodes.at(blk.nodes[k + 1]), c = nodes.at(blk.nodes[k + 2]),
+                   d = nodes.at(blk.nodes[k + 3]);
+        z.volume_m3 += std::abs(dot(b - a, cross(c - a, d - a))) / 6.0;
       }
     }
     inv.zones.push_back(z);

@@ -42,6 +42,20 @@ std::vector<int> boundary_surfaces(int volume) {
   return s;
 }
 
+std::vector<ElementBlock> group_elements(int dim, int tag) {
+  std::vector<ElementBlock> blocks;
+  std::vector<int> ents;
+  gmsh::model::getEntitiesForPhysicalGroup(dim, tag, ents);
+  for (const int e : ents) {
+    std::vector<int> types;
+    std::vector<std::vector<std::size_t>> etags, enodes;
+    gmsh::model::mesh::getElements(types, etags, enodes, dim, e);
+    for (std::size_t t = 0; t < types.size(); ++t)
+      blocks.push_back({types[t], std::move(etags[t]), std::move(enodes[t])});
+  }
+  return blocks;
+}
+
 void physical(int dim, const std::vector<int>& tags, const std::string& name) {
   if (tags.empty()) throw GeometryError("no entity for physical group '" + name + "'");
   const int g = gmsh::model::addPhysicalGroup(dim, tags);

@@ -25,6 +25,14 @@ template <class Pred>
   return true;
 }
 
+// The elements of physical group (dim, tag) in the current model: one block per entity and
+// element type, Gmsh's element tags and node tags (nodes per element consecutive).
+struct ElementBlock {
+  int type = 0;
+  std::vector<std::size_t> tags, nodes;
+};
+[[nodiscard]] std::vector<ElementBlock> group_elements(int dim, int tag);
+
 // A named physical group; throws GeometryError if `tags` is empty.
 void physical(int dim, const std::vector<int>& tags, const std::string& name);
 
