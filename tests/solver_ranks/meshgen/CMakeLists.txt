@@ -19,6 +19,12 @@ flightsim_add_gtest(test_meshgen_conformal
   SOURCES test_conformal.cpp
   LIBS flightsim_meshgen_test_support Gmsh::gmsh)
 
+# The coarse octorotor as the demo meshes it (about 25 s).
+flightsim_add_gtest(test_meshgen_body_surface
+  SOURCES test_body_surface.cpp
+  LIBS flightsim_meshgen_test_support)
+target_compile_definitions(test_meshgen_body_surface PRIVATE FLIGHTSIM_CONFIGS_DIR="${PROJECT_SOURCE_DIR}/configs")
+
 # Whole aircraft: minutes on a laptop core. The reduced octorotor (test_aircraft.cpp) is here
 # too: at its sizes Gmsh 4.8's surface mesher (delaunayizeBDS) did not finish.
 flightsim_add_gtest(test_meshgen_presets_long

@@ -154,7 +154,9 @@ void mesh_options(const MeshRequest& r, const GenerateOptions& opt) {
   const double h_min = std::min({s.body_m > 0 ? s.body_m : s.far_m, s.blade_m > 0 ? s.blade_m : s.far_m, s.interface_m});
   gmsh::option::setNumber("Mesh.MeshSizeExtendFromBoundary", 0);
   gmsh::option::setNumber("Mesh.MeshSizeFromPoints", 0);
-  gmsh::option::setNumber("Mesh.MeshSizeFromCurvature", 0);
+  // 12 elements per turn of curvature on top of the size fields: thin parts (the octorotor's
+  // 4 cm arms) are otherwise meshed as triangular prisms, whose sharp edges wreck the flow.
+  gmsh::option::setNumber("Mesh.MeshSizeFromCurvature", 12);
   gmsh::option::setNumber("Mesh.MeshSizeMin", 0.5 * h_min);
   gmsh::option::setNumber("Mesh.MeshSizeMax", s.far_m);
   gmsh::option::setNumber("Mesh.Algorithm", 6);     // Frontal-Delaunay surfaces

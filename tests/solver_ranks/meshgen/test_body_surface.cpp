@@ -1,0 +1,57 @@
+// SPDX-License-Identifier: MIT
+// The octorotor's coarse preset, as the launcher meshes it for the demo: its thin arms must
+// be resolved round. Faceted as triangular prisms (0.1 m facets on 4 cm rods) they drove the
+// cells beside them to Mach 6 in the demo's flow.
+#include "mesh_probe.hpp"
+
+#include <meshgen/aircraft_file.hpp>
+#include <meshgen/generate.hpp>
+
+#include <gtest/gtest.h>
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+
+namespace mg = flightsim::meshgen;
+
+TEST(MeshgenBodySurface, OctorotorCoarseArmsAreRoundNotPrisms) {
+  using namespace flightsim::meshgen;  // Vec3 operators (Vec3 is a std::array: no ADL)
+  const auto aircraft = mg::load_aircraft_file(std::filesystem::path(FLIGHTSIM_CONFIGS_DIR) / "aircraft/sd03_octorotor.yaml");
+  const mg::MeshRequest req = mg::conformal(mg::aircraft_mesh_request(aircraft, mg::Preset::coarse, {.resolved = false}));
+  const std::filesystem::path file =
+      std::filesystem::temp_directory_path() / ("meshgen_arms_" + std::to_string(::getpid()) + ".msh");
+  const mg::MeshStats st = mg::generate_mesh(req, file);
+  std::printf("octorotor coarse: %zu cells in %.1f s\n", st.cells, st.seconds);
+
+  // The front-left arm runs from the pylon to the FLU/FLL axis midway between their zones.
+  const mg::RotorZoneSpec* lo = nullptr;
+  const mg::RotorZoneSpec* hi = nullptr;
+  for (const auto& z : req.rotors) {
+    if (z.name == "FLL") lo = &z;
+    if (z.name == "FLU") hi = &z;
+  }
+  ASSERT_TRUE(lo && hi);
+  const double y_arm = 0.5 * (lo->hub_m[1] + lo->zone_half_height_m + hi->hub_m[1] - hi->zone_half_height_m);
+  const mg::Vec3 root{0.0, y_arm, 0.0}, tip{hi->hub_m[0], y_arm, hi->hub_m[2]};
+  const mg::Vec3 along = mg::normalized(tip - root), middle = 0.5 * tip + 0.5 * root;
+
+  // A plane across the arm halfway out cuts its wall in a ring. Every crossing lies on a
+  // chord between two surface nodes, so its distance from the arm's axis is at least
+  // r cos(pi / n) for n facets round: a prism (n = 3) gives 0.5, 8 facets 0.92.
+  double r_min = 1e300, r_max = 0.0;
+  std::size_t crossings = 0;
+  for (const mg::Vec3& p : mg::testing::plane_section(file, "wall_body", along, mg::dot(along, middle))) {
+    const mg::Vec3 d = p - middle;
+    const double r = mg::norm(d - mg::dot(d, along) * along);
+    if (r > 0.2) continue;  // the cabin, further along the plane
+    r_min = std::min(r_min, r), r_max = std::max(r_max, r), ++crossings;
+  }
+  std::filesystem::remove(file);
+  ASSERT_GT(crossings, 0u) << "the plane did not cut the arm";
+  std::printf("front-left arm section: %zu crossings, radius %.4f .. %.4f m\n", crossings, r_min, r_max);
+  EXPECT_GT(r_min / r_max, std::cos(std::numbers::pi / 8.0)) << "arm faceted with fewer than 8 facets round";
+}
