@@ -22,11 +22,15 @@ add_library(flightsim_solver STATIC
   src/assembly/least_squares.cpp
   src/assembly/residual.cpp
   src/assembly/wall_forces.cpp
+  src/assembly/sliding_interface.cpp
   src/time/flow_solver.cpp
   src/rotor/polar_file.cpp
   src/rotor/actuator_disk.cpp
   src/rotor/actuator_disk_set.cpp
-  src/sampling/lattice_sampler.cpp)
+  src/sampling/lattice_sampler.cpp
+  src/interface/face_bins.cpp
+  src/interface/interface_side.cpp
+  src/interface/interface_overlap.cpp)
 add_library(flightsim::solver ALIAS flightsim_solver)
 target_include_directories(flightsim_solver PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(flightsim_solver PUBLIC flightsim::solver_numerics MPI::MPI_CXX PRIVATE Gmsh::gmsh METIS::metis flightsim::warnings)

@@ -12,6 +12,10 @@ flightsim_add_gtest(test_solver_mesh
   SOURCES mesh/test_mesh_build.cpp mesh/test_wall_surface.cpp
   LIBS flightsim::solver flightsim_solver_test_support)
 
+flightsim_add_gtest(test_solver_interface_overlap
+  SOURCES interface/test_interface_overlap.cpp
+  LIBS flightsim::solver flightsim_solver_test_support Gmsh::gmsh)
+
 flightsim_add_gtest(test_solver_gcl
   SOURCES motion/test_gcl.cpp
   LIBS flightsim::solver flightsim_solver_test_support
@@ -123,3 +127,11 @@ flightsim_solver_mpi_test(test_solver_lattice_sampler SOURCES sampling/test_latt
 # The solver's VTU series read back by VTK's readers (python3-vtk9, from scripts/setup.sh).
 flightsim_solver_mpi_test(test_solver_vtk SOURCES io/test_vtu_opens_in_vtk.cpp RANKS 2 LABELS verification)
 target_compile_definitions(test_solver_vtk PRIVATE FLIGHTSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# Zones turning behind sliding interfaces in the flow solver (meshed by meshgen at test time).
+if(TARGET flightsim::meshgen)
+  flightsim_add_gtest(test_solver_sliding_flow
+    SOURCES interface/test_sliding_flow.cpp
+    LIBS flightsim::solver flightsim::meshgen flightsim_solver_test_support
+    LABELS verification)
+endif()

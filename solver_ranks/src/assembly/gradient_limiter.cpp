@@ -50,7 +50,7 @@ void limit_gradients(const Mesh& mesh, const GridGeometry& geo, const PrimitiveF
       } else {
         const FaceIdx f = work.faces[k];
         const FaceFrame fr{{geo.nx[f], geo.ny[f], geo.nz[f]}, geo.area[f], geo.vn_grid[f]};
-        qj = ghost_state(work.kind[f - F.n_interior], qi, fr, bc, gas);
+        qj = ghost_state(work.kind[f - F.n_interior], f, qi, fr, bc, gas);
       }
       for_each_primitive(lo, qj, [](double& a, double v) { a = std::min(a, v); });
       for_each_primitive(hi, qj, [](double& a, double v) { a = std::max(a, v); });

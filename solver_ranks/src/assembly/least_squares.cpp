@@ -74,7 +74,7 @@ void lsq_add_boundary(const Mesh& mesh, const GridGeometry& geo, const Primitive
       const CellIdx i = F.owner[f];
       const Primitive qi = gather_primitive(prim, i);
       const Vec3 d = ghost_offset(geo, f, i);
-      add_rhs(grad, i, (1.0 / dot(d, d)) * d, difference(ghost_state(p.kind, qi, frame(geo, f), bc, gas), qi));
+      add_rhs(grad, i, (1.0 / dot(d, d)) * d, difference(ghost_state(p.kind, f, qi, frame(geo, f), bc, gas), qi));
     }
 }
 

@@ -50,7 +50,7 @@ void green_gauss_gradients(const Mesh& mesh, const GridGeometry& geo, const Prim
       const Primitive qi = gather_primitive(prim, i);
       Primitive inside = muscl_face_state(qi, old_gradient(i), face_centre(geo, f) - cell_centre(geo, i));
       if (!admissible(inside)) inside = qi;
-      const Primitive phi = blend(inside, ghost_state(p.kind, inside, frame(geo, f), bc, gas), 0.5);
+      const Primitive phi = blend(inside, ghost_state(p.kind, f, inside, frame(geo, f), bc, gas), 0.5);
       add_gradient_term(grad, i, phi, geo.area[f] * Vec3{geo.nx[f], geo.ny[f], geo.nz[f]}, 1.0);
     }
   for (CellIdx i = 0; i < mesh.n_cells(); ++i) {
@@ -95,7 +95,8 @@ ResidualStats add_boundary_fluxes(const Mesh& mesh, const GridGeometry& geo, con
   ResidualStats stats;
   const GasParams gas{prm.roe.gamma};
   const FaceSoA& F = mesh.faces;
-  for (const Patch& p : mesh.patches)
+  for (const Patch& p : mesh.patches) {
+    if (p.kind == BoundaryKind::interface && bc.interface_fluxes_by_piece) continue;  // SlidingInterfaces
     for (FaceIdx f = p.begin; f < p.end; ++f) {
       const CellIdx i = F.owner[f];
       const FaceFrame fr = frame(geo, f);
@@ -105,10 +106,11 @@ ResidualStats add_boundary_fluxes(const Mesh& mesh, const GridGeometry& geo, con
                            ? muscl_face_state(qi, gather_gradient(grad, i), dxi)
                            : qi;
       if (!admissible(left)) left = qi, ++stats.first_order_faces;
-      const FaceFlux flux = roe_flux(left, ghost_state(p.kind, left, fr, bc, gas), fr, prm.roe);
+      const FaceFlux flux = roe_flux(left, ghost_state(p.kind, f, left, fr, bc, gas), fr, prm.roe);
       add(res, i, flux.f);
       spectral[i] += flux.max_wave_speed * geo.area[f];
     }
+  }
   return stats;
 }
 

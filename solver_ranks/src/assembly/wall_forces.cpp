@@ -25,7 +25,7 @@ void wall_forces(const Mesh& mesh, const GridGeometry& geo, const PrimitiveField
                              ? qi
                              : muscl_face_state(qi, gather_gradient(grad, i), xf - Vec3{geo.cx[i], geo.cy[i], geo.cz[i]});
         if (!(left.rho > 0.0 && left.p > 0.0)) left = qi;  // as in the residual
-        const FaceFlux flux = roe_flux(left, ghost_state(p.kind, left, fr, bc, gas), fr, prm.roe);
+        const FaceFlux flux = roe_flux(left, ghost_state(p.kind, f, left, fr, bc, gas), fr, prm.roe);
         const Vec3 fo{flux.f.rho_u, flux.f.rho_v, flux.f.rho_w};
         pf.force_inertial += fo;
         pf.moment_inertial += cross(xf - cg_inertial, fo);

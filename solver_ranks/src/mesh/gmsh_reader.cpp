@@ -29,6 +29,44 @@ bool cell_shape_of(int type, CellShape& s) {
   }
 }
 
+// Zones are the 3-D physical groups: once a file names any, every cell must be in exactly one.
+void read_zones(RawMesh& raw) {
+  gmsh::vectorpair volumes;
+  gmsh::model::getPhysicalGroups(volumes, 3);
+  if (volumes.empty()) return;
+  raw.zones.clear();
+  std::unordered_map<std::size_t, ZoneIdx> zone_of_tag;
+  std::ostringstream bad;
+  std::vector<int> types;
+  std::vector<std::vector<std::size_t>> elem_tags, elem_nodes;
+  for (const auto& [dim, tag] : volumes) {
+    std::string name;
+    gmsh::model::getPhysicalName(dim, tag, name);
+    if (name.empty()) name = "physical volume " + std::to_string(tag) + " (unnamed)";
+    const auto z = static_cast<ZoneIdx>(raw.zones.size());
+    raw.zones.push_back(name);
+    std::vector<int> entities;
+    gmsh::model::getEntitiesForPhysicalGroup(dim, tag, entities);
+    for (const int ent : entities) {
+      gmsh::model::mesh::getElements(types, elem_tags, elem_nodes, 3, ent);
+      for (const auto& tags : elem_tags)
+        for (const std::size_t t : tags)
+          if (const auto [it, fresh] = zone_of_tag.emplace(t, z); !fresh && it->second != z)
+            bad << "element " << t << " is in two volume groups (\"" << raw.zones[it->second] << "\" and \"" << name
+                << "\")\n";
+    }
+  }
+  std::size_t orphans = 0;
+  for (RawCell& c : raw.cells) {
+    const auto it = zone_of_tag.find(c.tag);
+    if (it != zone_of_tag.end()) c.zone = it->second;
+    else if (orphans++ < 5)
+      bad << "element " << c.tag << " is in no volume group (the file names zones, so every cell needs one)\n";
+  }
+  if (orphans > 5) bad << "... " << orphans << " elements in no volume group in all\n";
+  if (!bad.str().empty()) throw MeshError(bad.str());
+}
+
 }  // namespace
 
 RawMesh raw_mesh_from_gmsh_model() {
@@ -74,6 +112,7 @@ RawMesh raw_mesh_from_gmsh_model() {
     }
   }
   if (!bad.str().empty()) throw MeshError(bad.str());
+  read_zones(raw);
 
   gmsh::vectorpair groups;
   gmsh::model::getPhysicalGroups(groups, 2);

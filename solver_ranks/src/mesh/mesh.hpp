@@ -19,8 +19,10 @@ namespace flightsim::solver {
 using CellIdx = std::uint32_t;
 using FaceIdx = std::uint32_t;
 using NodeIdx = std::uint32_t;
+using ZoneIdx = std::uint16_t;
 
-enum class BoundaryKind : unsigned char { wall, farfield };
+// interface: one side of a sliding interface between two zones (assembly/sliding_interface.hpp).
+enum class BoundaryKind : unsigned char { wall, farfield, interface };
 
 struct Patch {
   std::string name;  // the Gmsh physical group name
@@ -32,10 +34,15 @@ struct NodeSoA {
   std::vector<double> x, y, z;
 };
 
+// Zone of each node: the one zone of the cells around it, or shared_zone_node where cells of
+// several zones meet (a conformal zone: it cannot move apart from its neighbours).
+inline constexpr ZoneIdx shared_zone_node = 0xffff;
+
 struct CellSoA {
   std::vector<double> volume, cx, cy, cz;
   std::vector<std::size_t> gmsh_tag;  // for error messages and output
   std::vector<std::uint64_t> global_id;  // index in the global mesh (= local index when serial)
+  std::vector<ZoneIdx> zone;             // index into Mesh::zones
   // Cell nodes (CSR) in Gmsh order, for output.
   std::vector<CellShape> shape;
   std::vector<std::uint32_t> node_offset;  // n_cells + 1
@@ -58,6 +65,8 @@ struct Mesh {
   CellSoA cells;
   FaceSoA faces;
   std::vector<Patch> patches;
+  std::vector<std::string> zones{"fluid"};  // names (3-D physical groups), each zone with its own motion
+  std::vector<ZoneIdx> node_zone;           // per node; see shared_zone_node
   CellIdx n_owned = 0;             // cells [0, n_owned) are owned, the rest are halo copies
   std::uint64_t fingerprint = 0;   // hash of the global mesh (checkpoints refuse other meshes)
 

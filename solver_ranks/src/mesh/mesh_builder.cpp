@@ -122,9 +122,23 @@ std::uint64_t mesh_fingerprint(const Mesh& m) {
   return h;
 }
 
+std::vector<ZoneIdx> node_zones(const Mesh& mesh) {
+  constexpr ZoneIdx unused = 0xfffe;
+  std::vector<ZoneIdx> z(mesh.n_nodes(), unused);
+  for (CellIdx c = 0; c < mesh.n_cells(); ++c)
+    for (std::uint32_t k = mesh.cells.node_offset[c]; k < mesh.cells.node_offset[c + 1]; ++k) {
+      ZoneIdx& v = z[mesh.cells.nodes[k]];
+      v = v == unused || v == mesh.cells.zone[c] ? mesh.cells.zone[c] : shared_zone_node;
+    }
+  for (ZoneIdx& v : z)
+    if (v == unused) v = 0;  // a node of no cell: moves with the first zone
+  return z;
+}
+
 bool boundary_kind_from_name(const std::string& name, BoundaryKind& kind) {
   if (name.rfind("wall", 0) == 0) return kind = BoundaryKind::wall, true;
   if (name.rfind("farfield", 0) == 0) return kind = BoundaryKind::farfield, true;
+  if (name.rfind("interface", 0) == 0) return kind = BoundaryKind::interface, true;
   return false;
 }
 
@@ -201,6 +215,7 @@ Mesh build_mesh(const RawMesh& raw, const MeshBuildOptions& opt) {
   mesh.cells.cy.resize(n_cells);
   mesh.cells.cz.resize(n_cells);
   mesh.cells.gmsh_tag.resize(n_cells);
+  mesh.cells.zone.resize(n_cells);
   mesh.cells.shape.resize(n_cells);
   mesh.cells.node_offset.assign(n_cells + 1, 0);
   for (CellIdx c = 0; c < n_cells; ++c) {
@@ -210,6 +225,7 @@ Mesh build_mesh(const RawMesh& raw, const MeshBuildOptions& opt) {
     mesh.cells.cy[nc] = vc[c].centroid.y;
     mesh.cells.cz[nc] = vc[c].centroid.z;
     mesh.cells.gmsh_tag[nc] = raw.cells[c].tag;
+    mesh.cells.zone[nc] = raw.cells[c].zone;
     mesh.cells.shape[nc] = raw.cells[c].shape;
     mesh.cells.node_offset[nc + 1] = static_cast<std::uint32_t>(n_cell_nodes(raw.cells[c].shape));
   }
@@ -220,6 +236,8 @@ Mesh build_mesh(const RawMesh& raw, const MeshBuildOptions& opt) {
                 mesh.cells.nodes.begin() + mesh.cells.node_offset[new_of_old[c]]);
   mesh.cells.global_id.resize(n_cells);
   std::iota(mesh.cells.global_id.begin(), mesh.cells.global_id.end(), std::uint64_t{0});
+  mesh.zones = raw.zones;
+  mesh.node_zone = node_zones(mesh);
   mesh.n_owned = n_cells;
 
   // 4. Boundary groups: match open cell faces to named boundary elements.
@@ -227,7 +245,7 @@ Mesh build_mesh(const RawMesh& raw, const MeshBuildOptions& opt) {
   for (std::size_t g = 0; g < raw.groups.size(); ++g)
     if (!boundary_kind_from_name(raw.groups[g].name, group_kind[g]))
       errors.add("boundary group \"", raw.groups[g].name,
-                 "\" has an unknown kind (names must start with one of: wall, farfield)");
+                 "\" has an unknown kind (names must start with one of: wall, farfield, interface)");
   std::vector<std::pair<FaceKey, std::uint32_t>> named;  // key -> group
   for (std::uint32_t g = 0; g < raw.groups.size(); ++g)
     for (const RawFace& f : raw.groups[g].faces) named.emplace_back(make_key(f.n_nodes, f.nodes.data()), g);

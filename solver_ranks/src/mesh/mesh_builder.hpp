@@ -20,4 +20,7 @@ struct MeshBuildOptions {
 // Boundary kind from a physical group name: "wall*" or "farfield*"; false if neither.
 bool boundary_kind_from_name(const std::string& name, BoundaryKind& kind);
 
+// Mesh::node_zone from the cells' zones and nodes.
+[[nodiscard]] std::vector<ZoneIdx> node_zones(const Mesh& mesh);
+
 }  // namespace flightsim::solver

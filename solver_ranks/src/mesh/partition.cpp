@@ -68,6 +68,7 @@ LocalMesh extract_local_mesh(const Mesh& g, std::span<const int> part, int rank)
   Mesh& m = out.mesh;
   m.n_owned = n_owned;
   m.fingerprint = g.fingerprint;
+  m.zones = g.zones;
 
   // Faces: owned-owned, then owned-halo, then each patch's faces of owned cells.
   std::vector<FaceIdx> faces;
@@ -95,6 +96,7 @@ LocalMesh extract_local_mesh(const Mesh& g, std::span<const int> part, int rank)
     if (node_local[v] == 0) {
       node_local[v] = static_cast<NodeIdx>(m.nodes.x.size());
       m.nodes.x.push_back(g.nodes.x[v]), m.nodes.y.push_back(g.nodes.y[v]), m.nodes.z.push_back(g.nodes.z[v]);
+      m.node_zone.push_back(g.node_zone[v]);
     }
 
   CellSoA& C = m.cells;
@@ -104,6 +106,7 @@ LocalMesh extract_local_mesh(const Mesh& g, std::span<const int> part, int rank)
     C.volume.push_back(g.cells.volume[c]);
     C.cx.push_back(g.cells.cx[c]), C.cy.push_back(g.cells.cy[c]), C.cz.push_back(g.cells.cz[c]);
     C.gmsh_tag.push_back(g.cells.gmsh_tag[c]);
+    C.zone.push_back(g.cells.zone[c]);
     C.global_id.push_back(g.cells.global_id[c]);
     C.shape.push_back(g.cells.shape[c]);
     if (i < n_owned)

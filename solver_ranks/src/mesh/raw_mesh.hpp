@@ -15,6 +15,7 @@ struct RawCell {
   CellShape shape;
   std::size_t tag;                // Gmsh element tag
   std::array<NodeIdx, 8> nodes;   // first n_cell_nodes(shape) used
+  ZoneIdx zone = 0;               // index into RawMesh::zones
 };
 
 struct RawFace {
@@ -31,6 +32,7 @@ struct RawMesh {
   NodeSoA nodes;
   std::vector<RawCell> cells;
   std::vector<RawBoundaryGroup> groups;
+  std::vector<std::string> zones{"fluid"};  // 3-D physical groups; one unnamed zone without them
 };
 
 // Thrown for invalid meshes; what() lists every problem found (element/face and coordinates).

@@ -57,13 +57,23 @@ GridGeometry make_static_geometry(const Mesh& mesh) {
 }
 
 void place_at_pose(const Mesh& mesh, const RigidPose& pose, GridGeometry& g) {
-  const Rotation r = rotation_of(pose.attitude);
+  place_zones_at_poses(mesh, std::span<const RigidPose>(&pose, 1), g);
+}
+
+void place_zones_at_poses(const Mesh& mesh, std::span<const RigidPose> zone_poses, GridGeometry& g) {
+  // One pose for every zone: the rotation matrix once (the common case, and bit-identical to it).
+  const bool single = zone_poses.size() == 1;
+  const Rotation r0 = rotation_of(zone_poses[0].attitude);
+  auto place = [&](ZoneIdx z, const Vec3& x) {
+    if (single || z == shared_zone_node) return zone_poses[0].translation + apply(r0, x);
+    return zone_poses[z].translation + apply(rotation_of(zone_poses[z].attitude), x);
+  };
   for (NodeIdx v = 0; v < mesh.n_nodes(); ++v) {
-    const Vec3 x = pose.translation + apply(r, {mesh.nodes.x[v], mesh.nodes.y[v], mesh.nodes.z[v]});
+    const Vec3 x = place(single ? 0 : mesh.node_zone[v], {mesh.nodes.x[v], mesh.nodes.y[v], mesh.nodes.z[v]});
     g.nodes.x[v] = x.x, g.nodes.y[v] = x.y, g.nodes.z[v] = x.z;
   }
   for (CellIdx c = 0; c < mesh.n_cells(); ++c) {
-    const Vec3 x = pose.translation + apply(r, {mesh.cells.cx[c], mesh.cells.cy[c], mesh.cells.cz[c]});
+    const Vec3 x = place(single ? 0 : mesh.cells.zone[c], {mesh.cells.cx[c], mesh.cells.cy[c], mesh.cells.cz[c]});
     g.cx[c] = x.x, g.cy[c] = x.y, g.cz[c] = x.z;
   }
   update_faces(mesh, g);
@@ -71,9 +81,14 @@ void place_at_pose(const Mesh& mesh, const RigidPose& pose, GridGeometry& g) {
 }
 
 void move_to_pose(const Mesh& mesh, const RigidPose& next, double dt, const BdfCoefficients& bdf, GridGeometry& g) {
+  move_zones_to_poses(mesh, std::span<const RigidPose>(&next, 1), dt, bdf, g);
+}
+
+void move_zones_to_poses(const Mesh& mesh, std::span<const RigidPose> next, double dt, const BdfCoefficients& bdf,
+                  GridGeometry& g) {
   std::swap(g.nodes, g.nodes_prev);  // buffers only; place_at_pose overwrites g.nodes
   std::swap(g.swept, g.swept_prev);
-  place_at_pose(mesh, next, g);
+  place_zones_at_poses(mesh, next, g);
   const FaceSoA& F = mesh.faces;
   for (FaceIdx f = 0; f < mesh.n_faces(); ++f) {
     const std::uint32_t b = F.node_offset[f];

@@ -9,6 +9,7 @@
 #include "mesh/mesh.hpp"
 #include "motion/rigid_pose.hpp"
 
+#include <span>
 #include <vector>
 
 namespace flightsim::solver {
@@ -33,6 +34,9 @@ struct GridGeometry {
 // Moves every node to the pose, recomputes face normals, areas and centroids and cell
 // centroids (cell volumes are invariant under rigid motion). No allocation.
 void place_at_pose(const Mesh& mesh, const RigidPose& pose, GridGeometry& g);
+// The same with a pose per zone (Mesh::zones; or one pose for all). Nodes shared by several
+// zones (conformal zones) take the first pose: such zones must move together (FlowSolver checks).
+void place_zones_at_poses(const Mesh& mesh, std::span<const RigidPose> zone_poses, GridGeometry& g);
 
 // BDF coefficients of the physical time derivative: (a0 q^{n+1} - a1 q^n + a2 q^{n-1}) / dt.
 struct BdfCoefficients {
@@ -44,5 +48,7 @@ constexpr BdfCoefficients bdf2{1.5, 2.0, 0.5};
 // Moves from the current pose to `next`, and sets vn_grid from the swept volumes with the GCL
 // weights of `bdf`. No allocation.
 void move_to_pose(const Mesh& mesh, const RigidPose& next, double dt, const BdfCoefficients& bdf, GridGeometry& g);
+void move_zones_to_poses(const Mesh& mesh, std::span<const RigidPose> next_zone_poses, double dt, const BdfCoefficients& bdf,
+                  GridGeometry& g);
 
 }  // namespace flightsim::solver

@@ -42,4 +42,12 @@ struct RigidPose {
   Quaternion attitude{};
 };
 
+// A child zone turned by `angle` about the line (hub, axis) of its parent's frame, the parent
+// at `parent`: x = T + R_p (hub + R_a (x_child - hub)). The zone tree composes these (DESIGN §4).
+inline RigidPose turned_about(const RigidPose& parent, const Vec3& hub, const Vec3& axis, double angle) noexcept {
+  const Quaternion turn = axis_angle(axis, angle);
+  const Vec3 shift = hub - apply(rotation_of(turn), hub);
+  return {parent.translation + apply(rotation_of(parent.attitude), shift), parent.attitude * turn};
+}
+
 }  // namespace flightsim::solver

@@ -28,12 +28,67 @@ FlowSolver::FlowSolver(const Mesh& mesh, const SchemeParams& scheme, const DualT
       limiter_(mesh),
       spectral_(mesh.n_cells()),
       dtau_(mesh.n_cells()),
-      forces_(mesh.patches.size()) {
+      forces_(mesh.patches.size()),
+      zone_poses_(std::max<std::size_t>(1, mesh.zones.size())),
+      zone_shares_nodes_(zone_poses_.size(), false) {
   update_lsq_matrices(mesh_, geo_, lsq_);
+  for (CellIdx c = 0; c < mesh_.n_cells() && !mesh_.node_zone.empty(); ++c)
+    for (std::uint32_t k = mesh_.cells.node_offset[c]; k < mesh_.cells.node_offset[c + 1]; ++k)
+      if (mesh_.node_zone[mesh_.cells.nodes[k]] == shared_zone_node) zone_shares_nodes_[mesh_.cells.zone[c]] = true;
+}
+
+void FlowSolver::set_interfaces(std::span<const InterfaceAxis> axes, bool conservative) {
+  interfaces_.emplace(mesh_, axes, conservative);
+  if (interfaces_->empty()) {
+    interfaces_.reset();
+    return;
+  }
+  if (exchange_)
+    throw std::invalid_argument("sliding interfaces run on one rank only so far (the mesh has " +
+                                std::to_string(find_interface_patches(mesh_).size()) + ")");
+  interface_ghost_.assign(mesh_.n_faces() - mesh_.faces.n_interior, Primitive{});
+  bc_.interface_ghost = interface_ghost_;
+  bc_.n_interior = mesh_.faces.n_interior;
+  bc_.interface_fluxes_by_piece = conservative;
+  interfaces_->update(zone_poses_);
+}
+
+void FlowSolver::refresh_interface_ghosts(bool with_gradients) {
+  if (interfaces_) interfaces_->fill_ghosts(geo_, prim_, with_gradients ? &grad_ : nullptr, interface_ghost_);
+}
+
+void FlowSolver::check_zone_poses(std::span<const RigidPose> poses) const {
+  if (poses.size() != zone_poses_.size())
+    throw std::invalid_argument("expected " + std::to_string(zone_poses_.size()) + " zone poses, got " +
+                                std::to_string(poses.size()));
+  auto same = [](const RigidPose& a, const RigidPose& b) {
+    return a.translation.x == b.translation.x && a.translation.y == b.translation.y &&
+           a.translation.z == b.translation.z && a.attitude.w == b.attitude.w && a.attitude.x == b.attitude.x &&
+           a.attitude.y == b.attitude.y && a.attitude.z == b.attitude.z;
+  };
+  for (std::size_t z = 1; z < poses.size(); ++z)
+    if (zone_shares_nodes_[z] && !same(poses[z], poses[0]))
+      throw std::invalid_argument("zone \"" + mesh_.zones[z] + "\" shares nodes with another zone (meshed conformal) " +
+                                  "and cannot move apart from zone \"" + mesh_.zones[0] + "\"");
+}
+
+void FlowSolver::set_zone_poses(std::span<const RigidPose> zone_poses) {
+  check_zone_poses(zone_poses);
+  std::copy(zone_poses.begin(), zone_poses.end(), zone_poses_.begin());
+  pose_ = zone_poses_[0];
+  place_zones_at_poses(mesh_, zone_poses_, geo_);
+  geo_.nodes_prev = geo_.nodes;
+  for (double& v : geo_.vn_grid) v = 0.0;
+  for (double& v : geo_.swept) v = 0.0;
+  for (double& v : geo_.swept_prev) v = 0.0;
+  update_lsq_matrices(mesh_, geo_, lsq_);
+  if (interfaces_) interfaces_->update(zone_poses_);
 }
 
 void FlowSolver::set_pose(const RigidPose& pose) {
   pose_ = pose;
+  std::fill(zone_poses_.begin(), zone_poses_.end(), pose);
+  if (interfaces_) interfaces_->update(zone_poses_);
   place_at_pose(mesh_, pose, geo_);
   geo_.nodes_prev = geo_.nodes;
   for (double& v : geo_.vn_grid) v = 0.0;
@@ -95,6 +150,7 @@ void FlowSolver::compute_gradients() {
 const GradientField& FlowSolver::state_gradients() {
   update_primitives(q_);
   finish_exchange();
+  refresh_interface_ghosts(false);
   bad_.reset();  // output shows a failed state as it is
   least_squares_gradients(mesh_, geo_, lsq_, prim_, bc_, gas_, grad_lsq_);
   return grad_lsq_;
@@ -104,6 +160,7 @@ std::span<const PatchForce> FlowSolver::wall_forces(const Vec3& cg_inertial) {
   update_primitives(q_);
   finish_exchange();  // compute_gradients finds the halo primitives in place
   check_breakdown();
+  refresh_interface_ghosts(false);
   if (scheme_.reconstruction != Reconstruction::first_order) compute_gradients();
   finish_exchange();
   solver::wall_forces(mesh_, geo_, prim_, grad_, bc_, scheme_, pose_, cg_inertial, forces_);
@@ -146,10 +203,18 @@ void FlowSolver::check_breakdown() {
   throw_if_broken(exchange_ ? exchange_->any(here) : here);
 }
 
+const Field5& FlowSolver::steady_residual() {
+  (void)unsteady_residual(q_, BdfCoefficients{0.0, 0.0, 0.0}, 1.0);
+  finish_exchange();
+  return res_;
+}
+
 ResidualStats FlowSolver::unsteady_residual(const Field5& q, const BdfCoefficients& bdf, double dt) {
   update_primitives(q);
   const bool second = scheme_.reconstruction != Reconstruction::first_order;
+  refresh_interface_ghosts(false);  // serial: no halo to wait for
   if (second) compute_gradients();
+  if (second) refresh_interface_ghosts(true);
   // Faces between owned cells while the last exchange (primitives or gradients) is in flight.
   const FaceIdx inner = mesh_.faces.n_inner, interior = mesh_.faces.n_interior;
   clear_residual(res_, spectral_);
@@ -158,6 +223,8 @@ ResidualStats FlowSolver::unsteady_residual(const Field5& q, const BdfCoefficien
   stats.first_order_faces +=
       add_interior_fluxes(mesh_, geo_, prim_, grad_, scheme_, inner, interior, res_, spectral_).first_order_faces;
   stats.first_order_faces += add_boundary_fluxes(mesh_, geo_, prim_, grad_, bc_, scheme_, res_, spectral_).first_order_faces;
+  if (interfaces_ && interfaces_->conservative())
+    (void)interfaces_->add_piece_fluxes(geo_, prim_, grad_, scheme_, res_, spectral_);
   for (const CellSource& src : sources_) {
     res_.c[1][src.cell] -= src.momentum.x;
     res_.c[2][src.cell] -= src.momentum.y;
@@ -176,9 +243,19 @@ ResidualStats FlowSolver::unsteady_residual(const Field5& q, const BdfCoefficien
 }
 
 InnerStats FlowSolver::advance(double dt, const RigidPose& next) {
+  std::fill(zone_poses_.begin(), zone_poses_.end(), next);
+  return advance_zones(dt, std::span<const RigidPose>(&next, 1));
+}
+
+InnerStats FlowSolver::advance_zones(double dt, std::span<const RigidPose> next) {
+  if (next.size() != 1) {
+    check_zone_poses(next);
+    std::copy(next.begin(), next.end(), zone_poses_.begin());
+  }
   const BdfCoefficients bdf = (time_.second_order_time && steps_ > 0) ? bdf2 : bdf1;
-  move_to_pose(mesh_, next, dt, bdf, geo_);
-  pose_ = next;
+  move_zones_to_poses(mesh_, next, dt, bdf, geo_);
+  pose_ = next[0];
+  if (interfaces_) interfaces_->update(zone_poses_);
   if (scheme_.gradients != GradientScheme::green_gauss) update_lsq_matrices(mesh_, geo_, lsq_);
   InnerStats st;
   const CellIdx n = mesh_.n_owned;

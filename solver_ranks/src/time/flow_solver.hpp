@@ -12,6 +12,7 @@
 #include "assembly/gradient_limiter.hpp"
 #include "assembly/least_squares.hpp"
 #include "assembly/residual.hpp"
+#include "assembly/sliding_interface.hpp"
 #include "assembly/wall_forces.hpp"
 #include "mesh/mesh.hpp"
 #include "motion/grid_geometry.hpp"
@@ -59,6 +60,24 @@ class FlowSolver {
   // One physical step of size dt ending at pose `next` (pass the current pose for a fixed grid).
   InnerStats advance(double dt, const RigidPose& next);
 
+  // Zones with motions of their own (Mesh::zones; e.g. rotors turning in the body zone): a pose
+  // per zone, for the initial state and for each step. Zones that share nodes (meshed
+  // conformal) must keep zone 0's pose; std::invalid_argument otherwise.
+  void set_zone_poses(std::span<const RigidPose> zone_poses);
+  InnerStats advance_zones(double dt, std::span<const RigidPose> next_zone_poses);
+  [[nodiscard]] std::span<const RigidPose> zone_poses() const noexcept { return zone_poses_; }
+
+  // Couples the mesh's sliding interfaces (interface_<R>_inner / _outer patches), each turning
+  // about its rotor's axis; `conservative`: fluxes per overlap piece. Before set_state. Serial
+  // only so far (std::invalid_argument with an exchange). Throws MeshError for a bad interface.
+  void set_interfaces(std::span<const InterfaceAxis> axes, bool conservative);
+  [[nodiscard]] const SlidingInterfaces* interfaces() const noexcept { return interfaces_ ? &*interfaces_ : nullptr; }
+
+  // The spatial residual R(q) of the current state (fluxes out of each owned cell minus the
+  // sources, no time term): sum over the cells = what crosses the outer boundary (conservation
+  // checks). Collective.
+  const Field5& steady_residual();
+
   // Volume sources (rotor models) for the following steps, held through their inner
   // iterations; replaces the previous set. Owned cells only. No allocation once grown.
   void set_sources(std::span<const CellSource> sources) { sources_.assign(sources.begin(), sources.end()); }
@@ -102,6 +121,9 @@ class FlowSolver {
   void start_exchange(PrimitiveField& f);
   void start_exchange(GradientField& f);
   void finish_exchange();
+  // Interface ghost states from the cell states, or (with_gradients) the reconstructed ones.
+  void refresh_interface_ghosts(bool with_gradients);
+  void check_zone_poses(std::span<const RigidPose> zone_poses) const;
   // res_ = R*(q) for the current step; returns the stats of the residual assembly.
   ResidualStats unsteady_residual(const Field5& q, const BdfCoefficients& bdf, double dt);
 
@@ -121,6 +143,10 @@ class FlowSolver {
   std::vector<PatchForce> forces_;
   std::vector<CellSource> sources_;
   RigidPose pose_{};
+  std::vector<RigidPose> zone_poses_;
+  std::vector<bool> zone_shares_nodes_;
+  std::optional<SlidingInterfaces> interfaces_;
+  std::vector<Primitive> interface_ghost_;
   long steps_ = 0;
   struct BadCell {
     CellIdx cell;

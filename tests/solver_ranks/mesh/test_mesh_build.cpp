@@ -140,7 +140,7 @@ TEST(MeshChecks, UnnamedBoundaryFaceAndUnknownGroupKindAreReportedTogether) {
     FAIL() << "expected MeshError";
   } catch (const fs::MeshError& e) {
     const std::string w = e.what();
-    EXPECT_NE(w.find("\"inlet\" has an unknown kind (names must start with one of: wall, farfield)"), std::string::npos) << w;
+    EXPECT_NE(w.find("\"inlet\" has an unknown kind (names must start with one of: wall, farfield, interface)"), std::string::npos) << w;
     EXPECT_NE(w.find("unnamed boundary face of tetrahedron element 3 at (0.333333, 0.333333, 0.333333)"),
               std::string::npos)
         << w;

@@ -1,0 +1,222 @@
+// SPDX-License-Identifier: MIT
+// Zones turning behind sliding interfaces in the flow solver (issue 4): two bladeless rotor
+// zones, one with a tilted axis, meshed apart from the body zone by meshgen (sliding layout)
+// in a sphere of radius 4 m. Solver units are the file's metres (L = 1).
+#include "assembly/sliding_interface.hpp"
+#include "mesh/gmsh_reader.hpp"
+#include "mesh/mesh_builder.hpp"
+#include "motion/grid_geometry.hpp"
+#include "time/flow_solver.hpp"
+
+#include <meshgen/generate.hpp>
+#include <meshgen/mesh_request.hpp>
+
+#include <gtest/gtest.h>
+
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <numbers>
+
+namespace fs = flightsim::solver;
+namespace mg = flightsim::meshgen;
+
+namespace {
+
+struct Rotor {
+  const char* name;
+  fs::Vec3 hub, axis;
+};
+const Rotor rotors[] = {{"A", {-1.3, 0.0, 0.0}, {0.0, 1.0, 0.0}},
+                        {"B", {1.3, 0.2, 0.0}, {0.5, 0.8660254037844386, 0.0}}};  // tilted 30 degrees
+
+// Built once for the whole file (about 10 s of meshing).
+const fs::RawMesh& raw_two_zones() {
+  static const fs::RawMesh raw = [] {
+    mg::MeshRequest req;
+    req.name = "sliding_test";
+    req.body = mg::BodyShape::none;
+    req.reference_length_m = 1.0;
+    req.size_m = {1.0, 1.0, 1.0};
+    for (const Rotor& r : rotors) {
+      flightsim::scenario::RotorSpec spec;
+      spec.name = r.name, spec.hub_m = {r.hub.x, r.hub.y, r.hub.z}, spec.axis = {r.axis.x, r.axis.y, r.axis.z};
+      spec.radius_m = 0.9, spec.blades = 3, spec.root_chord_m = 0.1, spec.tip_chord_m = 0.1, spec.root_cutout = 0.2;
+      req.rotors.push_back(mg::rotor_zone_spec(spec, {.resolved = false}));
+    }
+    req.sizes = {.body_m = 0.0, .blade_m = 0.0, .interface_m = 0.16, .far_m = 1.2, .growth = 0.4, .disk_layers = 2,
+                 .far_field_radius_m = 4.0};
+    const auto file = std::filesystem::temp_directory_path() / ("sliding_flow_" + std::to_string(::getpid()) + ".msh");
+    (void)mg::generate_mesh(req, file);
+    fs::RawMesh r = fs::read_gmsh_file(file);
+    std::filesystem::remove(file);
+    return r;
+  }();
+  return raw;
+}
+
+std::vector<fs::InterfaceAxis> axes() {
+  std::vector<fs::InterfaceAxis> a;
+  for (const Rotor& r : rotors) a.push_back({r.name, r.hub, r.axis});
+  return a;
+}
+
+// Zone poses at time t: the body at rest, each rotor zone turned by omega t about its axis.
+std::vector<fs::RigidPose> poses(const fs::Mesh& mesh, double t, double omega) {
+  std::vector<fs::RigidPose> p(mesh.zones.size());
+  for (std::size_t z = 0; z < mesh.zones.size(); ++z)
+    for (const Rotor& r : rotors)
+      if (mesh.zones[z] == std::string("rotor_") + r.name) p[z] = fs::turned_about({}, r.hub, r.axis, omega * t);
+  return p;
+}
+
+}  // namespace
+
+TEST(SlidingFlow, ZonePosesComposeAndTheirTurnIsRecovered) {
+  const fs::RigidPose body{{0.3, -1.0, 2.0}, fs::axis_angle({0.2, 1.0, -0.4}, 0.7)};
+  const fs::Vec3 hub{1.0, 0.5, -0.2}, axis{0.0, 0.6, 0.8};
+  for (const double phi : {0.0, 0.3, -2.5, 3.1}) {
+    const fs::RigidPose zone = fs::turned_about(body, hub, axis, phi);
+    EXPECT_NEAR(fs::relative_turn(body, zone, axis), phi, 1e-14);
+    // The hub and the axis stay where the body puts them.
+    const fs::Vec3 h = zone.translation + fs::apply(fs::rotation_of(zone.attitude), hub);
+    const fs::Vec3 hb = body.translation + fs::apply(fs::rotation_of(body.attitude), hub);
+    EXPECT_LT(fs::norm(h - hb), 1e-14);
+  }
+}
+
+TEST(SlidingFlow, MeshHasZonesAndInterfacePairs) {
+  const fs::Mesh mesh = fs::build_mesh(raw_two_zones());
+  ASSERT_EQ(mesh.zones.size(), 3u);
+  const auto pairs = fs::find_interface_patches(mesh);
+  ASSERT_EQ(pairs.size(), 2u);
+  for (const auto& p : pairs) {
+    EXPECT_EQ(mesh.zones[p.inner_zone], "rotor_" + p.name);
+    EXPECT_EQ(mesh.zones[p.outer_zone], "body");
+  }
+  for (const fs::ZoneIdx z : mesh.node_zone) EXPECT_NE(z, fs::shared_zone_node);  // sliding: no shared node
+  const fs::SlidingInterfaces si(mesh, axes(), false);
+  std::printf("%u cells, %zu zones, %zu overlap pieces at rest\n", mesh.n_cells(), mesh.zones.size(), si.pieces());
+  EXPECT_THROW(fs::SlidingInterfaces(mesh, std::vector<fs::InterfaceAxis>{axes()[0]}, false), fs::MeshError);
+}
+
+// Ghost states sample the other side where the face is now: a field that varies round the
+// axes, at a turn of 0.8 rad. With the right turn a face's ghost is within O(h) of the field
+// at its centroid; told a wrong turn (0.3 rad off) the same faces are far off: the check can
+// tell a wrong direction or angle.
+TEST(SlidingFlow, GhostStatesSampleTheOtherSideWhereTheFaceIsNow) {
+  const fs::Mesh mesh = fs::build_mesh(raw_two_zones());
+  fs::SlidingInterfaces si(mesh, axes(), false);
+  auto field = [](double x, double, double z) { return 1.0 + 0.1 * std::sin(3.0 * x + 2.0 * z); };
+  auto ghost_error = [&](double told_turn) {
+    const auto at = poses(mesh, 0.8, 1.0);
+    fs::GridGeometry geo = fs::make_static_geometry(mesh);
+    fs::place_zones_at_poses(mesh, at, geo);
+    fs::PrimitiveField prim(mesh.n_cells());
+    for (fs::CellIdx i = 0; i < mesh.n_cells(); ++i)
+      prim.q[i] = {field(geo.cx[i], geo.cy[i], geo.cz[i]), 0.0, 0.0, 0.0, 1.0 / 1.4};
+    si.update(poses(mesh, told_turn, 1.0));
+    std::vector<fs::Primitive> ghost(mesh.n_faces() - mesh.faces.n_interior);
+    si.fill_ghosts(geo, prim, nullptr, ghost);
+    double worst = 0.0, mean = 0.0;
+    std::size_t n = 0;
+    for (const fs::Patch& p : mesh.patches)
+      if (p.kind == fs::BoundaryKind::interface)
+        for (fs::FaceIdx f = p.begin; f < p.end; ++f, ++n) {
+          const double e = std::abs(ghost[f - mesh.faces.n_interior].rho - field(geo.fx[f], geo.fy[f], geo.fz[f]));
+          worst = std::max(worst, e), mean += e;
+        }
+    return std::pair{worst, mean / static_cast<double>(n)};
+  };
+  const auto [worst, mean] = ghost_error(0.8);
+  const auto [worst_off, mean_off] = ghost_error(1.1);
+  std::printf("ghost vs field at the face (amplitude 0.1): mean %.4f, worst %.4f; told a turn 0.3 rad off: mean %.4f\n",
+              mean, worst, mean_off);
+  EXPECT_LT(mean, 0.02);
+  EXPECT_LT(worst, 0.06);
+  EXPECT_GT(mean_off, 3.0 * mean);
+}
+
+// A uniform flow through both turning zones over a full revolution of each: every cell keeps
+// the free stream to round-off (each face's flux sees the same state on both sides, and every
+// cell's space-time control volume closes, whatever its zone's motion).
+TEST(SlidingFlow, UniformFlowStaysUniformOverAFullRevolution) {
+  const fs::Mesh mesh = fs::build_mesh(raw_two_zones());
+  const fs::GasParams gas{};
+  const fs::Primitive wind{1.0, 0.25, -0.1, 0.15, 1.0 / gas.gamma};
+  fs::FlowSolver solver(mesh, fs::SchemeParams{}, fs::DualTimeParams{.cfl = 2.0, .max_inner = 3, .tolerance = 1e-30},
+                        fs::BoundaryData{wind});
+  solver.set_interfaces(axes(), false);
+  const double omega = 0.3 / 0.9;  // tip Mach 0.3
+  const int steps = 24;
+  const double dt = 2.0 * std::numbers::pi / omega / steps;
+  solver.set_zone_poses(poses(mesh, 0.0, omega));
+  solver.set_state([&](double, double, double) { return wind; });
+  for (int n = 1; n <= steps; ++n) (void)solver.advance_zones(dt, poses(mesh, n * dt, omega));
+  double worst = 0.0;
+  for (fs::CellIdx i = 0; i < mesh.n_owned; ++i) {
+    const fs::Primitive w = solver.primitive(i);
+    worst = std::max({worst, std::abs(w.rho - wind.rho), std::abs(w.u - wind.u), std::abs(w.v - wind.v),
+                      std::abs(w.w - wind.w), std::abs(w.p - wind.p)});
+  }
+  std::printf("uniform flow after one revolution (%d steps): max deviation %.3e\n", steps, worst);
+  EXPECT_LT(worst, 1e-12);
+}
+
+namespace {
+
+// A closed sphere (its far field turned into a slip wall) holding both zones, at angles where
+// no face lines up, with a flow that is not uniform: the sum of the spatial residual over all
+// cells is what crosses the sphere: nothing for mass and energy.
+std::array<double, 5> residual_sums(bool conservative, std::array<double, 5>& scale) {
+  fs::RawMesh raw = raw_two_zones();
+  for (auto& g : raw.groups)
+    if (g.name.rfind("farfield", 0) == 0) g.name = "wall_sphere";
+  static fs::Mesh mesh;
+  mesh = fs::build_mesh(raw);
+  const fs::GasParams gas{};
+  fs::FlowSolver solver(mesh, fs::SchemeParams{}, fs::DualTimeParams{}, fs::BoundaryData{{1.0, 0, 0, 0, 1.0 / gas.gamma}});
+  solver.set_interfaces(axes(), conservative);
+  solver.set_zone_poses(poses(mesh, 0.37, 1.0));
+  solver.set_state([&](double x, double y, double z) {
+    const double bump = std::exp(-(x * x + (y - 0.1) * (y - 0.1) + z * z));
+    return fs::Primitive{1.0 + 0.2 * bump, 0.1 * std::sin(2 * y), 0.05 * x, -0.08 * std::cos(z), (1.0 + 0.3 * bump) / gas.gamma};
+  });
+  const fs::Field5& r = solver.steady_residual();
+  std::array<double, 5> sum{};
+  scale = {};
+  for (fs::CellIdx i = 0; i < mesh.n_owned; ++i)
+    for (int k = 0; k < 5; ++k) sum[k] += r.c[k][i], scale[k] += std::abs(r.c[k][i]);
+  return sum;
+}
+
+}  // namespace
+
+TEST(SlidingFlow, ConservativeOptionConservesMassAndEnergyExactly) {
+  std::array<double, 5> scale{}, scale_eq4{};
+  const auto sum = residual_sums(true, scale);
+  const auto eq4 = residual_sums(false, scale_eq4);
+  std::printf("sum of residuals / sum of |residuals|: mass %.2e, energy %.2e (conservative); %.2e, %.2e (eq. 4 ghosts)\n",
+              std::abs(sum[0]) / scale[0], std::abs(sum[4]) / scale[4], std::abs(eq4[0]) / scale_eq4[0],
+              std::abs(eq4[4]) / scale_eq4[4]);
+  EXPECT_LT(std::abs(sum[0]), 1e-13 * scale[0]);
+  EXPECT_LT(std::abs(sum[4]), 1e-13 * scale[4]);
+  // The references' ghost states do not conserve: the check above can tell the difference.
+  EXPECT_GT(std::abs(eq4[0]), 1e3 * std::abs(sum[0]));
+}
+
+TEST(SlidingFlow, ZonesMeshedConformalCannotMoveApart) {
+  // A node shared with another zone: the solver refuses to turn that zone apart from zone 0.
+  fs::Mesh mesh = fs::build_mesh(raw_two_zones());
+  ASSERT_EQ(mesh.zones[0], "body");
+  fs::CellIdx c = 0;
+  while (mesh.cells.zone[c] == 0) ++c;
+  mesh.node_zone[mesh.cells.nodes[mesh.cells.node_offset[c]]] = fs::shared_zone_node;
+  fs::FlowSolver solver(mesh, fs::SchemeParams{}, fs::DualTimeParams{}, fs::BoundaryData{{1.0, 0, 0, 0, 1.0 / 1.4}});
+  auto p = poses(mesh, 0.0, 1.0);
+  EXPECT_NO_THROW(solver.set_zone_poses(p));
+  p[mesh.cells.zone[c]] = fs::turned_about({}, {0, 0, 0}, {0, 1, 0}, 0.1);
+  EXPECT_THROW(solver.set_zone_poses(p), std::invalid_argument);
+}
