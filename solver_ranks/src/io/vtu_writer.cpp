@@ -76,7 +76,9 @@ void write_vtu_piece(const std::filesystem::path& file, const Mesh& mesh, const 
     offsets.push_back(static_cast<std::int64_t>(connectivity.size()));
     types.push_back(vtk_type(mesh.cells.shape[c]));
   }
-  const std::vector<std::int32_t> rank(n, out.rank), zone(n, out.zone);
+  const std::vector<std::int32_t> rank(n, out.rank);
+  std::vector<std::int32_t> zone(n, 0);  // Mesh::zones index of each cell
+  for (CellIdx c = 0; c < n && c < mesh.cells.zone.size(); ++c) zone[c] = mesh.cells.zone[c];
 
   Appended a;
   std::ostringstream x;

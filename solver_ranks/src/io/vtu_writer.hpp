@@ -15,7 +15,6 @@ namespace flightsim::solver {
 struct CellOutput {  // owned cells, SI
   std::vector<double> density, velocity /* 3 per cell */, pressure, mach, q_criterion;
   int rank = 0;
-  int zone = 0;
 };
 
 // Points are the mesh nodes at the geometry's current pose, scaled by length_m.

@@ -252,7 +252,8 @@ TEST(InterfaceOverlap, WeightsSumToOneSideTiledExactlyCapSliverSmall) {
     EXPECT_LE(f.side_total_dev, 1e-12) << "phi = " << phi;
     EXPECT_LE(f.cap_inner_dev, 1e-12) << "phi = " << phi;
     EXPECT_LE(f.cap_overcover, 1e-12) << "phi = " << phi;
-    // Rim sliver: chords of ~0.1 R leave a gap ~h^2 / (8 R) deep, ~1 % of a rim face.
+    // Rim sliver: the other side's chords leave a gap up to h^2 / (8 R) deep along a rim edge,
+    // O(h / R) of a rim face (3.3 % measured at 0.08 / 0.11 R).
     EXPECT_LT(f.cap_sliver, 0.05) << "phi = " << phi;
     EXPECT_GT(f.cap_sliver, 0.0) << "phi = " << phi << ": independent rims must leave a sliver";
     worst.weight_sum_dev = std::max(worst.weight_sum_dev, f.weight_sum_dev);
