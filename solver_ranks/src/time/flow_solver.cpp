@@ -73,10 +73,14 @@ void FlowSolver::check_zone_poses(std::span<const RigidPose> poses) const {
 }
 
 void FlowSolver::set_zone_poses(std::span<const RigidPose> zone_poses) {
-  check_zone_poses(zone_poses);
-  std::copy(zone_poses.begin(), zone_poses.end(), zone_poses_.begin());
+  if (zone_poses.size() == 1) {
+    std::fill(zone_poses_.begin(), zone_poses_.end(), zone_poses[0]);
+  } else {
+    check_zone_poses(zone_poses);
+    std::copy(zone_poses.begin(), zone_poses.end(), zone_poses_.begin());
+  }
   pose_ = zone_poses_[0];
-  place_zones_at_poses(mesh_, zone_poses_, geo_);
+  place_zones_at_poses(mesh_, zone_poses, geo_);  // one pose: the single-pose path, bit for bit
   geo_.nodes_prev = geo_.nodes;
   for (double& v : geo_.vn_grid) v = 0.0;
   for (double& v : geo_.swept) v = 0.0;
@@ -85,17 +89,7 @@ void FlowSolver::set_zone_poses(std::span<const RigidPose> zone_poses) {
   if (interfaces_) interfaces_->update(zone_poses_);
 }
 
-void FlowSolver::set_pose(const RigidPose& pose) {
-  pose_ = pose;
-  std::fill(zone_poses_.begin(), zone_poses_.end(), pose);
-  if (interfaces_) interfaces_->update(zone_poses_);
-  place_at_pose(mesh_, pose, geo_);
-  geo_.nodes_prev = geo_.nodes;
-  for (double& v : geo_.vn_grid) v = 0.0;
-  for (double& v : geo_.swept) v = 0.0;
-  for (double& v : geo_.swept_prev) v = 0.0;
-  update_lsq_matrices(mesh_, geo_, lsq_);
-}
+void FlowSolver::set_pose(const RigidPose& pose) { set_zone_poses(std::span<const RigidPose>(&pose, 1)); }
 
 void FlowSolver::restore(const RigidPose& pose, long steps, const Field5& q_n, const Field5& q_nm1,
                          std::span<const double> swept) {

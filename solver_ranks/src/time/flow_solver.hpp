@@ -62,7 +62,7 @@ class FlowSolver {
 
   // Zones with motions of their own (Mesh::zones; e.g. rotors turning in the body zone): a pose
   // per zone, for the initial state and for each step. Zones that share nodes (meshed
-  // conformal) must keep zone 0's pose; std::invalid_argument otherwise.
+  // conformal) must keep zone 0's pose; std::invalid_argument otherwise. One pose: all zones.
   void set_zone_poses(std::span<const RigidPose> zone_poses);
   InnerStats advance_zones(double dt, std::span<const RigidPose> next_zone_poses);
   [[nodiscard]] std::span<const RigidPose> zone_poses() const noexcept { return zone_poses_; }
