@@ -242,6 +242,14 @@ InnerStats FlowSolver::advance(double dt, const RigidPose& next) {
 }
 
 InnerStats FlowSolver::advance_zones(double dt, std::span<const RigidPose> next) {
+  // Interface faces without their coupling would take their own state as ghost: a wall of
+  // sorts, silently. Until the flight path couples them (set_interfaces), refuse.
+  if (!interfaces_)
+    for (const Patch& p : mesh_.patches)
+      if (p.kind == BoundaryKind::interface)
+        throw std::invalid_argument("the mesh has sliding interface \"" + p.name +
+                                    "\" but the solver was not given its rotors (set_interfaces); flights on sliding "
+                                    "meshes are not supported yet");
   if (next.size() != 1) {
     check_zone_poses(next);
     std::copy(next.begin(), next.end(), zone_poses_.begin());
