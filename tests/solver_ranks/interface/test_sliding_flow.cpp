@@ -220,3 +220,15 @@ TEST(SlidingFlow, ZonesMeshedConformalCannotMoveApart) {
   p[mesh.cells.zone[c]] = fs::turned_about({}, {0, 0, 0}, {0, 1, 0}, 0.1);
   EXPECT_THROW(solver.set_zone_poses(p), std::invalid_argument);
 }
+
+TEST(SlidingFlow, InterfacesWithoutTheirRotorsAreRefused) {
+  const fs::Mesh mesh = fs::build_mesh(raw_two_zones());
+  fs::FlowSolver solver(mesh, fs::SchemeParams{}, fs::DualTimeParams{}, fs::BoundaryData{{1.0, 0, 0, 0, 1.0 / 1.4}});
+  solver.set_state([](double, double, double) { return fs::Primitive{1.0, 0, 0, 0, 1.0 / 1.4}; });
+  try {
+    (void)solver.advance(0.1, fs::RigidPose{});
+    ADD_FAILURE() << "stepped a sliding mesh without coupling its interfaces";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("interface_"), std::string::npos) << e.what();
+  }
+}
