@@ -176,13 +176,16 @@ void SlidingInterfaces::fill_ghosts(const GridGeometry& geo, const PrimitiveFiel
       const OverlapPiece& piece = p.overlap.pieces[k];
       accumulate(ghost[in0 + piece.inner - first], p.w_inner[k], face_state(mesh_, geo, prim, grad, out0 + piece.outer));
     }
+    // A face the other side does not reach (none should: both are one surface) sees itself.
+    for (FaceIdx i = 0; i < n_in; ++i)
+      if (!(ghost[in0 + i - first].rho > 0.0)) ghost[in0 + i - first] = face_state(mesh_, geo, prim, grad, in0 + i);
     for (std::size_t j = 0; j + 1 < p.outer_offset.size(); ++j) {
       Primitive sum{0, 0, 0, 0, 0};
       for (std::uint32_t m = p.outer_offset[j]; m < p.outer_offset[j + 1]; ++m) {
         const std::uint32_t k = p.by_outer[m];
         accumulate(sum, p.w_outer[k], face_state(mesh_, geo, prim, grad, in0 + p.overlap.pieces[k].inner));
       }
-      ghost[out0 + j - first] = sum;
+      ghost[out0 + j - first] = sum.rho > 0.0 ? sum : face_state(mesh_, geo, prim, grad, out0 + static_cast<FaceIdx>(j));
     }
   }
 }
