@@ -130,8 +130,13 @@ target_compile_definitions(test_solver_vtk PRIVATE FLIGHTSIM_SOURCE_DIR="${PROJE
 
 # Zones turning behind sliding interfaces in the flow solver (meshed by meshgen at test time).
 if(TARGET flightsim::meshgen)
+  add_library(flightsim_two_zone_mesh STATIC interface/two_zone_mesh.cpp)
+  target_link_libraries(flightsim_two_zone_mesh PUBLIC flightsim::solver PRIVATE flightsim::meshgen flightsim::warnings)
   flightsim_add_gtest(test_solver_sliding_flow
     SOURCES interface/test_sliding_flow.cpp
-    LIBS flightsim::solver flightsim::meshgen flightsim_solver_test_support
+    LIBS flightsim::solver flightsim_two_zone_mesh flightsim_solver_test_support
     LABELS verification)
+  flightsim_solver_mpi_test(test_solver_sliding_ranks SOURCES interface/test_sliding_ranks.cpp RANKS 1 2 3
+                            LABELS verification)
+  target_link_libraries(test_solver_sliding_ranks PRIVATE flightsim_two_zone_mesh)
 endif()

@@ -9,12 +9,14 @@
 #include <cmath>
 #include <map>
 #include <numbers>
+#include <numeric>
 
 namespace flightsim::solver {
 
 namespace {
 
 constexpr std::string_view prefix = "interface_";
+constexpr std::uint32_t not_here = 0xffffffffu;  // as SlidingInterfaces::not_here
 
 // "interface_<R>_inner" -> (R, true); "interface_<R>_outer" -> (R, false).
 bool split_name(const std::string& patch, std::string& rotor, bool& inner) {
@@ -27,34 +29,93 @@ bool split_name(const std::string& patch, std::string& rotor, bool& inner) {
   return false;
 }
 
-ZoneIdx zone_of_patch(const Mesh& mesh, const Patch& p) {
-  if (p.begin == p.end) throw MeshError("interface patch \"" + p.name + "\" has no faces");
-  const ZoneIdx z = mesh.cells.zone[mesh.faces.owner[p.begin]];
-  for (FaceIdx f = p.begin; f < p.end; ++f)
-    if (mesh.cells.zone[mesh.faces.owner[f]] != z)
-      throw MeshError("interface patch \"" + p.name + "\" borders zones \"" + mesh.zones[z] + "\" and \"" +
-                      mesh.zones[mesh.cells.zone[mesh.faces.owner[f]]] + "\" (one side must lie in one zone)");
-  return z;
+// The zone of a patch's cells over all ranks; throws if it has no face or several zones.
+ZoneIdx zone_of_patch(const Mesh& mesh, const Patch& p, Exchange* ex) {
+  constexpr double none = 1e9;
+  double z[2] = {none, none};  // smallest zone, minus the largest
+  for (FaceIdx f = p.begin; f < p.end; ++f) {
+    const double zf = mesh.cells.zone[mesh.faces.owner[f]];
+    z[0] = std::min(z[0], zf), z[1] = std::min(z[1], -zf);
+  }
+  if (ex) ex->min(z);
+  if (z[0] == none) throw MeshError("interface patch \"" + p.name + "\" has no faces");
+  if (z[0] != -z[1])
+    throw MeshError("interface patch \"" + p.name + "\" borders zones \"" + mesh.zones[static_cast<ZoneIdx>(z[0])] +
+                    "\" and \"" + mesh.zones[static_cast<ZoneIdx>(-z[1])] + "\" (one side must lie in one zone)");
+  return static_cast<ZoneIdx>(z[0]);
 }
 
-InterfaceFaces faces_of(const Mesh& mesh, const Patch& p) {
-  InterfaceFaces out;
-  std::map<NodeIdx, std::uint32_t> local;
-  out.offset.push_back(0);
+// Every rank's rows (width doubles each) in rank order, on every rank: each rank writes its
+// rows at its offset into zeros and the ranks sum them (x + 0 = x exactly). Collective.
+std::vector<double> gather_rows(Exchange* ex, const std::vector<double>& mine, std::size_t width,
+                                std::size_t& my_first) {
+  my_first = 0;
+  if (!ex) return mine;
+  std::vector<double> counts(static_cast<std::size_t>(ex->size()), 0.0);
+  counts[static_cast<std::size_t>(ex->rank())] = static_cast<double>(mine.size() / width);
+  ex->sum(counts);
+  std::size_t total = 0;
+  for (int r = 0; r < ex->size(); ++r) {
+    const auto n = static_cast<std::size_t>(counts[static_cast<std::size_t>(r)]);
+    if (r < ex->rank()) my_first += n;
+    total += n;
+  }
+  std::vector<double> all(total * width, 0.0);
+  std::copy(mine.begin(), mine.end(), all.begin() + static_cast<std::ptrdiff_t>(my_first * width));
+  ex->sum(all);
+  return all;
+}
+
+// A face's row: its owner's global id, centroid, node count, up to 4 nodes (rest frame).
+constexpr std::size_t face_row = 17;
+
+// One side's faces from every rank in one order (owner's global id, then centroid), with this
+// rank's own faces located in it: local[g] is the mesh face of global face g here (or
+// not_here), global[k] the global index of the patch's k-th face.
+InterfaceFaces gather_side(const Mesh& mesh, const Patch& p, Exchange* ex, std::vector<FaceIdx>& local,
+                           std::vector<std::uint32_t>& global) {
+  std::vector<double> mine;
   for (FaceIdx f = p.begin; f < p.end; ++f) {
-    for (std::uint32_t k = mesh.faces.node_offset[f]; k < mesh.faces.node_offset[f + 1]; ++k) {
-      const NodeIdx v = mesh.faces.nodes[k];
-      const auto [it, fresh] = local.emplace(v, static_cast<std::uint32_t>(out.nodes.size()));
-      if (fresh) out.nodes.push_back({mesh.nodes.x[v], mesh.nodes.y[v], mesh.nodes.z[v]});
-      out.face_nodes.push_back(it->second);
+    const std::uint32_t b = mesh.faces.node_offset[f], n = mesh.faces.node_offset[f + 1] - b;
+    double row[face_row] = {static_cast<double>(mesh.cells.global_id[mesh.faces.owner[f]]), mesh.faces.cx[f],
+                            mesh.faces.cy[f], mesh.faces.cz[f], static_cast<double>(n)};
+    for (std::uint32_t k = 0; k < n && k < 4; ++k) {
+      const NodeIdx v = mesh.faces.nodes[b + k];
+      row[5 + 3 * k] = mesh.nodes.x[v], row[6 + 3 * k] = mesh.nodes.y[v], row[7 + 3 * k] = mesh.nodes.z[v];
+    }
+    mine.insert(mine.end(), row, row + face_row);
+  }
+  std::size_t first = 0;
+  const std::vector<double> all = gather_rows(ex, mine, face_row, first);
+  const std::size_t n_all = all.size() / face_row, n_mine = p.end - p.begin;
+  std::vector<std::uint32_t> order(n_all);
+  std::iota(order.begin(), order.end(), 0u);
+  std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
+    return std::lexicographical_compare(&all[a * face_row], &all[a * face_row] + 4, &all[b * face_row],
+                                        &all[b * face_row] + 4);
+  });
+  InterfaceFaces out;
+  out.offset.push_back(0);
+  local.assign(n_all, not_here);
+  global.assign(n_mine, 0);
+  for (std::uint32_t g = 0; g < n_all; ++g) {
+    const double* row = &all[order[g] * face_row];
+    for (int k = 0; k < static_cast<int>(row[4]); ++k) {
+      out.face_nodes.push_back(static_cast<std::uint32_t>(out.nodes.size()));
+      out.nodes.push_back({row[5 + 3 * k], row[6 + 3 * k], row[7 + 3 * k]});
     }
     out.offset.push_back(static_cast<std::uint32_t>(out.face_nodes.size()));
+    if (order[g] >= first && order[g] < first + n_mine) {
+      const auto k = static_cast<FaceIdx>(order[g] - first);
+      local[g] = p.begin + k;
+      global[k] = g;
+    }
   }
   return out;
 }
 
 // The surface of revolution about (hub, axis) through both sides' nodes: the largest radius and
-// the axial range (the solver's sides are one surface meshed twice).
+// the axial range (the two sides are one surface meshed twice).
 RevolutionSurface surface_of(const InterfaceFaces& a, const InterfaceFaces& b, const Vec3& hub, const Vec3& axis) {
   const Vec3 e = (1.0 / norm(axis)) * axis;
   RevolutionSurface s{hub, e, 0.0, 1e300, -1e300};
@@ -77,13 +138,15 @@ Primitive face_state(const Mesh& mesh, const GridGeometry& geo, const PrimitiveF
   return q.rho > 0.0 && q.p > 0.0 ? q : qc;
 }
 
-void accumulate(Primitive& sum, double w, const Primitive& q) {
-  sum.rho += w * q.rho, sum.u += w * q.u, sum.v += w * q.v, sum.w += w * q.w, sum.p += w * q.p;
+Primitive primitive_at(const double* s) { return {s[0], s[1], s[2], s[3], s[4]}; }
+
+void accumulate(Primitive& sum, double w, const double* q) {
+  sum.rho += w * q[0], sum.u += w * q[1], sum.v += w * q[2], sum.w += w * q[3], sum.p += w * q[4];
 }
 
 }  // namespace
 
-std::vector<InterfacePatches> find_interface_patches(const Mesh& mesh) {
+std::vector<InterfacePatches> find_interface_patches(const Mesh& mesh, Exchange* exchange) {
   std::map<std::string, InterfacePatches> by_name;
   std::map<std::string, int> sides;
   for (std::size_t k = 0; k < mesh.patches.size(); ++k) {
@@ -96,7 +159,7 @@ std::vector<InterfacePatches> find_interface_patches(const Mesh& mesh) {
     InterfacePatches& ip = by_name[rotor];
     ip.name = rotor;
     (inner ? ip.inner_patch : ip.outer_patch) = k;
-    (inner ? ip.inner_zone : ip.outer_zone) = zone_of_patch(mesh, p);
+    (inner ? ip.inner_zone : ip.outer_zone) = zone_of_patch(mesh, p, exchange);
     sides[rotor] |= inner ? 1 : 2;
   }
   std::vector<InterfacePatches> out;
@@ -121,25 +184,30 @@ double relative_turn(const RigidPose& outer, const RigidPose& inner, const Vec3&
   return phi;
 }
 
-SlidingInterfaces::SlidingInterfaces(const Mesh& mesh, std::span<const InterfaceAxis> axes, bool conservative)
-    : mesh_(mesh), conservative_(conservative) {
-  for (const InterfacePatches& ip : find_interface_patches(mesh)) {
+SlidingInterfaces::SlidingInterfaces(const Mesh& mesh, std::span<const InterfaceAxis> axes, bool conservative,
+                                     Exchange* exchange)
+    : mesh_(mesh), conservative_(conservative), exchange_(exchange) {
+  std::size_t states = 0, geometry = 0;
+  for (const InterfacePatches& ip : find_interface_patches(mesh, exchange)) {
     const auto it = std::find_if(axes.begin(), axes.end(), [&](const InterfaceAxis& a) { return a.name == ip.name; });
     if (it == axes.end())
       throw MeshError("interface \"" + ip.name + "\" of the mesh has no rotor of that name (no axis to turn about)");
-    const InterfaceFaces inner = faces_of(mesh, mesh.patches[ip.inner_patch]);
-    const InterfaceFaces outer = faces_of(mesh, mesh.patches[ip.outer_patch]);
+    SideFaces in, out;
+    const InterfaceFaces inner = gather_side(mesh, mesh.patches[ip.inner_patch], exchange, in.local, in.global);
+    const InterfaceFaces outer = gather_side(mesh, mesh.patches[ip.outer_patch], exchange, out.local, out.global);
     const RevolutionSurface surface = surface_of(inner, outer, it->hub, it->axis);
     constexpr double tolerance = 1e-6;  // relative to the radius: the meshes' round-off, not their facets
     try {
-      pairs_.push_back(Pair{ip, surface.axis, InterfaceSide(surface, inner, tolerance),
-                            InterfaceSide(surface, outer, tolerance), {}, {}, {}, {}, {}});
+      pairs_.push_back(Pair{ip, surface.axis, std::move(in), std::move(out), InterfaceSide(surface, inner, tolerance, "inner"),
+                            InterfaceSide(surface, outer, tolerance, "outer"), {}, {}, {}, {}, {}, states, geometry});
     } catch (const InterfaceError& e) {
       throw MeshError("interface \"" + ip.name + "\": " + e.what());
     }
+    states += 5 * (pairs_.back().in.local.size() + pairs_.back().out.local.size());
+    geometry += 5 * pairs_.back().in.local.size();
   }
-  const std::vector<RigidPose> rest(mesh.zones.size());
-  update(rest);
+  states_.assign(states, 0.0);
+  inner_geometry_.assign(geometry, 0.0);
 }
 
 std::size_t SlidingInterfaces::pieces() const noexcept {
@@ -148,68 +216,92 @@ std::size_t SlidingInterfaces::pieces() const noexcept {
   return n;
 }
 
-void SlidingInterfaces::update(std::span<const RigidPose> zone_poses) {
+void SlidingInterfaces::update(std::span<const RigidPose> zone_poses, const GridGeometry& geo) {
+  std::fill(inner_geometry_.begin(), inner_geometry_.end(), 0.0);
   for (Pair& p : pairs_) {
     const RigidPose& outer = zone_poses.size() == 1 ? zone_poses[0] : zone_poses[p.patches.outer_zone];
     const RigidPose& inner = zone_poses.size() == 1 ? zone_poses[0] : zone_poses[p.patches.inner_zone];
     p.overlap = compute_overlap(p.inner, p.outer, relative_turn(outer, inner, p.axis));
     p.w_inner = weights_inner(p.overlap);
     p.w_outer = weights_outer(p.overlap);
-    const std::size_t n_outer = p.overlap.outer_param_area.size();
+    const std::size_t n_outer = p.out.local.size();
     p.outer_offset.assign(n_outer + 1, 0);
     for (const OverlapPiece& piece : p.overlap.pieces) ++p.outer_offset[piece.outer + 1];
     for (std::size_t j = 0; j < n_outer; ++j) p.outer_offset[j + 1] += p.outer_offset[j];
     p.by_outer.resize(p.overlap.pieces.size());
     std::vector<std::uint32_t> fill(p.outer_offset.begin(), p.outer_offset.end() - 1);
     for (std::uint32_t k = 0; k < p.overlap.pieces.size(); ++k) p.by_outer[fill[p.overlap.pieces[k].outer]++] = k;
+    for (std::size_t k = 0; k < p.in.global.size(); ++k) {
+      const FaceIdx f = mesh_.patches[p.patches.inner_patch].begin + static_cast<FaceIdx>(k);
+      double* g = &inner_geometry_[p.geometry_offset + 5 * p.in.global[k]];
+      g[0] = geo.nx[f], g[1] = geo.ny[f], g[2] = geo.nz[f], g[3] = geo.area[f], g[4] = geo.vn_grid[f];
+    }
   }
+  if (exchange_) exchange_->sum(inner_geometry_);
 }
 
 void SlidingInterfaces::fill_ghosts(const GridGeometry& geo, const PrimitiveField& prim, const GradientField* grad,
-                                    std::vector<Primitive>& ghost) const {
+                                    std::vector<Primitive>& ghost) {
+  std::fill(states_.begin(), states_.end(), 0.0);
+  for (const Pair& p : pairs_)
+    for (const bool inner : {true, false}) {
+      const SideFaces& side = inner ? p.in : p.out;
+      const FaceIdx begin = mesh_.patches[inner ? p.patches.inner_patch : p.patches.outer_patch].begin;
+      for (std::size_t k = 0; k < side.global.size(); ++k) {
+        const Primitive q = face_state(mesh_, geo, prim, grad, begin + static_cast<FaceIdx>(k));
+        double* s = &states_[state_index(p, inner, side.global[k])];
+        s[0] = q.rho, s[1] = q.u, s[2] = q.v, s[3] = q.w, s[4] = q.p;
+      }
+    }
+  if (exchange_) exchange_->sum(states_);
+
   const FaceIdx first = mesh_.faces.n_interior;
   for (const Pair& p : pairs_) {
-    const FaceIdx in0 = mesh_.patches[p.patches.inner_patch].begin, out0 = mesh_.patches[p.patches.outer_patch].begin;
-    const FaceIdx n_in = mesh_.patches[p.patches.inner_patch].end - in0;
-    for (FaceIdx i = 0; i < n_in; ++i) ghost[in0 + i - first] = Primitive{0, 0, 0, 0, 0};
+    for (const FaceIdx f : p.in.local)
+      if (f != not_here) ghost[f - first] = Primitive{0, 0, 0, 0, 0};
     for (std::size_t k = 0; k < p.overlap.pieces.size(); ++k) {
       const OverlapPiece& piece = p.overlap.pieces[k];
-      accumulate(ghost[in0 + piece.inner - first], p.w_inner[k], face_state(mesh_, geo, prim, grad, out0 + piece.outer));
+      const FaceIdx f = p.in.local[piece.inner];
+      if (f != not_here) accumulate(ghost[f - first], p.w_inner[k], state_of(p, false, piece.outer));
     }
-    // A face the other side does not reach (none should: both are one surface) sees itself.
-    for (FaceIdx i = 0; i < n_in; ++i)
-      if (!(ghost[in0 + i - first].rho > 0.0)) ghost[in0 + i - first] = face_state(mesh_, geo, prim, grad, in0 + i);
-    for (std::size_t j = 0; j + 1 < p.outer_offset.size(); ++j) {
+    for (std::uint32_t g = 0; g < p.in.local.size(); ++g) {  // a face the other side does not reach sees itself
+      const FaceIdx f = p.in.local[g];
+      if (f != not_here && !(ghost[f - first].rho > 0.0)) ghost[f - first] = primitive_at(state_of(p, true, g));
+    }
+    for (std::uint32_t j = 0; j < p.out.local.size(); ++j) {
+      const FaceIdx f = p.out.local[j];
+      if (f == not_here) continue;
       Primitive sum{0, 0, 0, 0, 0};
       for (std::uint32_t m = p.outer_offset[j]; m < p.outer_offset[j + 1]; ++m) {
         const std::uint32_t k = p.by_outer[m];
-        accumulate(sum, p.w_outer[k], face_state(mesh_, geo, prim, grad, in0 + p.overlap.pieces[k].inner));
+        accumulate(sum, p.w_outer[k], state_of(p, true, p.overlap.pieces[k].inner));
       }
-      ghost[out0 + j - first] = sum.rho > 0.0 ? sum : face_state(mesh_, geo, prim, grad, out0 + static_cast<FaceIdx>(j));
+      ghost[f - first] = sum.rho > 0.0 ? sum : primitive_at(state_of(p, false, j));
     }
   }
 }
 
-ResidualStats SlidingInterfaces::add_piece_fluxes(const GridGeometry& geo, const PrimitiveField& prim,
-                                                  const GradientField& grad, const SchemeParams& prm, Field5& res,
-                                                  std::vector<double>& spectral) const {
-  const GradientField* g = prm.reconstruction != Reconstruction::first_order ? &grad : nullptr;
-  for (const Pair& p : pairs_) {
-    const FaceIdx in0 = mesh_.patches[p.patches.inner_patch].begin, out0 = mesh_.patches[p.patches.outer_patch].begin;
+void SlidingInterfaces::add_piece_fluxes(const SchemeParams& prm, Field5& res, std::vector<double>& spectral) const {
+  for (const Pair& p : pairs_)
     for (std::size_t k = 0; k < p.overlap.pieces.size(); ++k) {
-      const FaceIdx fi = in0 + p.overlap.pieces[k].inner, fj = out0 + p.overlap.pieces[k].outer;
-      const double area = geo.area[fi] * p.w_inner[k];
-      const FaceFrame frame{{geo.nx[fi], geo.ny[fi], geo.nz[fi]}, area, geo.vn_grid[fi]};
-      const FaceFlux flux =
-          roe_flux(face_state(mesh_, geo, prim, g, fi), face_state(mesh_, geo, prim, g, fj), frame, prm.roe);
-      const CellIdx ci = mesh_.faces.owner[fi], cj = mesh_.faces.owner[fj];
-      add(res, ci, flux.f);
-      subtract(res, cj, flux.f);
-      spectral[ci] += flux.max_wave_speed * area;
-      spectral[cj] += flux.max_wave_speed * area;
+      const OverlapPiece& piece = p.overlap.pieces[k];
+      const FaceIdx fi = p.in.local[piece.inner], fj = p.out.local[piece.outer];
+      if (fi == not_here && fj == not_here) continue;
+      // The inner face's geometry, the same numbers on every rank that holds one of the faces.
+      const double* g = &inner_geometry_[p.geometry_offset + 5 * piece.inner];
+      const double area = g[3] * p.w_inner[k];
+      const FaceFrame frame{{g[0], g[1], g[2]}, area, g[4]};
+      const FaceFlux flux = roe_flux(primitive_at(state_of(p, true, piece.inner)),
+                                     primitive_at(state_of(p, false, piece.outer)), frame, prm.roe);
+      if (fi != not_here) {
+        add(res, mesh_.faces.owner[fi], flux.f);
+        spectral[mesh_.faces.owner[fi]] += flux.max_wave_speed * area;
+      }
+      if (fj != not_here) {
+        subtract(res, mesh_.faces.owner[fj], flux.f);
+        spectral[mesh_.faces.owner[fj]] += flux.max_wave_speed * area;
+      }
     }
-  }
-  return {};
 }
 
 }  // namespace flightsim::solver

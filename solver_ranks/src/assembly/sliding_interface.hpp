@@ -12,12 +12,17 @@
 //     mismatch, so a uniform flow is kept only to that).
 // q_j is the other side's cell state for the gradients, then its reconstructed face state for
 // the fluxes. The turn angle comes from the zones' poses, about the interface axis.
-// Serial (every face of both sides on this process) for now.
+// On a partition each rank holds the faces of its own cells: the sides' faces are gathered
+// once into one order sorted by (owner cell's global id, centroid), so every rank computes
+// the same overlap whatever the rank count; each refresh gathers every face's state (one
+// reduction for all interfaces), and a piece whose two faces live on two ranks is computed
+// on both, from the same numbers, each adding its own cell's share.
 #include "assembly/boundary_conditions.hpp"
 #include "assembly/fields.hpp"
 #include "assembly/residual.hpp"
 #include "interface/interface_overlap.hpp"
 #include "motion/grid_geometry.hpp"
+#include "parallel/exchange.hpp"
 
 #include <span>
 #include <string>
@@ -34,11 +39,12 @@ struct InterfaceAxis {
 // Patch pairs `interface_<R>_inner` / `_outer` in the mesh, each with the zone on either side.
 struct InterfacePatches {
   std::string name;
-  std::size_t inner_patch, outer_patch;
-  ZoneIdx inner_zone, outer_zone;
+  std::size_t inner_patch = 0, outer_patch = 0;
+  ZoneIdx inner_zone = 0, outer_zone = 0;
 };
 // Throws MeshError for an unpaired interface patch or a patch whose faces span several zones.
-[[nodiscard]] std::vector<InterfacePatches> find_interface_patches(const Mesh& mesh);
+// With an exchange: collective (a rank may hold none of a patch's faces).
+[[nodiscard]] std::vector<InterfacePatches> find_interface_patches(const Mesh& mesh, Exchange* exchange = nullptr);
 
 // Turn of `inner` relative to `outer` about `axis` (outer's frame), radians in (-pi, pi].
 [[nodiscard]] double relative_turn(const RigidPose& outer, const RigidPose& inner, const Vec3& axis) noexcept;
@@ -47,37 +53,59 @@ class SlidingInterfaces {
  public:
   // One axis per interface of the mesh (by name); throws MeshError if one is missing or a side
   // is not a surface of revolution about it.
-  SlidingInterfaces(const Mesh& mesh, std::span<const InterfaceAxis> axes, bool conservative);
+  // Collective with an exchange.
+  SlidingInterfaces(const Mesh& mesh, std::span<const InterfaceAxis> axes, bool conservative,
+                    Exchange* exchange = nullptr);
 
   [[nodiscard]] bool empty() const noexcept { return pairs_.empty(); }
   [[nodiscard]] bool conservative() const noexcept { return conservative_; }
   [[nodiscard]] std::size_t pieces() const noexcept;
 
-  // Overlaps at the zones' current poses (one pose per zone).
-  void update(std::span<const RigidPose> zone_poses);
+  // Overlaps at the zones' current poses (one pose per zone, or one for all), and the inner
+  // faces' current geometry for the pieces. Collective.
+  void update(std::span<const RigidPose> zone_poses, const GridGeometry& geo);
 
-  // Ghost state of every interface face (index f - n_interior of `ghost`); with `grad`, from
-  // the other side's reconstructed face states, else from its cell states.
+  // Ghost state of every interface face of this rank (index f - n_interior of `ghost`); with
+  // `grad`, from the other side's reconstructed face states, else from its cell states.
+  // Collective; keeps the gathered states for add_piece_fluxes.
   void fill_ghosts(const GridGeometry& geo, const PrimitiveField& prim, const GradientField* grad,
-                   std::vector<Primitive>& ghost) const;
+                   std::vector<Primitive>& ghost);
 
-  // Conservative option: the flux of every overlap piece into both cells.
-  ResidualStats add_piece_fluxes(const GridGeometry& geo, const PrimitiveField& prim, const GradientField& grad,
-                                 const SchemeParams& prm, Field5& res, std::vector<double>& spectral) const;
+  // Conservative option: the flux of every overlap piece into the cells of this rank, from the
+  // states of the last fill_ghosts.
+  void add_piece_fluxes(const SchemeParams& prm, Field5& res, std::vector<double>& spectral) const;
 
  private:
+  static constexpr std::uint32_t not_here = 0xffffffffu;
+  // One side's faces in the global (sorted) order: which are this rank's.
+  struct SideFaces {
+    std::vector<FaceIdx> local;             // by global index: the mesh face here, or not_here
+    std::vector<std::uint32_t> global;      // by this rank's face (patch order): its global index
+  };
   struct Pair {
     InterfacePatches patches;
     Vec3 axis;
+    SideFaces in, out;
     InterfaceSide inner, outer;
     InterfaceOverlap overlap;
     std::vector<double> w_inner, w_outer;  // per piece: S_ij / S_i and S_ij / S_j
     std::vector<std::uint32_t> by_outer;   // pieces ordered by outer face
     std::vector<std::uint32_t> outer_offset;
+    std::size_t state_offset = 0;          // of its faces' states in states_: inner, then outer
+    std::size_t geometry_offset = 0;       // of its inner faces' (n, area, vn) in inner_geometry_
   };
+  [[nodiscard]] std::size_t state_index(const Pair& p, bool inner, std::uint32_t g) const noexcept {
+    return p.state_offset + 5 * (inner ? g : p.in.local.size() + g);
+  }
+  [[nodiscard]] const double* state_of(const Pair& p, bool inner, std::uint32_t g) const noexcept {
+    return &states_[state_index(p, inner, g)];
+  }
   const Mesh& mesh_;
   bool conservative_;
+  Exchange* exchange_;
   std::vector<Pair> pairs_;
+  std::vector<double> states_;          // 5 primitives per face of every side, gathered
+  std::vector<double> inner_geometry_;  // nx ny nz area vn per inner face, gathered
 };
 
 }  // namespace flightsim::solver

@@ -15,6 +15,22 @@ namespace {
 
 constexpr std::uint32_t none = std::numeric_limits<std::uint32_t>::max();
 
+// Whether the face graph is one piece: zones behind sliding interfaces share no face.
+bool connected(const std::vector<idx_t>& xadj, const std::vector<idx_t>& adjncy) {
+  const std::size_t n = xadj.size() - 1;
+  std::vector<char> seen(n, 0);
+  std::vector<idx_t> stack{0};
+  seen[0] = 1;
+  std::size_t reached = 1;
+  while (!stack.empty()) {
+    const idx_t v = stack.back();
+    stack.pop_back();
+    for (idx_t k = xadj[v]; k < xadj[v + 1]; ++k)
+      if (!seen[adjncy[k]]) seen[adjncy[k]] = 1, ++reached, stack.push_back(adjncy[k]);
+  }
+  return reached == n;
+}
+
 }  // namespace
 
 std::vector<int> partition_cells(const Mesh& global, int n_parts) {
@@ -35,7 +51,7 @@ std::vector<int> partition_cells(const Mesh& global, int n_parts) {
   idx_t options[METIS_NOPTIONS];
   METIS_SetDefaultOptions(options);
   options[METIS_OPTION_NUMBERING] = 0;
-  options[METIS_OPTION_CONTIG] = 1;  // connected parts keep halos small
+  options[METIS_OPTION_CONTIG] = connected(xadj, adjncy) ? 1 : 0;  // connected parts keep halos small
   std::vector<idx_t> p(n, 0);
   const int rc = METIS_PartGraphKway(&nv, &ncon, xadj.data(), adjncy.data(), nullptr, nullptr, nullptr, &np, nullptr,
                                      nullptr, options, &cut, p.data());

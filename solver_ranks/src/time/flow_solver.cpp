@@ -38,19 +38,16 @@ FlowSolver::FlowSolver(const Mesh& mesh, const SchemeParams& scheme, const DualT
 }
 
 void FlowSolver::set_interfaces(std::span<const InterfaceAxis> axes, bool conservative) {
-  interfaces_.emplace(mesh_, axes, conservative);
+  interfaces_.emplace(mesh_, axes, conservative, exchange_);
   if (interfaces_->empty()) {
     interfaces_.reset();
     return;
   }
-  if (exchange_)
-    throw std::invalid_argument("sliding interfaces run on one rank only so far (the mesh has " +
-                                std::to_string(find_interface_patches(mesh_).size()) + ")");
   interface_ghost_.assign(mesh_.n_faces() - mesh_.faces.n_interior, Primitive{});
   bc_.interface_ghost = interface_ghost_;
   bc_.n_interior = mesh_.faces.n_interior;
   bc_.interface_fluxes_by_piece = conservative;
-  interfaces_->update(zone_poses_);
+  interfaces_->update(zone_poses_, geo_);
 }
 
 void FlowSolver::refresh_interface_ghosts(bool with_gradients) {
@@ -86,7 +83,7 @@ void FlowSolver::set_zone_poses(std::span<const RigidPose> zone_poses) {
   for (double& v : geo_.swept) v = 0.0;
   for (double& v : geo_.swept_prev) v = 0.0;
   update_lsq_matrices(mesh_, geo_, lsq_);
-  if (interfaces_) interfaces_->update(zone_poses_);
+  if (interfaces_) interfaces_->update(zone_poses_, geo_);
 }
 
 void FlowSolver::set_pose(const RigidPose& pose) { set_zone_poses(std::span<const RigidPose>(&pose, 1)); }
@@ -206,7 +203,7 @@ const Field5& FlowSolver::steady_residual() {
 ResidualStats FlowSolver::unsteady_residual(const Field5& q, const BdfCoefficients& bdf, double dt) {
   update_primitives(q);
   const bool second = scheme_.reconstruction != Reconstruction::first_order;
-  refresh_interface_ghosts(false);  // serial: no halo to wait for
+  refresh_interface_ghosts(false);  // owned cells only: the halo may still be in flight
   if (second) compute_gradients();
   if (second) refresh_interface_ghosts(true);
   // Faces between owned cells while the last exchange (primitives or gradients) is in flight.
@@ -218,7 +215,7 @@ ResidualStats FlowSolver::unsteady_residual(const Field5& q, const BdfCoefficien
       add_interior_fluxes(mesh_, geo_, prim_, grad_, scheme_, inner, interior, res_, spectral_).first_order_faces;
   stats.first_order_faces += add_boundary_fluxes(mesh_, geo_, prim_, grad_, bc_, scheme_, res_, spectral_).first_order_faces;
   if (interfaces_ && interfaces_->conservative())
-    (void)interfaces_->add_piece_fluxes(geo_, prim_, grad_, scheme_, res_, spectral_);
+    interfaces_->add_piece_fluxes(scheme_, res_, spectral_);
   for (const CellSource& src : sources_) {
     res_.c[1][src.cell] -= src.momentum.x;
     res_.c[2][src.cell] -= src.momentum.y;
@@ -257,7 +254,7 @@ InnerStats FlowSolver::advance_zones(double dt, std::span<const RigidPose> next)
   const BdfCoefficients bdf = (time_.second_order_time && steps_ > 0) ? bdf2 : bdf1;
   move_zones_to_poses(mesh_, next, dt, bdf, geo_);
   pose_ = next[0];
-  if (interfaces_) interfaces_->update(zone_poses_);
+  if (interfaces_) interfaces_->update(zone_poses_, geo_);
   if (scheme_.gradients != GradientScheme::green_gauss) update_lsq_matrices(mesh_, geo_, lsq_);
   InnerStats st;
   const CellIdx n = mesh_.n_owned;

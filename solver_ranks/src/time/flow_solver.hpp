@@ -68,8 +68,8 @@ class FlowSolver {
   [[nodiscard]] std::span<const RigidPose> zone_poses() const noexcept { return zone_poses_; }
 
   // Couples the mesh's sliding interfaces (interface_<R>_inner / _outer patches), each turning
-  // about its rotor's axis; `conservative`: fluxes per overlap piece. Before set_state. Serial
-  // only so far (std::invalid_argument with an exchange). Throws MeshError for a bad interface.
+  // about its rotor's axis; `conservative`: fluxes per overlap piece. Before set_state. Throws
+  // MeshError for a bad interface. Collective on a partition (any rank count).
   void set_interfaces(std::span<const InterfaceAxis> axes, bool conservative);
   [[nodiscard]] const SlidingInterfaces* interfaces() const noexcept { return interfaces_ ? &*interfaces_ : nullptr; }
 

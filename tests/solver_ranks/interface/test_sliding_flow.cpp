@@ -1,15 +1,12 @@
 // SPDX-License-Identifier: MIT
-// Zones turning behind sliding interfaces in the flow solver (issue 4): two bladeless rotor
-// zones, one with a tilted axis, meshed apart from the body zone by meshgen (sliding layout)
-// in a sphere of radius 4 m. Solver units are the file's metres (L = 1).
+// Zones turning behind sliding interfaces in the flow solver (issue 4), on the two-zone case of
+// two_zone_mesh.hpp.
 #include "assembly/sliding_interface.hpp"
 #include "mesh/gmsh_reader.hpp"
 #include "mesh/mesh_builder.hpp"
 #include "motion/grid_geometry.hpp"
 #include "time/flow_solver.hpp"
-
-#include <meshgen/generate.hpp>
-#include <meshgen/mesh_request.hpp>
+#include "two_zone_mesh.hpp"
 
 #include <gtest/gtest.h>
 
@@ -21,35 +18,14 @@
 #include <numbers>
 
 namespace fs = flightsim::solver;
-namespace mg = flightsim::meshgen;
 
 namespace {
 
-struct Rotor {
-  const char* name;
-  fs::Vec3 hub, axis;
-};
-const Rotor rotors[] = {{"A", {-1.3, 0.0, 0.0}, {0.0, 1.0, 0.0}},
-                        {"B", {1.3, 0.2, 0.0}, {0.5, 0.8660254037844386, 0.0}}};  // tilted 30 degrees
-
-// Built once for the whole file (about 10 s of meshing).
+// Built once for the whole file (about 1 s of meshing).
 const fs::RawMesh& raw_two_zones() {
   static const fs::RawMesh raw = [] {
-    mg::MeshRequest req;
-    req.name = "sliding_test";
-    req.body = mg::BodyShape::none;
-    req.reference_length_m = 1.0;
-    req.size_m = {1.0, 1.0, 1.0};
-    for (const Rotor& r : rotors) {
-      flightsim::scenario::RotorSpec spec;
-      spec.name = r.name, spec.hub_m = {r.hub.x, r.hub.y, r.hub.z}, spec.axis = {r.axis.x, r.axis.y, r.axis.z};
-      spec.radius_m = 0.9, spec.blades = 3, spec.root_chord_m = 0.1, spec.tip_chord_m = 0.1, spec.root_cutout = 0.2;
-      req.rotors.push_back(mg::rotor_zone_spec(spec, {.resolved = false}));
-    }
-    req.sizes = {.body_m = 0.0, .blade_m = 0.0, .interface_m = 0.16, .far_m = 1.2, .growth = 0.4, .disk_layers = 2,
-                 .far_field_radius_m = 4.0};
     const auto file = std::filesystem::temp_directory_path() / ("sliding_flow_" + std::to_string(::getpid()) + ".msh");
-    (void)mg::generate_mesh(req, file);
+    fs::testing::write_two_zone_mesh(file);
     fs::RawMesh r = fs::read_gmsh_file(file);
     std::filesystem::remove(file);
     return r;
@@ -57,19 +33,9 @@ const fs::RawMesh& raw_two_zones() {
   return raw;
 }
 
-std::vector<fs::InterfaceAxis> axes() {
-  std::vector<fs::InterfaceAxis> a;
-  for (const Rotor& r : rotors) a.push_back({r.name, r.hub, r.axis});
-  return a;
-}
-
-// Zone poses at time t: the body at rest, each rotor zone turned by omega t about its axis.
+std::vector<fs::InterfaceAxis> axes() { return fs::testing::two_zone_axes(); }
 std::vector<fs::RigidPose> poses(const fs::Mesh& mesh, double t, double omega) {
-  std::vector<fs::RigidPose> p(mesh.zones.size());
-  for (std::size_t z = 0; z < mesh.zones.size(); ++z)
-    for (const Rotor& r : rotors)
-      if (mesh.zones[z] == std::string("rotor_") + r.name) p[z] = fs::turned_about({}, r.hub, r.axis, omega * t);
-  return p;
+  return fs::testing::two_zone_poses(mesh, t, omega);
 }
 
 }  // namespace
@@ -97,7 +63,8 @@ TEST(SlidingFlow, MeshHasZonesAndInterfacePairs) {
     EXPECT_EQ(mesh.zones[p.outer_zone], "body");
   }
   for (const fs::ZoneIdx z : mesh.node_zone) EXPECT_NE(z, fs::shared_zone_node);  // sliding: no shared node
-  const fs::SlidingInterfaces si(mesh, axes(), false);
+  fs::SlidingInterfaces si(mesh, axes(), false);
+  si.update(poses(mesh, 0.0, 1.0), fs::make_static_geometry(mesh));
   std::printf("%u cells, %zu zones, %zu overlap pieces at rest\n", mesh.n_cells(), mesh.zones.size(), si.pieces());
   EXPECT_THROW(fs::SlidingInterfaces(mesh, std::vector<fs::InterfaceAxis>{axes()[0]}, false), fs::MeshError);
 }
@@ -117,7 +84,7 @@ TEST(SlidingFlow, GhostStatesSampleTheOtherSideWhereTheFaceIsNow) {
     fs::PrimitiveField prim(mesh.n_cells());
     for (fs::CellIdx i = 0; i < mesh.n_cells(); ++i)
       prim.q[i] = {field(geo.cx[i], geo.cy[i], geo.cz[i]), 0.0, 0.0, 0.0, 1.0 / 1.4};
-    si.update(poses(mesh, told_turn, 1.0));
+    si.update(poses(mesh, told_turn, 1.0), geo);
     std::vector<fs::Primitive> ghost(mesh.n_faces() - mesh.faces.n_interior);
     si.fill_ghosts(geo, prim, nullptr, ghost);
     double worst = 0.0, mean = 0.0;

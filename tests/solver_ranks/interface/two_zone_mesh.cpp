@@ -1,0 +1,54 @@
+// SPDX-License-Identifier: MIT
+#include "two_zone_mesh.hpp"
+
+#include <meshgen/generate.hpp>
+#include <meshgen/mesh_request.hpp>
+
+#include <string>
+
+namespace flightsim::solver::testing {
+
+namespace {
+
+struct Rotor {
+  const char* name;
+  Vec3 hub, axis;
+};
+const Rotor rotors[] = {{"A", {-1.3, 0.0, 0.0}, {0.0, 1.0, 0.0}},
+                        {"B", {1.3, 0.2, 0.0}, {0.5, 0.8660254037844386, 0.0}}};  // tilted 30 degrees
+
+}  // namespace
+
+void write_two_zone_mesh(const std::filesystem::path& file) {
+  namespace mg = flightsim::meshgen;
+  mg::MeshRequest req;
+  req.name = "sliding_test";
+  req.body = mg::BodyShape::none;
+  req.reference_length_m = 1.0;
+  req.size_m = {1.0, 1.0, 1.0};
+  for (const Rotor& r : rotors) {
+    scenario::RotorSpec spec;
+    spec.name = r.name, spec.hub_m = {r.hub.x, r.hub.y, r.hub.z}, spec.axis = {r.axis.x, r.axis.y, r.axis.z};
+    spec.radius_m = 0.9, spec.blades = 3, spec.root_chord_m = 0.1, spec.tip_chord_m = 0.1, spec.root_cutout = 0.2;
+    req.rotors.push_back(mg::rotor_zone_spec(spec, {.resolved = false}));
+  }
+  req.sizes = {.body_m = 0.0, .blade_m = 0.0, .interface_m = 0.16, .far_m = 1.2, .growth = 0.4, .disk_layers = 2,
+               .far_field_radius_m = 4.0};
+  (void)mg::generate_mesh(req, file);
+}
+
+std::vector<InterfaceAxis> two_zone_axes() {
+  std::vector<InterfaceAxis> a;
+  for (const Rotor& r : rotors) a.push_back({r.name, r.hub, r.axis});
+  return a;
+}
+
+std::vector<RigidPose> two_zone_poses(const Mesh& mesh, double t, double omega) {
+  std::vector<RigidPose> p(mesh.zones.size());
+  for (std::size_t z = 0; z < mesh.zones.size(); ++z)
+    for (const Rotor& r : rotors)
+      if (mesh.zones[z] == std::string("rotor_") + r.name) p[z] = turned_about({}, r.hub, r.axis, omega * t);
+  return p;
+}
+
+}  // namespace flightsim::solver::testing
