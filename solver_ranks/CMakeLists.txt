@@ -50,6 +50,13 @@ add_executable(solver_ranks app/main.cpp)
 target_link_libraries(solver_ranks PRIVATE flightsim_solver_bridge flightsim::scenario flightsim::util flightsim::service MPI::MPI_CXX
                       flightsim::warnings)
 
+# `flightsim bench interface` (DESIGN §6): meshes through meshgen's cache; one JSON line last.
+if(TARGET flightsim::meshgen)
+  add_executable(interface_bench bench/interface_bench_main.cpp)
+  target_compile_definitions(interface_bench PRIVATE FLIGHTSIM_CONFIGS_DIR="${PROJECT_SOURCE_DIR}/configs")
+  target_link_libraries(interface_bench PRIVATE flightsim::solver flightsim::meshgen CLI11::CLI11 flightsim::warnings)
+endif()
+
 # `flightsim bench solver` (DESIGN §6): prints one JSON line last on stdout.
 add_executable(solver_bench bench/solver_bench_main.cpp bench/kuhn_box.cpp)
 target_include_directories(solver_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/bench)

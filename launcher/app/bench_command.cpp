@@ -141,7 +141,7 @@ int bench_flight(bool quick) {
 constexpr std::array<Bench, 7> benches{{
     {"loop", "lock-step loop through DDS with the solver fixture (2 ranks)", bench_loop, nullptr, nullptr},
     {"solver", "flow solver cell-stage updates per second per core, 1 and 2 ranks (issue 3)", nullptr, "solver_bench", nullptr},
-    {"interface", "sliding-interface share of a step (issue 4)", nullptr, nullptr, nullptr},
+    {"interface", "sliding-interface share of a step, octorotor coarse, 8 turning zones (issue 4)", nullptr, "interface_bench", nullptr},
     {"mesh", "aircraft meshing time and cell counts per preset (issue 4)", nullptr, "mesh_bench", nullptr},
     {"flight", "wall time per simulated second, octorotor hover on actuator disks (issue 5)", bench_flight, nullptr, nullptr},
     {"recorder", "recorder write rate without loss on loopback (issue 7)", nullptr, "recorder", "bench"},

@@ -6,6 +6,7 @@
 #include "numerics/roe_flux.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <map>
 #include <numbers>
@@ -138,6 +139,10 @@ Primitive face_state(const Mesh& mesh, const GridGeometry& geo, const PrimitiveF
   return q.rho > 0.0 && q.p > 0.0 ? q : qc;
 }
 
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
 Primitive primitive_at(const double* s) { return {s[0], s[1], s[2], s[3], s[4]}; }
 
 void accumulate(Primitive& sum, double w, const double* q) {
@@ -216,7 +221,14 @@ std::size_t SlidingInterfaces::pieces() const noexcept {
   return n;
 }
 
+std::size_t SlidingInterfaces::faces() const noexcept {
+  std::size_t n = 0;
+  for (const Pair& p : pairs_) n += p.in.local.size() + p.out.local.size();
+  return n;
+}
+
 void SlidingInterfaces::update(std::span<const RigidPose> zone_poses, const GridGeometry& geo) {
+  const auto t0 = std::chrono::steady_clock::now();
   std::fill(inner_geometry_.begin(), inner_geometry_.end(), 0.0);
   for (Pair& p : pairs_) {
     const RigidPose& outer = zone_poses.size() == 1 ? zone_poses[0] : zone_poses[p.patches.outer_zone];
@@ -238,10 +250,12 @@ void SlidingInterfaces::update(std::span<const RigidPose> zone_poses, const Grid
     }
   }
   if (exchange_) exchange_->sum(inner_geometry_);
+  timing_.update_s += seconds_since(t0);
 }
 
 void SlidingInterfaces::fill_ghosts(const GridGeometry& geo, const PrimitiveField& prim, const GradientField* grad,
                                     std::vector<Primitive>& ghost) {
+  const auto t0 = std::chrono::steady_clock::now();
   std::fill(states_.begin(), states_.end(), 0.0);
   for (const Pair& p : pairs_)
     for (const bool inner : {true, false}) {
@@ -279,9 +293,11 @@ void SlidingInterfaces::fill_ghosts(const GridGeometry& geo, const PrimitiveFiel
       ghost[f - first] = sum.rho > 0.0 ? sum : primitive_at(state_of(p, false, j));
     }
   }
+  timing_.ghosts_s += seconds_since(t0);
 }
 
 void SlidingInterfaces::add_piece_fluxes(const SchemeParams& prm, Field5& res, std::vector<double>& spectral) const {
+  const auto t0 = std::chrono::steady_clock::now();
   for (const Pair& p : pairs_)
     for (std::size_t k = 0; k < p.overlap.pieces.size(); ++k) {
       const OverlapPiece& piece = p.overlap.pieces[k];
@@ -302,6 +318,7 @@ void SlidingInterfaces::add_piece_fluxes(const SchemeParams& prm, Field5& res, s
         spectral[mesh_.faces.owner[fj]] += flux.max_wave_speed * area;
       }
     }
+  timing_.fluxes_s += seconds_since(t0);
 }
 
 }  // namespace flightsim::solver

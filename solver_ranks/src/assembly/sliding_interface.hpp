@@ -49,6 +49,12 @@ struct InterfacePatches {
 // Turn of `inner` relative to `outer` about `axis` (outer's frame), radians in (-pi, pi].
 [[nodiscard]] double relative_turn(const RigidPose& outer, const RigidPose& inner, const Vec3& axis) noexcept;
 
+// Wall time spent in each part since construction (`flightsim bench interface`).
+struct InterfaceTiming {
+  double update_s = 0.0, ghosts_s = 0.0, fluxes_s = 0.0;
+  [[nodiscard]] double total_s() const noexcept { return update_s + ghosts_s + fluxes_s; }
+};
+
 class SlidingInterfaces {
  public:
   // One axis per interface of the mesh (by name); throws MeshError if one is missing or a side
@@ -60,6 +66,8 @@ class SlidingInterfaces {
   [[nodiscard]] bool empty() const noexcept { return pairs_.empty(); }
   [[nodiscard]] bool conservative() const noexcept { return conservative_; }
   [[nodiscard]] std::size_t pieces() const noexcept;
+  [[nodiscard]] std::size_t faces() const noexcept;  // of both sides of every interface
+  [[nodiscard]] const InterfaceTiming& timing() const noexcept { return timing_; }
 
   // Overlaps at the zones' current poses (one pose per zone, or one for all), and the inner
   // faces' current geometry for the pieces. Collective.
@@ -106,6 +114,7 @@ class SlidingInterfaces {
   std::vector<Pair> pairs_;
   std::vector<double> states_;          // 5 primitives per face of every side, gathered
   std::vector<double> inner_geometry_;  // nx ny nz area vn per inner face, gathered
+  mutable InterfaceTiming timing_;
 };
 
 }  // namespace flightsim::solver

@@ -1,0 +1,118 @@
+// SPDX-License-Identifier: MIT
+// interface_bench (`flightsim bench interface`, DESIGN §6): the sliding interfaces' share of a
+// flow-solver step on the SD-03 octorotor's coarse mesh with its 8 rotor zones (bladeless)
+// turning at hover rpm behind sliding interfaces, one rank, 4 inner iterations per step as
+// the flights run; both the eq. (4) ghosts and the conservative per-piece fluxes. --quick:
+// one SD-03 rotor alone. Progress on stderr, one JSON line last on stdout.
+#include "mesh/gmsh_reader.hpp"
+#include "time/flow_solver.hpp"
+
+#include <meshgen/aircraft_file.hpp>
+#include <meshgen/mesh_cache.hpp>
+#include <meshgen/mesh_request.hpp>
+
+#include <CLI/CLI.hpp>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+#include <string>
+
+namespace fs = flightsim::solver;
+namespace mg = flightsim::meshgen;
+
+namespace {
+
+double now_s() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+struct Result {
+  double step_s = 0.0;
+  fs::InterfaceTiming timing;
+  std::size_t pieces = 0, faces = 0;
+};
+
+// Solver units with L = 1 m: c_inf = 1 is 340.29 m/s.
+constexpr double c_inf_m_s = 340.29;
+
+Result run(const fs::Mesh& mesh, const mg::MeshRequest& req, bool conservative, int steps) {
+  std::vector<fs::InterfaceAxis> axes;
+  for (const auto& z : req.rotors)
+    axes.push_back({z.name, {z.hub_m[0], z.hub_m[1], z.hub_m[2]}, {z.axis[0], z.axis[1], z.axis[2]}});
+  const fs::Primitive still{1.0, 0.0, 0.0, 0.0, 1.0 / 1.4};
+  fs::FlowSolver solver(mesh, fs::SchemeParams{}, fs::DualTimeParams{.cfl = 2.5, .max_inner = 4, .tolerance = 0.0},
+                        fs::BoundaryData{still});
+  solver.set_interfaces(axes, conservative);
+  // Each zone turns at its rotor's hover rpm with its spin; 2 degrees per step.
+  double omega_max = 0.0;
+  std::vector<double> omega(mesh.zones.size(), 0.0);
+  for (const auto& z : req.rotors)
+    for (std::size_t k = 0; k < mesh.zones.size(); ++k)
+      if (mesh.zones[k] == "rotor_" + z.name) {
+        omega[k] = z.spin * z.hover_rpm * 2.0 * std::numbers::pi / 60.0 / c_inf_m_s;
+        omega_max = std::max(omega_max, std::abs(omega[k]));
+      }
+  const double dt = (omega_max > 0.0 ? 2.0 * std::numbers::pi / 180.0 / omega_max : 0.01);
+  auto poses = [&](double t) {
+    std::vector<fs::RigidPose> p(mesh.zones.size());
+    for (const auto& z : req.rotors)
+      for (std::size_t k = 0; k < mesh.zones.size(); ++k)
+        if (mesh.zones[k] == "rotor_" + z.name)
+          p[k] = fs::turned_about({}, {z.hub_m[0], z.hub_m[1], z.hub_m[2]}, {z.axis[0], z.axis[1], z.axis[2]}, omega[k] * t);
+    return p;
+  };
+  solver.set_zone_poses(poses(0.0));
+  solver.set_state([&](double, double, double) { return still; });
+  (void)solver.advance_zones(dt, poses(dt));  // warm-up: first touch of every array
+  const fs::InterfaceTiming before = solver.interfaces()->timing();
+  const double t0 = now_s();
+  for (int n = 2; n < 2 + steps; ++n) (void)solver.advance_zones(dt, poses(n * dt));
+  Result r;
+  r.step_s = (now_s() - t0) / steps;
+  const fs::InterfaceTiming& after = solver.interfaces()->timing();
+  r.timing = {(after.update_s - before.update_s) / steps, (after.ghosts_s - before.ghosts_s) / steps,
+              (after.fluxes_s - before.fluxes_s) / steps};
+  r.pieces = solver.interfaces()->pieces();
+  r.faces = solver.interfaces()->faces();
+  return r;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"Sliding-interface share of a flow-solver step (flightsim bench interface)"};
+  bool quick = false;
+  int steps = 3;
+  app.add_flag("--quick", quick, "one SD-03 rotor alone instead of the octorotor");
+  app.add_option("--steps", steps, "timed steps per variant")->check(CLI::PositiveNumber);
+  CLI11_PARSE(app, argc, argv);
+  try {
+    const auto aircraft = mg::load_aircraft_file(FLIGHTSIM_CONFIGS_DIR "/aircraft/sd03_octorotor.yaml");
+    const mg::MeshRequest req = quick ? mg::single_rotor_mesh_request(aircraft.rotors.front(), mg::Preset::coarse, {.resolved = false})
+                                      : mg::aircraft_mesh_request(aircraft, mg::Preset::coarse, {.resolved = false});
+    std::fprintf(stderr, "interface bench: meshing (or reading from the cache) %s, sliding bladeless zones ...\n",
+                 req.name.c_str());
+    const mg::MeshResult mesh_file = mg::cached_mesh(req, {});
+    const fs::Mesh mesh = fs::load_gmsh_mesh(mesh_file.file);
+    std::fprintf(stderr, "interface bench: %u cells, %zu zones; timing %d steps per variant\n", mesh.n_cells(),
+                 mesh.zones.size(), steps);
+    const Result ghosts = run(mesh, req, false, steps);
+    const Result pieces = run(mesh, req, true, steps);
+    auto share = [](const Result& r) { return r.timing.total_s() / r.step_s; };
+    std::printf(
+        "{\"benchmark\": \"interface\", \"mesh\": \"%s\", \"cells\": %u, \"zones\": %zu, \"interfaces\": %zu, "
+        "\"interface_faces\": %zu, \"overlap_pieces\": %zu, \"ranks\": 1, \"inner_iterations_per_step\": 4, "
+        "\"step_s\": %.6g, \"interface_s\": %.6g, \"interface_share\": %.4f, \"update_s\": %.6g, \"ghosts_s\": %.6g, "
+        "\"conservative_step_s\": %.6g, \"conservative_interface_s\": %.6g, \"conservative_interface_share\": %.4f, "
+        "\"conservative_fluxes_s\": %.6g, \"target_share\": 0.15}\n",
+        req.name.c_str(), mesh.n_cells(), mesh.zones.size(), req.rotors.size(), ghosts.faces, ghosts.pieces,
+        ghosts.step_s, ghosts.timing.total_s(), share(ghosts), ghosts.timing.update_s, ghosts.timing.ghosts_s,
+        pieces.step_s, pieces.timing.total_s(), share(pieces), pieces.timing.fluxes_s);
+    return 0;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "interface bench: %s\n", e.what());
+    return 1;
+  }
+}
