@@ -27,6 +27,7 @@ add_library(flightsim_solver STATIC
   src/rotor/polar_file.cpp
   src/rotor/actuator_disk.cpp
   src/rotor/actuator_disk_set.cpp
+  src/rotor/resolved_rotor_loads.cpp
   src/sampling/lattice_sampler.cpp
   src/interface/face_bins.cpp
   src/interface/interface_side.cpp
