@@ -51,6 +51,12 @@ add_executable(solver_ranks app/main.cpp)
 target_link_libraries(solver_ranks PRIVATE flightsim_solver_bridge flightsim::scenario flightsim::util flightsim::service MPI::MPI_CXX
                       flightsim::warnings)
 
+# flightsim_spin: resolved rotors turning in still air on MPI ranks, no bus (issue 4).
+if(TARGET flightsim::meshgen)
+  add_executable(flightsim_spin app/rotor_spin_main.cpp)
+  target_link_libraries(flightsim_spin PRIVATE flightsim::solver flightsim::meshgen CLI11::CLI11 MPI::MPI_CXX flightsim::warnings)
+endif()
+
 # `flightsim bench interface` (DESIGN §6): meshes through meshgen's cache; one JSON line last.
 if(TARGET flightsim::meshgen)
   add_executable(interface_bench bench/interface_bench_main.cpp)

@@ -1,0 +1,165 @@
+// SPDX-License-Identifier: MIT
+// flightsim_spin: an aircraft's (or one rotor's) resolved rotors turning at their hover rpm in
+// still air, captive, on MPI ranks; no bus (issue 4's demonstration of sliding meshes with
+// resolved blades). Meshes through meshgen's cache on rank 0, writes the VTU series and a CSV
+// of each rotor's thrust and torque every step, and prints a summary line as JSON.
+//   mpirun -np 2 flightsim_spin AIRCRAFT.yaml --out DIR [--preset coarse] [--rotor NAME]
+//          [--revolutions 1] [--steps-per-rev 180] [--output-every 30] [--conservative]
+#include "mesh/gmsh_reader.hpp"
+#include "rotor/resolved_rotor_loads.hpp"
+#include "run/flow_run.hpp"
+
+#include <meshgen/aircraft_file.hpp>
+#include <meshgen/mesh_cache.hpp>
+#include <meshgen/mesh_request.hpp>
+
+#include <CLI/CLI.hpp>
+#include <mpi.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <numbers>
+#include <string>
+
+namespace fs = flightsim::solver;
+namespace mg = flightsim::meshgen;
+
+namespace {
+
+std::string broadcast(std::string s) {
+  int n = static_cast<int>(s.size());
+  MPI_Bcast(&n, 1, MPI_INT, 0, MPI_COMM_WORLD);
+  s.resize(static_cast<std::size_t>(n));
+  MPI_Bcast(s.data(), n, MPI_CHAR, 0, MPI_COMM_WORLD);
+  return s;
+}
+
+int spin(int argc, char** argv, int rank) {
+  CLI::App app{"Resolved rotors turning at hover rpm behind sliding interfaces (flightsim_spin)"};
+  std::string aircraft_file, out_dir, preset = "coarse", rotor;
+  double revolutions = 1.0;
+  int steps_per_rev = 180, output_every = 30;
+  bool conservative = false;
+  app.add_option("aircraft", aircraft_file, "aircraft file (YAML)")->required();
+  app.add_option("--out", out_dir, "output folder (VTU series, loads.csv)")->required();
+  app.add_option("--preset", preset, "coarse | medium | fine");
+  app.add_option("--rotor", rotor, "only this rotor, alone in a far field");
+  app.add_option("--revolutions", revolutions, "of the fastest rotor");
+  app.add_option("--steps-per-rev", steps_per_rev, "physical steps per revolution")->check(CLI::PositiveNumber);
+  app.add_option("--output-every", output_every, "VTU every K steps")->check(CLI::PositiveNumber);
+  app.add_flag("--conservative", conservative, "fluxes per overlap piece instead of eq. (4) ghost states");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return rank == 0 ? app.exit(e) : (e.get_exit_code() == 0 ? 0 : 2);
+  }
+  const auto aircraft = mg::load_aircraft_file(aircraft_file);
+  mg::MeshRequest req;
+  if (rotor.empty()) {
+    req = mg::aircraft_mesh_request(aircraft, mg::parse_preset(preset), {.resolved = true});
+  } else {
+    const auto it = std::find_if(aircraft.rotors.begin(), aircraft.rotors.end(), [&](const auto& r) { return r.name == rotor; });
+    if (it == aircraft.rotors.end()) throw std::invalid_argument("no rotor '" + rotor + "' in " + aircraft_file);
+    req = mg::single_rotor_mesh_request(*it, mg::parse_preset(preset), {.resolved = true});
+  }
+  std::string mesh_path;
+  if (rank == 0) {
+    std::fprintf(stderr, "flightsim_spin: meshing (or reading from the cache) %s %s with resolved blades ...\n",
+                 req.name.c_str(), preset.c_str());
+    mesh_path = mg::cached_mesh(req, {}).file.string();
+  }
+  mesh_path = broadcast(mesh_path);
+  const fs::ReferenceScales scales{.length_m = 1.0};  // the mesh is in metres
+  const fs::Primitive still{1.0, 0.0, 0.0, 0.0, 1.0 / 1.4};
+  fs::FlowRun run(fs::load_gmsh_mesh(mesh_path), MPI_COMM_WORLD, fs::SchemeParams{},
+                  fs::DualTimeParams{.cfl = 2.5, .max_inner = 4, .tolerance = 1e-2}, fs::BoundaryData{still},
+                  {.dir = std::filesystem::path(out_dir) / "flow", .scales = scales});
+  fs::FlowSolver& solver = run.solver();
+  const fs::Mesh& mesh = run.mesh();
+
+  std::vector<fs::InterfaceAxis> axes;
+  std::vector<fs::ResolvedRotor> rotors;
+  std::vector<double> omega(mesh.zones.size(), 0.0);  // solver units, signed by the spin
+  double omega_max = 0.0;
+  for (const auto& z : req.rotors) {
+    const fs::Vec3 hub{z.hub_m[0], z.hub_m[1], z.hub_m[2]}, axis{z.axis[0], z.axis[1], z.axis[2]};
+    axes.push_back({z.name, hub, axis});
+    rotors.push_back({z.name, hub, axis, z.spin});
+    for (std::size_t k = 0; k < mesh.zones.size(); ++k)
+      if (mesh.zones[k] == "rotor_" + z.name) {
+        omega[k] = z.spin * z.hover_rpm * 2.0 * std::numbers::pi / 60.0 * scales.time_s();
+        omega_max = std::max(omega_max, std::abs(omega[k]));
+      }
+  }
+  if (!(omega_max > 0.0)) throw std::invalid_argument("no rotor has a hover rpm in " + aircraft_file);
+  auto poses = [&](double t) {
+    std::vector<fs::RigidPose> p(mesh.zones.size());
+    for (const auto& z : req.rotors)
+      for (std::size_t k = 0; k < mesh.zones.size(); ++k)
+        if (mesh.zones[k] == "rotor_" + z.name)
+          p[k] = fs::turned_about({}, {z.hub_m[0], z.hub_m[1], z.hub_m[2]}, {z.axis[0], z.axis[1], z.axis[2]}, omega[k] * t);
+    return p;
+  };
+  solver.set_interfaces(axes, conservative);
+  solver.set_zone_poses(poses(0.0));
+  solver.set_state([&](double, double, double) { return still; });
+  const double dt = 2.0 * std::numbers::pi / omega_max / steps_per_rev;
+  const int steps = static_cast<int>(std::lround(revolutions * steps_per_rev));
+
+  std::ofstream csv;
+  if (rank == 0) {
+    std::filesystem::create_directories(out_dir);
+    csv.open(std::filesystem::path(out_dir) / "loads.csv");
+    csv << "step,time_s,turn_deg,inner_iterations,residual_drop";
+    for (const auto& r : rotors) csv << ',' << r.name << "_thrust_n," << r.name << "_torque_nm";
+    csv << '\n';
+  }
+  run.write_output(0.0);
+  const auto t0 = std::chrono::steady_clock::now();
+  std::vector<double> sums(2 * rotors.size());
+  for (int n = 1; n <= steps; ++n) {
+    const fs::InnerStats st = solver.advance_zones(dt, poses(n * dt));
+    const auto loads = fs::resolved_rotor_loads(mesh, solver.wall_forces({0.0, 0.0, 0.0}), rotors);
+    for (std::size_t k = 0; k < rotors.size(); ++k) sums[2 * k] = loads[k].thrust, sums[2 * k + 1] = loads[k].torque;
+    if (solver.exchange()) solver.exchange()->sum(sums);
+    if (rank == 0) {
+      csv << n << ',' << n * dt * scales.time_s() << ',' << 360.0 * n / steps_per_rev << ',' << st.iterations << ','
+          << (st.residual_first > 0 ? st.residual_last / st.residual_first : 0.0);
+      for (std::size_t k = 0; k < rotors.size(); ++k)
+        csv << ',' << sums[2 * k] * scales.force_n() << ',' << sums[2 * k + 1] * scales.force_n() * scales.length_m;
+      csv << '\n' << std::flush;
+      std::fprintf(stderr, "step %d/%d  turn %.0f deg  thrust of %s %.2f N\n", n, steps, 360.0 * n / steps_per_rev,
+                   rotors.front().name.c_str(), sums[0] * scales.force_n());
+    }
+    if (n % output_every == 0 || n == steps) run.write_output(n * dt);
+  }
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (rank == 0) {
+    double thrust = 0.0;
+    for (std::size_t k = 0; k < rotors.size(); ++k) thrust += sums[2 * k];
+    std::printf("{\"mesh\": \"%s\", \"cells\": %llu, \"rotors\": %zu, \"ranks\": %d, \"steps\": %d, \"revolutions\": %.3g, "
+                "\"wall_s\": %.1f, \"s_per_step\": %.3f, \"total_thrust_n\": %.2f, \"interface_s\": %.2f}\n",
+                req.name.c_str(), static_cast<unsigned long long>(run.global_cells()), rotors.size(), run.ranks(), steps,
+                revolutions, wall, wall / steps, thrust * scales.force_n(), solver.interfaces()->timing().total_s());
+  }
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  MPI_Init(&argc, &argv);
+  int rank = 0;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  int rc = 0;
+  try {
+    rc = spin(argc, argv, rank);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "flightsim_spin (rank %d): %s\n", rank, e.what());
+    MPI_Abort(MPI_COMM_WORLD, 1);
+  }
+  MPI_Finalize();
+  return rc;
+}
