@@ -6,6 +6,7 @@
 //   mpirun -np 2 flightsim_spin AIRCRAFT.yaml --out DIR [--preset coarse] [--rotor NAME]
 //          [--revolutions 1] [--steps-per-rev 180] [--output-every 30] [--conservative]
 #include "mesh/gmsh_reader.hpp"
+#include "motion/turning_zones.hpp"
 #include "rotor/resolved_rotor_loads.hpp"
 #include "run/flow_run.hpp"
 
@@ -81,27 +82,18 @@ int spin(int argc, char** argv, int rank) {
 
   std::vector<fs::InterfaceAxis> axes;
   std::vector<fs::ResolvedRotor> rotors;
-  std::vector<double> omega(mesh.zones.size(), 0.0);  // solver units, signed by the spin
-  double omega_max = 0.0;
+  std::vector<fs::RotorTurn> turns;
   for (const auto& z : req.rotors) {
     const fs::Vec3 hub{z.hub_m[0], z.hub_m[1], z.hub_m[2]}, axis{z.axis[0], z.axis[1], z.axis[2]};
     axes.push_back({z.name, hub, axis});
     rotors.push_back({z.name, hub, axis, z.spin});
-    for (std::size_t k = 0; k < mesh.zones.size(); ++k)
-      if (mesh.zones[k] == "rotor_" + z.name) {
-        omega[k] = z.spin * z.hover_rpm * 2.0 * std::numbers::pi / 60.0 * scales.time_s();
-        omega_max = std::max(omega_max, std::abs(omega[k]));
-      }
+    turns.push_back({z.name, hub, axis, z.spin, z.hover_rpm});
   }
+  const auto zones = fs::turning_zones(mesh, turns, scales.time_s());
+  double omega_max = 0.0;
+  for (const auto& z : zones) omega_max = std::max(omega_max, std::abs(z.omega));
   if (!(omega_max > 0.0)) throw std::invalid_argument("no rotor has a hover rpm in " + aircraft_file);
-  auto poses = [&](double t) {
-    std::vector<fs::RigidPose> p(mesh.zones.size());
-    for (const auto& z : req.rotors)
-      for (std::size_t k = 0; k < mesh.zones.size(); ++k)
-        if (mesh.zones[k] == "rotor_" + z.name)
-          p[k] = fs::turned_about({}, {z.hub_m[0], z.hub_m[1], z.hub_m[2]}, {z.axis[0], z.axis[1], z.axis[2]}, omega[k] * t);
-    return p;
-  };
+  auto poses = [&](double t) { return fs::zone_poses_at(mesh.zones.size(), zones, t); };
   solver.set_interfaces(axes, conservative);
   solver.set_zone_poses(poses(0.0));
   solver.set_state([&](double, double, double) { return still; });

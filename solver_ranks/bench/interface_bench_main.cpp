@@ -5,6 +5,7 @@
 // the flights run; both the eq. (4) ghosts and the conservative per-piece fluxes. --quick:
 // one SD-03 rotor alone. Progress on stderr, one JSON line last on stdout.
 #include "mesh/gmsh_reader.hpp"
+#include "motion/turning_zones.hpp"
 #include "time/flow_solver.hpp"
 
 #include <meshgen/aircraft_file.hpp>
@@ -46,23 +47,14 @@ Result run(const fs::Mesh& mesh, const mg::MeshRequest& req, bool conservative, 
                         fs::BoundaryData{still});
   solver.set_interfaces(axes, conservative);
   // Each zone turns at its rotor's hover rpm with its spin; 2 degrees per step.
-  double omega_max = 0.0;
-  std::vector<double> omega(mesh.zones.size(), 0.0);
+  std::vector<fs::RotorTurn> turns;
   for (const auto& z : req.rotors)
-    for (std::size_t k = 0; k < mesh.zones.size(); ++k)
-      if (mesh.zones[k] == "rotor_" + z.name) {
-        omega[k] = z.spin * z.hover_rpm * 2.0 * std::numbers::pi / 60.0 / c_inf_m_s;
-        omega_max = std::max(omega_max, std::abs(omega[k]));
-      }
+    turns.push_back({z.name, {z.hub_m[0], z.hub_m[1], z.hub_m[2]}, {z.axis[0], z.axis[1], z.axis[2]}, z.spin, z.hover_rpm});
+  const auto zones = fs::turning_zones(mesh, turns, 1.0 / c_inf_m_s);
+  double omega_max = 0.0;
+  for (const auto& z : zones) omega_max = std::max(omega_max, std::abs(z.omega));
   const double dt = (omega_max > 0.0 ? 2.0 * std::numbers::pi / 180.0 / omega_max : 0.01);
-  auto poses = [&](double t) {
-    std::vector<fs::RigidPose> p(mesh.zones.size());
-    for (const auto& z : req.rotors)
-      for (std::size_t k = 0; k < mesh.zones.size(); ++k)
-        if (mesh.zones[k] == "rotor_" + z.name)
-          p[k] = fs::turned_about({}, {z.hub_m[0], z.hub_m[1], z.hub_m[2]}, {z.axis[0], z.axis[1], z.axis[2]}, omega[k] * t);
-    return p;
-  };
+  auto poses = [&](double t) { return fs::zone_poses_at(mesh.zones.size(), zones, t); };
   solver.set_zone_poses(poses(0.0));
   solver.set_state([&](double, double, double) { return still; });
   (void)solver.advance_zones(dt, poses(dt));  // warm-up: first touch of every array

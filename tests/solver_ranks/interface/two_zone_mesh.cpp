@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "two_zone_mesh.hpp"
 
+#include "motion/turning_zones.hpp"
+
 #include <meshgen/generate.hpp>
 #include <meshgen/mesh_request.hpp>
 
@@ -44,11 +46,9 @@ std::vector<InterfaceAxis> two_zone_axes() {
 }
 
 std::vector<RigidPose> two_zone_poses(const Mesh& mesh, double t, double omega) {
-  std::vector<RigidPose> p(mesh.zones.size());
-  for (std::size_t z = 0; z < mesh.zones.size(); ++z)
-    for (const Rotor& r : rotors)
-      if (mesh.zones[z] == std::string("rotor_") + r.name) p[z] = turned_about({}, r.hub, r.axis, omega * t);
-  return p;
+  std::vector<RotorTurn> turns;
+  for (const Rotor& r : rotors) turns.push_back({r.name, r.hub, r.axis, 1, omega * 60.0 / (2.0 * 3.14159265358979323846)});
+  return zone_poses_at(mesh.zones.size(), turning_zones(mesh, turns, 1.0), t);
 }
 
 }  // namespace flightsim::solver::testing
