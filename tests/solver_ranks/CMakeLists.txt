@@ -139,6 +139,10 @@ if(TARGET flightsim::meshgen)
   flightsim_solver_mpi_test(test_solver_sliding_ranks SOURCES interface/test_sliding_ranks.cpp RANKS 1 2 3
                             LABELS verification)
   target_link_libraries(test_solver_sliding_ranks PRIVATE flightsim_two_zone_mesh)
+  flightsim_add_gtest(test_solver_sliding_acoustics
+    SOURCES interface/test_acoustic_pulse.cpp
+    LIBS flightsim::solver flightsim_two_zone_mesh flightsim_solver_test_support
+    LABELS verification)
   flightsim_add_gtest(test_solver_resolved_loads
     SOURCES rotor/test_resolved_loads.cpp
     LIBS flightsim::solver flightsim::meshgen flightsim_solver_test_support)

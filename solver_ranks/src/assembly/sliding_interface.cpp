@@ -204,15 +204,15 @@ SlidingInterfaces::SlidingInterfaces(const Mesh& mesh, std::span<const Interface
     constexpr double tolerance = 1e-6;  // relative to the radius: the meshes' round-off, not their facets
     try {
       pairs_.push_back(Pair{ip, surface.axis, std::move(in), std::move(out), InterfaceSide(surface, inner, tolerance, "inner"),
-                            InterfaceSide(surface, outer, tolerance, "outer"), {}, {}, {}, {}, {}, states, geometry});
+                            InterfaceSide(surface, outer, tolerance, "outer"), {}, {}, {}, {}, {}, states, geometry, {}, {}});
     } catch (const InterfaceError& e) {
       throw MeshError("interface \"" + ip.name + "\": " + e.what());
     }
     states += 5 * (pairs_.back().in.local.size() + pairs_.back().out.local.size());
-    geometry += 5 * pairs_.back().in.local.size();
+    geometry += 5 * (pairs_.back().in.local.size() + pairs_.back().out.local.size());
   }
   states_.assign(states, 0.0);
-  inner_geometry_.assign(geometry, 0.0);
+  face_geometry_.assign(geometry, 0.0);
 }
 
 std::size_t SlidingInterfaces::pieces() const noexcept {
@@ -229,7 +229,7 @@ std::size_t SlidingInterfaces::faces() const noexcept {
 
 void SlidingInterfaces::update(std::span<const RigidPose> zone_poses, const GridGeometry& geo) {
   const auto t0 = std::chrono::steady_clock::now();
-  std::fill(inner_geometry_.begin(), inner_geometry_.end(), 0.0);
+  std::fill(face_geometry_.begin(), face_geometry_.end(), 0.0);
   for (Pair& p : pairs_) {
     const RigidPose& outer = zone_poses.size() == 1 ? zone_poses[0] : zone_poses[p.patches.outer_zone];
     const RigidPose& inner = zone_poses.size() == 1 ? zone_poses[0] : zone_poses[p.patches.inner_zone];
@@ -243,13 +243,20 @@ void SlidingInterfaces::update(std::span<const RigidPose> zone_poses, const Grid
     p.by_outer.resize(p.overlap.pieces.size());
     std::vector<std::uint32_t> fill(p.outer_offset.begin(), p.outer_offset.end() - 1);
     for (std::uint32_t k = 0; k < p.overlap.pieces.size(); ++k) p.by_outer[fill[p.overlap.pieces[k].outer]++] = k;
-    for (std::size_t k = 0; k < p.in.global.size(); ++k) {
-      const FaceIdx f = mesh_.patches[p.patches.inner_patch].begin + static_cast<FaceIdx>(k);
-      double* g = &inner_geometry_[p.geometry_offset + 5 * p.in.global[k]];
-      g[0] = geo.nx[f], g[1] = geo.ny[f], g[2] = geo.nz[f], g[3] = geo.area[f], g[4] = geo.vn_grid[f];
+    for (const bool inner : {true, false}) {
+      const SideFaces& side = inner ? p.in : p.out;
+      const FaceIdx begin = mesh_.patches[inner ? p.patches.inner_patch : p.patches.outer_patch].begin;
+      const std::size_t base = p.geometry_offset + (inner ? 0 : 5 * p.in.local.size());
+      for (std::size_t k = 0; k < side.global.size(); ++k) {
+        const FaceIdx f = begin + static_cast<FaceIdx>(k);
+        double* g = &face_geometry_[base + 5 * side.global[k]];
+        g[0] = geo.nx[f], g[1] = geo.ny[f], g[2] = geo.nz[f], g[3] = geo.area[f], g[4] = geo.vn_grid[f];
+      }
     }
   }
-  if (exchange_) exchange_->sum(inner_geometry_);
+  if (exchange_) exchange_->sum(face_geometry_);
+  if (conservative_)
+    for (Pair& p : pairs_) close_pieces(p);
   timing_.update_s += seconds_since(t0);
 }
 
@@ -296,6 +303,96 @@ void SlidingInterfaces::fill_ghosts(const GridGeometry& geo, const PrimitiveFiel
   timing_.ghosts_s += seconds_since(t0);
 }
 
+void SlidingInterfaces::close_pieces(Pair& p) {
+  const std::size_t n_in = p.in.local.size(), n_out = p.out.local.size(), n = n_in + n_out;
+  const std::size_t n_pieces = p.overlap.pieces.size();
+  const double* g_in = &face_geometry_[p.geometry_offset];
+  const double* g_out = g_in + 5 * n_in;
+  // a_k: the piece's share of its inner face's (n A, vn A); alpha_k its area, the weight.
+  p.piece_vectors.assign(4 * n_pieces, 0.0);
+  std::vector<double> alpha(n_pieces), degree(n, 0.0);
+  for (std::size_t k = 0; k < n_pieces; ++k) {
+    const OverlapPiece& piece = p.overlap.pieces[k];
+    const double* g = g_in + 5 * piece.inner;
+    const double a = g[3] * p.w_inner[k];
+    double* v = &p.piece_vectors[4 * k];
+    v[0] = a * g[0], v[1] = a * g[1], v[2] = a * g[2], v[3] = a * g[4];
+    alpha[k] = a;
+    degree[piece.inner] += a, degree[n_in + piece.outer] += a;
+  }
+  if (p.multipliers.size() != 4 * n) p.multipliers.assign(4 * n, 0.0);
+  // M x = sum over pieces touching each face of alpha_k (x_i + x_j): the signless Laplacian of
+  // the bipartite overlap graph, positive semi-definite, its null space (1 on inner, -1 on
+  // outer) orthogonal to every right-hand side below (both sides are closed surfaces).
+  auto apply = [&](const std::vector<double>& x, std::vector<double>& y) {
+    std::fill(y.begin(), y.end(), 0.0);
+    for (std::size_t k = 0; k < n_pieces; ++k) {
+      const std::size_t i = p.overlap.pieces[k].inner, j = n_in + p.overlap.pieces[k].outer;
+      const double s = alpha[k] * (x[i] + x[j]);
+      y[i] += s, y[j] += s;
+    }
+  };
+  std::vector<double> b(n), x(n), r(n), d(n), q(n);
+  // The overlap graph has one component per part (side, caps): each has a null vector, 1 on
+  // its inner faces and -1 on its outer ones. Their parts of b are each part's mismatch of
+  // the two sides' total vectors (the rims' different polygons): not closable by pieces of
+  // that part, so left out (least squares), as is the drift of r.
+  std::vector<std::uint8_t> part(n);
+  for (std::size_t i = 0; i < n_in; ++i) part[i] = static_cast<std::uint8_t>(p.overlap.inner_part[i]);
+  for (std::size_t j = 0; j < n_out; ++j) part[n_in + j] = static_cast<std::uint8_t>(p.overlap.outer_part[j]);
+  auto project = [&](std::vector<double>& v) {
+    double s[surface_part_count] = {}, count[surface_part_count] = {};
+    for (std::size_t i = 0; i < n; ++i) s[part[i]] += i < n_in ? v[i] : -v[i], count[part[i]] += 1.0;
+    for (std::size_t i = 0; i < n; ++i) {
+      const double m = count[part[i]] > 0 ? s[part[i]] / count[part[i]] : 0.0;
+      v[i] -= i < n_in ? m : -m;
+    }
+  };
+  for (int c = 0; c < 4; ++c) {
+    // Inner faces: their pieces already sum to their own vector (weights sum to 1): residual 0
+    // up to round-off, kept in the system. Outer faces: their pieces must sum to minus theirs.
+    std::fill(b.begin(), b.end(), 0.0);
+    for (std::size_t k = 0; k < n_pieces; ++k) {
+      const double vk = p.piece_vectors[4 * k + c];
+      b[p.overlap.pieces[k].inner] -= vk, b[n_in + p.overlap.pieces[k].outer] -= vk;
+    }
+    for (std::size_t i = 0; i < n_in; ++i) {
+      const double* g = g_in + 5 * i;
+      b[i] += g[3] * (c < 3 ? g[c] : g[4]);
+    }
+    for (std::size_t j = 0; j < n_out; ++j) {
+      const double* g = g_out + 5 * j;
+      b[n_in + j] -= g[3] * (c < 3 ? g[c] : g[4]);
+    }
+    project(b);
+    // Conjugate gradients from the last step's multipliers, to 1e-13 of the defects' size.
+    for (std::size_t i = 0; i < n; ++i) x[i] = p.multipliers[c * n + i];
+    apply(x, q);
+    double rr = 0.0, bb = 0.0;
+    for (std::size_t i = 0; i < n; ++i) r[i] = b[i] - q[i], bb += b[i] * b[i];
+    project(r);
+    for (std::size_t i = 0; i < n; ++i) d[i] = r[i], rr += r[i] * r[i];
+    const double target = 1e-26 * bb;
+    for (int it = 0; it < 4000 && rr > target; ++it) {
+      apply(d, q);
+      double dq = 0.0;
+      for (std::size_t i = 0; i < n; ++i) dq += d[i] * q[i];
+      if (!(dq > 0.0)) break;
+      const double step = rr / dq;
+      double rr_new = 0.0;
+      for (std::size_t i = 0; i < n; ++i) x[i] += step * d[i], r[i] -= step * q[i];
+      project(r);
+      for (std::size_t i = 0; i < n; ++i) rr_new += r[i] * r[i];
+      for (std::size_t i = 0; i < n; ++i) d[i] = r[i] + (rr_new / rr) * d[i];
+      rr = rr_new;
+    }
+    for (std::size_t i = 0; i < n; ++i) p.multipliers[c * n + i] = x[i];
+    for (std::size_t k = 0; k < n_pieces; ++k)
+      p.piece_vectors[4 * k + c] +=
+          alpha[k] * (x[p.overlap.pieces[k].inner] + x[n_in + p.overlap.pieces[k].outer]);
+  }
+}
+
 void SlidingInterfaces::add_piece_fluxes(const SchemeParams& prm, Field5& res, std::vector<double>& spectral) const {
   const auto t0 = std::chrono::steady_clock::now();
   for (const Pair& p : pairs_)
@@ -303,10 +400,10 @@ void SlidingInterfaces::add_piece_fluxes(const SchemeParams& prm, Field5& res, s
       const OverlapPiece& piece = p.overlap.pieces[k];
       const FaceIdx fi = p.in.local[piece.inner], fj = p.out.local[piece.outer];
       if (fi == not_here && fj == not_here) continue;
-      // The inner face's geometry, the same numbers on every rank that holds one of the faces.
-      const double* g = &inner_geometry_[p.geometry_offset + 5 * piece.inner];
-      const double area = g[3] * p.w_inner[k];
-      const FaceFrame frame{{g[0], g[1], g[2]}, area, g[4]};
+      // The piece's closed space-time area vector, the same on every rank that holds a face.
+      const double* v = &p.piece_vectors[4 * k];
+      const double area = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+      const FaceFrame frame{{v[0] / area, v[1] / area, v[2] / area}, area, v[3] / area};
       const FaceFlux flux = roe_flux(primitive_at(state_of(p, true, piece.inner)),
                                      primitive_at(state_of(p, false, piece.outer)), frame, prm.roe);
       if (fi != not_here) {

@@ -6,10 +6,14 @@
 // every face pair (i, j) is recomputed (interface/interface_overlap.hpp) and
 //   - ghost states follow the references' eq. (4): q_b,i = sum_j w_ij q_j, w_ij = S_ij / S_i,
 //     on both sides (each face keeps its own Roe flux: a uniform flow stays uniform exactly), or
-//   - with `conservative`, the flux is computed once per overlap piece, on the inner face's
-//     geometry with area S_ij, and given to both cells with opposite signs: mass, momentum and
-//     energy then cross the interface exactly (the outer cells' closure is off by the facets'
-//     mismatch, so a uniform flow is kept only to that).
+//   - with `conservative`, the flux is computed once per overlap piece and given to both cells
+//     with opposite signs: mass, momentum and energy cross the interface exactly. A piece's
+//     space-time area vector starts as its share of the inner face's, (S_i n_i, S_i vn_i) w_ij;
+//     the two sides' facets are different chords of the surface, so the outer faces' sums miss
+//     their own vectors by O(h / R) (a uniform flow drifted 7 % in a revolution). The smallest
+//     area-weighted correction c_ij = a_ij (l_i + m_j) that restores every face's sum on both
+//     sides (a graph-Laplacian system on the overlap graph, solved by conjugate gradients)
+//     closes every cell, so a uniform flow stays uniform too.
 // q_j is the other side's cell state for the gradients, then its reconstructed face state for
 // the fluxes. The turn angle comes from the zones' poses, about the interface axis.
 // On a partition each rank holds the faces of its own cells: the sides' faces are gathered
@@ -100,7 +104,9 @@ class SlidingInterfaces {
     std::vector<std::uint32_t> by_outer;   // pieces ordered by outer face
     std::vector<std::uint32_t> outer_offset;
     std::size_t state_offset = 0;          // of its faces' states in states_: inner, then outer
-    std::size_t geometry_offset = 0;       // of its inner faces' (n, area, vn) in inner_geometry_
+    std::size_t geometry_offset = 0;       // of its faces' (n, area, vn) in face_geometry_: inner, then outer
+    std::vector<double> piece_vectors;     // conservative: 4 per piece, (n A, vn A) closed on both sides
+    std::vector<double> multipliers;       // the last solve's l_i, m_j per component (the next one's guess)
   };
   [[nodiscard]] std::size_t state_index(const Pair& p, bool inner, std::uint32_t g) const noexcept {
     return p.state_offset + 5 * (inner ? g : p.in.local.size() + g);
@@ -113,7 +119,8 @@ class SlidingInterfaces {
   Exchange* exchange_;
   std::vector<Pair> pairs_;
   std::vector<double> states_;          // 5 primitives per face of every side, gathered
-  std::vector<double> inner_geometry_;  // nx ny nz area vn per inner face, gathered
+  std::vector<double> face_geometry_;  // nx ny nz area vn per face of every side, gathered
+  void close_pieces(Pair& p);
   mutable InterfaceTiming timing_;
 };
 

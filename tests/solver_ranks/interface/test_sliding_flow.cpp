@@ -109,13 +109,15 @@ TEST(SlidingFlow, GhostStatesSampleTheOtherSideWhereTheFaceIsNow) {
 // A uniform flow through both turning zones over a full revolution of each: every cell keeps
 // the free stream to round-off (each face's flux sees the same state on both sides, and every
 // cell's space-time control volume closes, whatever its zone's motion).
-TEST(SlidingFlow, UniformFlowStaysUniformOverAFullRevolution) {
+namespace {
+
+double uniform_flow_deviation(bool conservative) {
   const fs::Mesh mesh = fs::build_mesh(raw_two_zones());
   const fs::GasParams gas{};
   const fs::Primitive wind{1.0, 0.25, -0.1, 0.15, 1.0 / gas.gamma};
   fs::FlowSolver solver(mesh, fs::SchemeParams{}, fs::DualTimeParams{.cfl = 2.0, .max_inner = 3, .tolerance = 1e-30},
                         fs::BoundaryData{wind});
-  solver.set_interfaces(axes(), false);
+  solver.set_interfaces(axes(), conservative);
   const double omega = 0.3 / 0.9;  // tip Mach 0.3
   const int steps = 24;
   const double dt = 2.0 * std::numbers::pi / omega / steps;
@@ -128,8 +130,20 @@ TEST(SlidingFlow, UniformFlowStaysUniformOverAFullRevolution) {
     worst = std::max({worst, std::abs(w.rho - wind.rho), std::abs(w.u - wind.u), std::abs(w.v - wind.v),
                       std::abs(w.w - wind.w), std::abs(w.p - wind.p)});
   }
-  std::printf("uniform flow after one revolution (%d steps): max deviation %.3e\n", steps, worst);
-  EXPECT_LT(worst, 1e-12);
+  std::printf("uniform flow after one revolution (%d steps, %s): max deviation %.3e\n", steps,
+              conservative ? "conservative" : "eq. (4) ghosts", worst);
+  return worst;
+}
+
+}  // namespace
+
+TEST(SlidingFlow, UniformFlowStaysUniformOverAFullRevolution) { EXPECT_LT(uniform_flow_deviation(false), 1e-12); }
+
+// The conservative pieces' area vectors are closed on both sides except for each part's rim
+// mismatch (the two sides' rim polygons differ), which pieces of one part cannot carry: a
+// uniform flow drifts by that, 2e-5 in a revolution (7e-2 without the closing correction).
+TEST(SlidingFlow, ConservativePiecesKeepAUniformFlowToTheRimMismatch) {
+  EXPECT_LT(uniform_flow_deviation(true), 1e-4);
 }
 
 namespace {

@@ -18,7 +18,8 @@ namespace ft = flightsim::solver::testing;
 namespace {
 
 const fs::Mesh& global_mesh() {
-  static const fs::Mesh m = ft::shared_test_mesh("two_zones", ft::write_two_zone_mesh);
+  static const fs::Mesh m =
+      ft::shared_test_mesh("two_zones", [](const std::filesystem::path& p) { ft::write_two_zone_mesh(p); });
   return m;
 }
 

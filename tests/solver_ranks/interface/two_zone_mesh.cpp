@@ -21,9 +21,12 @@ const Rotor rotors[] = {{"A", {-1.3, 0.0, 0.0}, {0.0, 1.0, 0.0}},
 
 }  // namespace
 
-void write_two_zone_mesh(const std::filesystem::path& file) {
+namespace {
+
+void write_mesh(const std::filesystem::path& file, bool conformal, double size) {
   namespace mg = flightsim::meshgen;
   mg::MeshRequest req;
+  req.conformal_zones = conformal;
   req.name = "sliding_test";
   req.body = mg::BodyShape::none;
   req.reference_length_m = 1.0;
@@ -34,10 +37,16 @@ void write_two_zone_mesh(const std::filesystem::path& file) {
     spec.radius_m = 0.9, spec.blades = 3, spec.root_chord_m = 0.1, spec.tip_chord_m = 0.1, spec.root_cutout = 0.2;
     req.rotors.push_back(mg::rotor_zone_spec(spec, {.resolved = false}));
   }
-  req.sizes = {.body_m = 0.0, .blade_m = 0.0, .interface_m = 0.16, .far_m = 1.2, .growth = 0.4, .disk_layers = 2,
-               .far_field_radius_m = 4.0};
+  req.sizes = {.body_m = 0.0, .blade_m = 0.0, .interface_m = 0.16 * size, .far_m = 1.2, .growth = 0.4 * size,
+               .disk_layers = 2, .far_field_radius_m = 4.0};
   (void)mg::generate_mesh(req, file);
 }
+
+}  // namespace
+
+void write_two_zone_mesh(const std::filesystem::path& file) { write_mesh(file, false, 1.0); }
+void write_two_zone_mesh(const std::filesystem::path& file, double size) { write_mesh(file, false, size); }
+void write_two_zone_conformal_mesh(const std::filesystem::path& file, double size) { write_mesh(file, true, size); }
 
 std::vector<InterfaceAxis> two_zone_axes() {
   std::vector<InterfaceAxis> a;

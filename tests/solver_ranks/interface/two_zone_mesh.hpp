@@ -12,6 +12,10 @@
 namespace flightsim::solver::testing {
 
 void write_two_zone_mesh(const std::filesystem::path& file);
+// The same geometry in one conformal mesh (the zones share their surfaces' nodes), the
+// reference without sliding interfaces; `size` scales the interface size and the growth.
+void write_two_zone_conformal_mesh(const std::filesystem::path& file, double size = 1.0);
+void write_two_zone_mesh(const std::filesystem::path& file, double size);
 std::vector<InterfaceAxis> two_zone_axes();
 // Zone poses at time t: the body at rest, each rotor zone turned by omega t about its axis.
 std::vector<RigidPose> two_zone_poses(const Mesh& mesh, double t, double omega);
