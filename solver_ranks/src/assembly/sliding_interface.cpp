@@ -321,75 +321,91 @@ void SlidingInterfaces::close_pieces(Pair& p) {
     degree[piece.inner] += a, degree[n_in + piece.outer] += a;
   }
   if (p.multipliers.size() != 4 * n) p.multipliers.assign(4 * n, 0.0);
-  // M x = sum over pieces touching each face of alpha_k (x_i + x_j): the signless Laplacian of
-  // the bipartite overlap graph, positive semi-definite, its null space (1 on inner, -1 on
-  // outer) orthogonal to every right-hand side below (both sides are closed surfaces).
+  // M x = sum over the pieces touching each face of alpha_k (x_i + x_j): the signless Laplacian
+  // of the bipartite overlap graph, positive semi-definite. Four right-hand sides (n A and
+  // vn A) solved together, interleaved per face, so that each pass over the pieces serves all.
   auto apply = [&](const std::vector<double>& x, std::vector<double>& y) {
     std::fill(y.begin(), y.end(), 0.0);
     for (std::size_t k = 0; k < n_pieces; ++k) {
       const std::size_t i = p.overlap.pieces[k].inner, j = n_in + p.overlap.pieces[k].outer;
-      const double s = alpha[k] * (x[i] + x[j]);
-      y[i] += s, y[j] += s;
+      for (int c = 0; c < 4; ++c) {
+        const double s = alpha[k] * (x[4 * i + c] + x[4 * j + c]);
+        y[4 * i + c] += s, y[4 * j + c] += s;
+      }
     }
   };
-  std::vector<double> b(n), x(n), r(n), d(n), q(n);
-  // The overlap graph has one component per part (side, caps): each has a null vector, 1 on
-  // its inner faces and -1 on its outer ones. Their parts of b are each part's mismatch of
-  // the two sides' total vectors (the rims' different polygons): not closable by pieces of
-  // that part, so left out (least squares), as is the drift of r.
+  // The graph has one component per part (side, caps), each with a null vector, 1 on its inner
+  // faces and -1 on its outer ones. Their parts of b are each part's mismatch of the two sides'
+  // totals (the rims' different polygons), which that part's pieces cannot carry: left out
+  // (least squares), as is the drift of r.
   std::vector<std::uint8_t> part(n);
   for (std::size_t i = 0; i < n_in; ++i) part[i] = static_cast<std::uint8_t>(p.overlap.inner_part[i]);
   for (std::size_t j = 0; j < n_out; ++j) part[n_in + j] = static_cast<std::uint8_t>(p.overlap.outer_part[j]);
   auto project = [&](std::vector<double>& v) {
-    double s[surface_part_count] = {}, count[surface_part_count] = {};
-    for (std::size_t i = 0; i < n; ++i) s[part[i]] += i < n_in ? v[i] : -v[i], count[part[i]] += 1.0;
+    double s[surface_part_count][4] = {}, count[surface_part_count] = {};
     for (std::size_t i = 0; i < n; ++i) {
-      const double m = count[part[i]] > 0 ? s[part[i]] / count[part[i]] : 0.0;
-      v[i] -= i < n_in ? m : -m;
+      for (int c = 0; c < 4; ++c) s[part[i]][c] += i < n_in ? v[4 * i + c] : -v[4 * i + c];
+      count[part[i]] += 1.0;
     }
+    for (std::size_t i = 0; i < n; ++i)
+      for (int c = 0; c < 4; ++c) {
+        const double m = s[part[i]][c] / count[part[i]];
+        v[4 * i + c] -= i < n_in ? m : -m;
+      }
   };
-  for (int c = 0; c < 4; ++c) {
-    // Inner faces: their pieces already sum to their own vector (weights sum to 1): residual 0
-    // up to round-off, kept in the system. Outer faces: their pieces must sum to minus theirs.
-    std::fill(b.begin(), b.end(), 0.0);
-    for (std::size_t k = 0; k < n_pieces; ++k) {
+  // b: inner faces' own vectors minus their pieces' (zero up to round-off: the weights sum to
+  // 1); outer faces: minus their own vectors minus their pieces'.
+  std::vector<double> b(4 * n, 0.0), x(p.multipliers), r(4 * n), d(4 * n), q(4 * n), z(4 * n);
+  for (std::size_t k = 0; k < n_pieces; ++k)
+    for (int c = 0; c < 4; ++c) {
       const double vk = p.piece_vectors[4 * k + c];
-      b[p.overlap.pieces[k].inner] -= vk, b[n_in + p.overlap.pieces[k].outer] -= vk;
+      b[4 * p.overlap.pieces[k].inner + c] -= vk, b[4 * (n_in + p.overlap.pieces[k].outer) + c] -= vk;
     }
-    for (std::size_t i = 0; i < n_in; ++i) {
-      const double* g = g_in + 5 * i;
-      b[i] += g[3] * (c < 3 ? g[c] : g[4]);
-    }
-    for (std::size_t j = 0; j < n_out; ++j) {
-      const double* g = g_out + 5 * j;
-      b[n_in + j] -= g[3] * (c < 3 ? g[c] : g[4]);
-    }
-    project(b);
-    // Conjugate gradients from the last step's multipliers, to 1e-13 of the defects' size.
-    for (std::size_t i = 0; i < n; ++i) x[i] = p.multipliers[c * n + i];
-    apply(x, q);
-    double rr = 0.0, bb = 0.0;
-    for (std::size_t i = 0; i < n; ++i) r[i] = b[i] - q[i], bb += b[i] * b[i];
+  for (std::size_t i = 0; i < n; ++i) {
+    const double* g = i < n_in ? g_in + 5 * i : g_out + 5 * (i - n_in);
+    const double sign = i < n_in ? 1.0 : -1.0;
+    for (int c = 0; c < 4; ++c) b[4 * i + c] += sign * g[3] * (c < 3 ? g[c] : g[4]);
+  }
+  project(b);
+  // Conjugate gradients preconditioned by the degrees (Jacobi), from the last step's
+  // multipliers, to 1e-6 of each component's defects: the closure then holds to 1e-6 of the
+  // O(h / R) facet mismatch, far below the rim mismatch left anyway.
+  apply(x, q);
+  double bb[4] = {}, rr[4] = {}, rz[4] = {};
+  for (std::size_t i = 0; i < 4 * n; ++i) r[i] = b[i] - q[i], bb[i % 4] += b[i] * b[i];
+  project(r);
+  auto precondition = [&](double* rz_out, double* rr_out) {
+    for (int c = 0; c < 4; ++c) rz_out[c] = 0.0, rr_out[c] = 0.0;
+    for (std::size_t i = 0; i < n; ++i)
+      for (int c = 0; c < 4; ++c) {
+        const std::size_t m = 4 * i + c;
+        z[m] = degree[i] > 0.0 ? r[m] / degree[i] : 0.0;
+        rz_out[c] += r[m] * z[m], rr_out[c] += r[m] * r[m];
+      }
+  };
+  precondition(rz, rr);
+  d = z;
+  auto converged = [&] {
+    for (int c = 0; c < 4; ++c)
+      if (rr[c] > 1e-12 * bb[c]) return false;
+    return true;
+  };
+  for (int it = 0; it < 2000 && !converged(); ++it) {
+    apply(d, q);
+    double dq[4] = {}, step[4];
+    for (std::size_t i = 0; i < 4 * n; ++i) dq[i % 4] += d[i] * q[i];
+    for (int c = 0; c < 4; ++c) step[c] = dq[c] > 0.0 ? rz[c] / dq[c] : 0.0;
+    for (std::size_t i = 0; i < 4 * n; ++i) x[i] += step[i % 4] * d[i], r[i] -= step[i % 4] * q[i];
     project(r);
-    for (std::size_t i = 0; i < n; ++i) d[i] = r[i], rr += r[i] * r[i];
-    const double target = 1e-26 * bb;
-    for (int it = 0; it < 4000 && rr > target; ++it) {
-      apply(d, q);
-      double dq = 0.0;
-      for (std::size_t i = 0; i < n; ++i) dq += d[i] * q[i];
-      if (!(dq > 0.0)) break;
-      const double step = rr / dq;
-      double rr_new = 0.0;
-      for (std::size_t i = 0; i < n; ++i) x[i] += step * d[i], r[i] -= step * q[i];
-      project(r);
-      for (std::size_t i = 0; i < n; ++i) rr_new += r[i] * r[i];
-      for (std::size_t i = 0; i < n; ++i) d[i] = r[i] + (rr_new / rr) * d[i];
-      rr = rr_new;
-    }
-    for (std::size_t i = 0; i < n; ++i) p.multipliers[c * n + i] = x[i];
-    for (std::size_t k = 0; k < n_pieces; ++k)
-      p.piece_vectors[4 * k + c] +=
-          alpha[k] * (x[p.overlap.pieces[k].inner] + x[n_in + p.overlap.pieces[k].outer]);
+    double rz_new[4];
+    precondition(rz_new, rr);
+    for (std::size_t i = 0; i < 4 * n; ++i) d[i] = z[i] + (rz[i % 4] > 0.0 ? rz_new[i % 4] / rz[i % 4] : 0.0) * d[i];
+    for (int c = 0; c < 4; ++c) rz[c] = rz_new[c];
+  }
+  p.multipliers = x;
+  for (std::size_t k = 0; k < n_pieces; ++k) {
+    const std::size_t i = p.overlap.pieces[k].inner, j = n_in + p.overlap.pieces[k].outer;
+    for (int c = 0; c < 4; ++c) p.piece_vectors[4 * k + c] += alpha[k] * (x[4 * i + c] + x[4 * j + c]);
   }
 }
 
