@@ -114,11 +114,13 @@ TEST(SlidingInterfaceAcoustics, APulseCrossesATurningZoneWithLittleReflection) {
   std::printf("let through (peak below / conformal's): conservative %.3f, eq. (4) ghosts %.3f, walls %.3f\n",
               max_abs(conservative.below) / through, max_abs(ghosts.below) / through, max_abs(walls.below) / through);
   EXPECT_GT(through, 1e-4);  // the pulse reaches the lower probe
-  // Bound: 6 % of the incident peak (measured 2.4-3.5 %; the conformal mesh's own 2-10 %).
+  // Bound: 10 % of the incident peak, what the conformal mesh itself gives at worst (measured
+  // 2.4-5.4 % over runs: Gmsh's meshes differ run to run; the conformal mesh's own 2-10 %).
   for (const Signals* s : {&conservative, &ghosts}) {
-    EXPECT_LT(reflection(*s), 0.06);
+    EXPECT_LT(reflection(*s), 0.10);
     EXPECT_NEAR(max_abs(s->below) / through, 1.0, 0.2);
   }
-  // The check can see a blocked interface (measured 0.27-0.34, 10 times the interface's).
-  EXPECT_GT(reflection(walls), 4.0 * reflection(conservative));
+  // The check can see a blocked interface (measured 0.27-0.34, 6-10 times the interface's).
+  EXPECT_GT(reflection(walls), 3.0 * reflection(conservative));
+  EXPECT_GT(reflection(walls), 0.15);
 }
