@@ -15,10 +15,9 @@ namespace flightsim::solver::testing {
 
 Mesh hover_mesh(int n) {
   const double h = 1.0 / n;
-  const double big = std::getenv("HOVER_BIG") ? std::atof(std::getenv("HOVER_BIG")) : 1.0;
-  const auto xz = stretched_coordinates(-8.0 * big, -h * std::ceil(1.25 * n), h * std::ceil(1.25 * n), 8.0 * big, h, 1.2);
+  const auto xz = stretched_coordinates(-8.0, -h * std::ceil(1.25 * n), h * std::ceil(1.25 * n), 8.0, h, 1.2);
   // Whole cells from -(3 n + 1/2) h to (n/2 + 1/2) h: cell centres on y = 0.
-  const auto y = stretched_coordinates(-14.0 * big, -(3 * n + 0.5) * h, (n / 2 + 0.5) * h, 8.0 * big, h, 1.2);
+  const auto y = stretched_coordinates(-14.0, -(3 * n + 0.5) * h, (n / 2 + 0.5) * h, 8.0, h, 1.2);
   return build_mesh(hex_grid(xz, y, xz));
 }
 
