@@ -243,10 +243,10 @@ void SlidingInterfaces::update(std::span<const RigidPose> zone_poses, const Grid
     p.by_outer.resize(p.overlap.pieces.size());
     std::vector<std::uint32_t> fill(p.outer_offset.begin(), p.outer_offset.end() - 1);
     for (std::uint32_t k = 0; k < p.overlap.pieces.size(); ++k) p.by_outer[fill[p.overlap.pieces[k].outer]++] = k;
-    for (const bool inner : {true, false}) {
-      const SideFaces& side = inner ? p.in : p.out;
-      const FaceIdx begin = mesh_.patches[inner ? p.patches.inner_patch : p.patches.outer_patch].begin;
-      const std::size_t base = p.geometry_offset + (inner ? 0 : 5 * p.in.local.size());
+    for (const bool is_inner : {true, false}) {
+      const SideFaces& side = is_inner ? p.in : p.out;
+      const FaceIdx begin = mesh_.patches[is_inner ? p.patches.inner_patch : p.patches.outer_patch].begin;
+      const std::size_t base = p.geometry_offset + (is_inner ? 0 : 5 * p.in.local.size());
       for (std::size_t k = 0; k < side.global.size(); ++k) {
         const FaceIdx f = begin + static_cast<FaceIdx>(k);
         double* g = &face_geometry_[base + 5 * side.global[k]];
