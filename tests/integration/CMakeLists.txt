@@ -22,6 +22,12 @@ if(TARGET bench_viewer)
   set_tests_properties(bench_viewer_smoke PROPERTIES LABELS integration
     PASS_REGULAR_EXPRESSION "\"width\": [0-9]+.*\"height\": [0-9]+.*\"lattice_points\": [0-9]+.*\"ms_per_frame\": [0-9.]+")
 endif()
+if(TARGET interface_bench)
+  add_test(NAME bench_interface_smoke COMMAND flightsim bench interface --quick)
+  set_tests_properties(bench_interface_smoke PROPERTIES LABELS integration RUN_SERIAL TRUE
+    ENVIRONMENT "FLIGHTSIM_MESH_CACHE=${CMAKE_BINARY_DIR}/mesh-cache-bench"
+    PASS_REGULAR_EXPRESSION "\"interface_share\": [0-9.]+.*\"conservative_interface_share\": [0-9.]+")
+endif()
 if(TARGET recorder)
   add_test(NAME bench_recorder_smoke COMMAND flightsim bench recorder --quick)
   set_tests_properties(bench_recorder_smoke PROPERTIES LABELS integration RUN_SERIAL TRUE
