@@ -55,6 +55,7 @@ target_link_libraries(solver_ranks PRIVATE flightsim_solver_bridge flightsim::sc
 if(TARGET flightsim::meshgen)
   add_executable(flightsim_spin app/rotor_spin_main.cpp)
   target_link_libraries(flightsim_spin PRIVATE flightsim::solver flightsim::meshgen CLI11::CLI11 MPI::MPI_CXX flightsim::warnings)
+  target_compile_definitions(flightsim_spin PRIVATE FLIGHTSIM_AIRFOIL_DIR="${PROJECT_SOURCE_DIR}/configs/airfoils")
 endif()
 
 # `flightsim bench interface` (DESIGN §6): meshes through meshgen's cache; one JSON line last.

@@ -7,6 +7,8 @@
 //          [--revolutions 1] [--steps-per-rev 180] [--output-every 30] [--conservative]
 #include "mesh/gmsh_reader.hpp"
 #include "motion/turning_zones.hpp"
+#include "rotor/hover_bemt.hpp"
+#include "rotor/polar_file.hpp"
 #include "rotor/resolved_rotor_loads.hpp"
 #include "run/flow_run.hpp"
 
@@ -131,10 +133,22 @@ int spin(int argc, char** argv, int rank) {
   if (rank == 0) {
     double thrust = 0.0;
     for (std::size_t k = 0; k < rotors.size(); ++k) thrust += sums[2 * k];
+    // The blade-element momentum theory reference for the same blades in hover (SI).
+    double bemt = 0.0;
+    for (const auto& spec : aircraft.rotors) {
+      if (!rotor.empty() && spec.name != rotor) continue;
+      const fs::AirfoilPolar polar =
+          fs::read_polar_csv(fs::find_polar_file(spec.airfoil, aircraft.source_file, {FLIGHTSIM_AIRFOIL_DIR}));
+      const fs::HoverRotor hr{.blades = spec.blades, .radius = spec.radius_m, .root_cutout = spec.root_cutout,
+                              .root_chord = spec.root_chord_m, .tip_chord = spec.tip_chord_m,
+                              .collective = spec.collective_rad, .twist = spec.twist_rad, .polar = &polar};
+      bemt += fs::hover_bemt(hr, scales.rho_kg_m3, spec.hover_rpm * 2.0 * std::numbers::pi / 60.0).thrust;
+    }
     std::printf("{\"mesh\": \"%s\", \"cells\": %llu, \"rotors\": %zu, \"ranks\": %d, \"steps\": %d, \"revolutions\": %.3g, "
-                "\"wall_s\": %.1f, \"s_per_step\": %.3f, \"total_thrust_n\": %.2f, \"interface_s\": %.2f}\n",
+                "\"wall_s\": %.1f, \"s_per_step\": %.3f, \"total_thrust_n\": %.2f, \"bemt_thrust_n\": %.2f, "
+                "\"interface_s\": %.2f}\n",
                 req.name.c_str(), static_cast<unsigned long long>(run.global_cells()), rotors.size(), run.ranks(), steps,
-                revolutions, wall, wall / steps, thrust * scales.force_n(), solver.interfaces()->timing().total_s());
+                revolutions, wall, wall / steps, thrust * scales.force_n(), bemt, solver.interfaces()->timing().total_s());
   }
   return 0;
 }

@@ -116,6 +116,10 @@ target_compile_definitions(test_solver_blade_element PRIVATE FLIGHTSIM_SOURCE_DI
 flightsim_solver_mpi_test(test_solver_actuator_disk SOURCES rotor/test_actuator_disk.cpp RANKS 1 2 3)
 target_compile_definitions(test_solver_actuator_disk PRIVATE FLIGHTSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
+flightsim_add_gtest(test_solver_hover_bemt
+  SOURCES rotor/test_hover_bemt.cpp
+  LIBS flightsim::solver_numerics)
+
 flightsim_add_gtest(test_solver_rotor_descent_long
   SOURCES rotor/test_vortex_ring_long.cpp
   LIBS flightsim_solver_rotor_cases
