@@ -59,20 +59,13 @@ InterfaceOverlap compute_overlap(const InterfaceSide& inner, const InterfaceSide
   }
   const std::size_t n_inner = inner.face_count(), n_outer = outer.face_count();
   InterfaceOverlap out;
-  out.inner_param_area.resize(n_inner);
-  out.inner_part.resize(n_inner);
-  out.inner_uncovered.resize(n_inner);
-  for (std::size_t i = 0; i < n_inner; ++i) {
-    out.inner_param_area[i] = inner.param_area(i);
-    out.inner_part[i] = inner.part(i);
-  }
-  out.outer_param_area.resize(n_outer);
-  out.outer_part.resize(n_outer);
-  out.outer_uncovered.resize(n_outer);
-  for (std::size_t j = 0; j < n_outer; ++j) {
-    out.outer_param_area[j] = outer.param_area(j);
-    out.outer_part[j] = outer.part(j);
-  }
+  auto describe = [](const InterfaceSide& side, std::vector<double>& area, std::vector<SurfacePart>& part,
+                     std::vector<double>& uncovered) {
+    area.resize(side.face_count()), part.resize(side.face_count()), uncovered.resize(side.face_count());
+    for (std::size_t f = 0; f < side.face_count(); ++f) area[f] = side.param_area(f), part[f] = side.part(f);
+  };
+  describe(inner, out.inner_param_area, out.inner_part, out.inner_uncovered);
+  describe(outer, out.outer_param_area, out.outer_part, out.outer_uncovered);
   // A face of one mesh meets a few faces of the other: about 6 to 10 for similar sizes.
   out.pieces.reserve(8 * std::max(n_inner, n_outer));
 
