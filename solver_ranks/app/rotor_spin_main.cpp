@@ -4,7 +4,7 @@
 // resolved blades). Meshes through meshgen's cache on rank 0, writes the VTU series and a CSV
 // of each rotor's thrust and torque every step, and prints a summary line as JSON.
 //   mpirun -np 2 flightsim_spin AIRCRAFT.yaml --out DIR [--preset coarse] [--rotor NAME]
-//          [--revolutions 1] [--steps-per-rev 180] [--output-every 30] [--conservative]
+//          [--revolutions 1] [--steps-per-rev 180] [--output-every 30] [--inner 4] [--conservative]
 #include "mesh/gmsh_reader.hpp"
 #include "motion/turning_zones.hpp"
 #include "rotor/hover_bemt.hpp"
@@ -43,7 +43,7 @@ int spin(int argc, char** argv, int rank) {
   CLI::App app{"Resolved rotors turning at hover rpm behind sliding interfaces (flightsim_spin)"};
   std::string aircraft_file, out_dir, preset = "coarse", rotor;
   double revolutions = 1.0;
-  int steps_per_rev = 180, output_every = 30;
+  int steps_per_rev = 180, output_every = 30, inner = 4;
   bool conservative = false;
   app.add_option("aircraft", aircraft_file, "aircraft file (YAML)")->required();
   app.add_option("--out", out_dir, "output folder (VTU series, loads.csv)")->required();
@@ -52,6 +52,8 @@ int spin(int argc, char** argv, int rank) {
   app.add_option("--revolutions", revolutions, "of the fastest rotor");
   app.add_option("--steps-per-rev", steps_per_rev, "physical steps per revolution")->check(CLI::PositiveNumber);
   app.add_option("--output-every", output_every, "VTU every K steps")->check(CLI::PositiveNumber);
+  app.add_option("--inner", inner, "dual-time inner iterations per step, at most (as the flights: 4)")
+      ->check(CLI::PositiveNumber);
   app.add_flag("--conservative", conservative, "fluxes per overlap piece instead of eq. (4) ghost states");
   try {
     app.parse(argc, argv);
@@ -77,7 +79,7 @@ int spin(int argc, char** argv, int rank) {
   const fs::ReferenceScales scales{.length_m = 1.0};  // the mesh is in metres
   const fs::Primitive still{1.0, 0.0, 0.0, 0.0, 1.0 / 1.4};
   fs::FlowRun run(fs::load_gmsh_mesh(mesh_path), MPI_COMM_WORLD, fs::SchemeParams{},
-                  fs::DualTimeParams{.cfl = 2.5, .max_inner = 4, .tolerance = 1e-2}, fs::BoundaryData{still},
+                  fs::DualTimeParams{.cfl = 2.5, .max_inner = inner, .tolerance = 1e-2}, fs::BoundaryData{still},
                   {.dir = std::filesystem::path(out_dir) / "flow", .scales = scales});
   fs::FlowSolver& solver = run.solver();
   const fs::Mesh& mesh = run.mesh();
