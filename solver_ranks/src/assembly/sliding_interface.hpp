@@ -10,10 +10,11 @@
 //     with opposite signs: mass, momentum and energy cross the interface exactly. A piece's
 //     space-time area vector starts as its share of the inner face's, (S_i n_i, S_i vn_i) w_ij;
 //     the two sides' facets are different chords of the surface, so the outer faces' sums miss
-//     their own vectors by O(h / R) (a uniform flow drifted 7 % in a revolution). The smallest
+//     their own vectors by O(h / R) (a uniform flow drifted 7e-2 in a revolution). The smallest
 //     area-weighted correction c_ij = a_ij (l_i + m_j) that restores every face's sum on both
 //     sides (a graph-Laplacian system on the overlap graph, solved by conjugate gradients)
-//     closes every cell, so a uniform flow stays uniform too.
+//     closes every cell but for each part's rim mismatch (side and caps are separate graphs,
+//     and the two sides' rim polygons differ): a uniform flow then drifts 2e-5 a revolution.
 // q_j is the other side's cell state for the gradients, then its reconstructed face state for
 // the fluxes. The turn angle comes from the zones' poses, about the interface axis.
 // On a partition each rank holds the faces of its own cells: the sides' faces are gathered
