@@ -35,6 +35,8 @@ FlowSolver::FlowSolver(const Mesh& mesh, const SchemeParams& scheme, const DualT
   for (CellIdx c = 0; c < mesh_.n_cells() && !mesh_.node_zone.empty(); ++c)
     for (std::uint32_t k = mesh_.cells.node_offset[c]; k < mesh_.cells.node_offset[c + 1]; ++k)
       if (mesh_.node_zone[mesh_.cells.nodes[k]] == shared_zone_node) zone_shares_nodes_[mesh_.cells.zone[c]] = true;
+  for (const Patch& p : mesh_.patches)
+    if (p.kind == BoundaryKind::interface && uncoupled_interface_.empty()) uncoupled_interface_ = p.name;
 }
 
 void FlowSolver::set_interfaces(std::span<const InterfaceAxis> axes, bool conservative) {
@@ -69,14 +71,18 @@ void FlowSolver::check_zone_poses(std::span<const RigidPose> poses) const {
                                   "and cannot move apart from zone \"" + mesh_.zones[0] + "\"");
 }
 
-void FlowSolver::set_zone_poses(std::span<const RigidPose> zone_poses) {
-  if (zone_poses.size() == 1) {
-    std::fill(zone_poses_.begin(), zone_poses_.end(), zone_poses[0]);
+void FlowSolver::assign_zone_poses(std::span<const RigidPose> poses) {
+  if (poses.size() == 1) {
+    std::fill(zone_poses_.begin(), zone_poses_.end(), poses[0]);
   } else {
-    check_zone_poses(zone_poses);
-    std::copy(zone_poses.begin(), zone_poses.end(), zone_poses_.begin());
+    check_zone_poses(poses);
+    std::copy(poses.begin(), poses.end(), zone_poses_.begin());
   }
   pose_ = zone_poses_[0];
+}
+
+void FlowSolver::set_zone_poses(std::span<const RigidPose> zone_poses) {
+  assign_zone_poses(zone_poses);
   place_zones_at_poses(mesh_, zone_poses, geo_);  // one pose: the single-pose path, bit for bit
   geo_.nodes_prev = geo_.nodes;
   for (double& v : geo_.vn_grid) v = 0.0;
@@ -234,26 +240,19 @@ ResidualStats FlowSolver::unsteady_residual(const Field5& q, const BdfCoefficien
 }
 
 InnerStats FlowSolver::advance(double dt, const RigidPose& next) {
-  std::fill(zone_poses_.begin(), zone_poses_.end(), next);
   return advance_zones(dt, std::span<const RigidPose>(&next, 1));
 }
 
 InnerStats FlowSolver::advance_zones(double dt, std::span<const RigidPose> next) {
   // Interface faces without their coupling would take their own state as ghost: a wall of
   // sorts, silently. Until the flight path couples them (set_interfaces), refuse.
-  if (!interfaces_)
-    for (const Patch& p : mesh_.patches)
-      if (p.kind == BoundaryKind::interface)
-        throw std::invalid_argument("the mesh has sliding interface \"" + p.name +
-                                    "\" but the solver was not given its rotors (set_interfaces); flights on sliding "
-                                    "meshes are not supported yet");
-  if (next.size() != 1) {
-    check_zone_poses(next);
-    std::copy(next.begin(), next.end(), zone_poses_.begin());
-  }
+  if (!interfaces_ && !uncoupled_interface_.empty())
+    throw std::invalid_argument("the mesh has sliding interface \"" + uncoupled_interface_ +
+                                "\" but the solver was not given its rotors (set_interfaces); flights on sliding "
+                                "meshes are not supported yet");
+  assign_zone_poses(next);
   const BdfCoefficients bdf = (time_.second_order_time && steps_ > 0) ? bdf2 : bdf1;
   move_zones_to_poses(mesh_, next, dt, bdf, geo_);
-  pose_ = next[0];
   if (interfaces_) interfaces_->update(zone_poses_, geo_);
   if (scheme_.gradients != GradientScheme::green_gauss) update_lsq_matrices(mesh_, geo_, lsq_);
   InnerStats st;

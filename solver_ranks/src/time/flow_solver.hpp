@@ -124,6 +124,8 @@ class FlowSolver {
   // Interface ghost states from the cell states, or (with_gradients) the reconstructed ones.
   void refresh_interface_ghosts(bool with_gradients);
   void check_zone_poses(std::span<const RigidPose> zone_poses) const;
+  // zone_poses_ and pose_ from one pose for all zones or one per zone (checked).
+  void assign_zone_poses(std::span<const RigidPose> poses);
   // res_ = R*(q) for the current step; returns the stats of the residual assembly.
   ResidualStats unsteady_residual(const Field5& q, const BdfCoefficients& bdf, double dt);
 
@@ -145,6 +147,7 @@ class FlowSolver {
   RigidPose pose_{};
   std::vector<RigidPose> zone_poses_;
   std::vector<bool> zone_shares_nodes_;
+  std::string uncoupled_interface_;  // an interface patch of the mesh, until set_interfaces couples them
   std::optional<SlidingInterfaces> interfaces_;
   std::vector<Primitive> interface_ghost_;
   long steps_ = 0;
