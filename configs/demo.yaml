@@ -26,6 +26,9 @@ solver:
     output_every: 25                         # VTU/PVTU of the flow every K steps (flow/flow.pvd)
   actuator_disk:
     tip_loss: true                           # Prandtl tip loss on the blade-element loads
+  resolved:                                  # read with rotor_model: resolved (blades behind sliding interfaces)
+    turn_per_substep_deg: 5.0                # solver substeps per flight step: the fastest rotor turns at most this
+    conservative: false                      # fluxes per overlap piece instead of eq. (4) ghost states
   fixture:                                   # the fixture's load, split over the ranks
     force_body_n: [0.0, 0.0, 0.0]            # constant force, body axes
     moment_body_nm: [0.0, 0.0, 0.0]          # constant moment, body axes

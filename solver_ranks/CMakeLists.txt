@@ -42,7 +42,8 @@ if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/meshgen/CMakeLists.txt")
 endif()
 
 # The rank's DDS adapter and the solver_ranks process (launched through mpirun by flightsim).
-add_library(flightsim_solver_bridge STATIC src/bridge/solver_bus.cpp src/bridge/run_on_bus.cpp src/bridge/rotor_setup.cpp)
+add_library(flightsim_solver_bridge STATIC src/bridge/solver_bus.cpp src/bridge/run_on_bus.cpp src/bridge/rotor_setup.cpp
+  src/bridge/resolved_flight.cpp src/bridge/rotor_loads_csv.cpp)
 # The project's airfoil tables, the last place a polar is looked for.
 target_compile_definitions(flightsim_solver_bridge PRIVATE FLIGHTSIM_AIRFOIL_DIR="${PROJECT_SOURCE_DIR}/configs/airfoils")
 target_link_libraries(flightsim_solver_bridge PUBLIC flightsim::solver flightsim::bus flightsim::scenario flightsim::util flightsim::service Eigen3::Eigen

@@ -118,6 +118,18 @@ struct ActuatorDiskConfig {
   bool operator==(const ActuatorDiskConfig&) const = default;
 };
 
+// Resolved rotors behind sliding interfaces (solver.resolved): a flight step is cut into
+// solver substeps so that no rotor turns more than turn_per_substep_deg in one (the count is
+// fixed for the flight, from the fastest rotor's hover rpm with a margin of a quarter, so
+// that BDF2 keeps a constant step).
+struct ResolvedRotorConfig {
+  double turn_per_substep_deg = 5.0;
+  int substeps = 0;                 // per flight step; 0: from turn_per_substep_deg
+  bool conservative = false;        // fluxes per overlap piece instead of eq. (4) ghost states
+
+  bool operator==(const ResolvedRotorConfig&) const = default;
+};
+
 struct SolverConfig {
   SolverModel model = SolverModel::fixture;
   int ranks = 2;
@@ -125,6 +137,7 @@ struct SolverConfig {
   FixtureConfig fixture;
   EulerConfig euler;                // read when model is euler
   ActuatorDiskConfig actuator_disk; // read when model is euler and rotor_model actuator_disk
+  ResolvedRotorConfig resolved;     // read when model is euler and rotor_model resolved
 
   bool operator==(const SolverConfig&) const = default;
 };

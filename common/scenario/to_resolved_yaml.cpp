@@ -218,6 +218,11 @@ std::string to_resolved_yaml(const Scenario& s) {
   out << YAML::Key << "azimuthal_stations" << YAML::Value << s.solver.actuator_disk.azimuthal_stations;
   number(out, "thickness_m", s.solver.actuator_disk.thickness_m);
   boolean(out, "tip_loss", s.solver.actuator_disk.tip_loss);
+  out << YAML::EndMap;
+  out << YAML::Key << "resolved" << YAML::Value << YAML::BeginMap;
+  number(out, "turn_per_substep_deg", s.solver.resolved.turn_per_substep_deg);
+  out << YAML::Key << "substeps" << YAML::Value << s.solver.resolved.substeps;
+  boolean(out, "conservative", s.solver.resolved.conservative);
   out << YAML::EndMap << YAML::EndMap;
 
   out << YAML::Key << "bus" << YAML::Value << YAML::BeginMap;

@@ -33,3 +33,16 @@ if(TARGET recorder)
   set_tests_properties(bench_recorder_smoke PROPERTIES LABELS integration RUN_SERIAL TRUE
     PASS_REGULAR_EXPRESSION "\"mb_per_s\": [0-9.]+.*\"messages_published\": [0-9]+.*\"messages_recorded\": [0-9]+")
 endif()
+
+# A flight with resolved rotors behind a sliding interface (issue 4), on the real solver.
+if(TARGET flightsim_meshgen)
+  flightsim_add_gtest(test_resolved_flight_integration
+    SOURCES test_resolved_flight.cpp run_helpers.cpp
+    LIBS flightsim::bus flightsim::scenario flightsim::util flightsim::meshgen flightsim_plot_lib
+    LABELS integration)
+  target_include_directories(test_resolved_flight_integration PRIVATE "${PROJECT_SOURCE_DIR}/control_svc")
+  target_compile_definitions(test_resolved_flight_integration PRIVATE
+    FLIGHTSIM_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
+    FLIGHTSIM_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+  add_dependencies(test_resolved_flight_integration flightsim solver_ranks dynamics_svc control_svc)
+endif()

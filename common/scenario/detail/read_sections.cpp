@@ -69,7 +69,7 @@ void read_time(const Field& field, TimeConfig& time) {
 }
 
 void read_solver(const Field& field, SolverConfig& solver) {
-  const MapReader map(field, {"model", "ranks", "rotor_model", "fixture", "euler", "actuator_disk"});
+  const MapReader map(field, {"model", "ranks", "rotor_model", "fixture", "euler", "actuator_disk", "resolved"});
   (void)map.enumeration("model", solver.model);
   (void)map.integer("ranks", solver.ranks, 1, 1 << 20);
   (void)map.enumeration("rotor_model", solver.rotor_model);
@@ -107,6 +107,12 @@ void read_solver(const Field& field, SolverConfig& solver) {
     (void)disk.integer("azimuthal_stations", solver.actuator_disk.azimuthal_stations, 0, 10000);
     (void)disk.number("thickness_m", solver.actuator_disk.thickness_m, Range::closed(0.0, 1e6));
     (void)disk.boolean("tip_loss", solver.actuator_disk.tip_loss);
+  }
+  if (const auto f = map.get("resolved")) {
+    const MapReader resolved(*f, {"turn_per_substep_deg", "substeps", "conservative"});
+    (void)resolved.number("turn_per_substep_deg", solver.resolved.turn_per_substep_deg, Range::closed(0.01, 90.0));
+    (void)resolved.integer("substeps", solver.resolved.substeps, 0, 100000);
+    (void)resolved.boolean("conservative", solver.resolved.conservative);
   }
 }
 

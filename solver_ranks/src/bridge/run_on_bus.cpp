@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "bridge/run_on_bus.hpp"
 
+#include "bridge/resolved_flight.hpp"
+#include "bridge/rotor_loads_csv.hpp"
 #include "bridge/rotor_setup.hpp"
 #include "bridge/solver_bus.hpp"
 #include "mesh/gmsh_reader.hpp"
@@ -113,6 +115,22 @@ int run_on_bus(const scenario::Scenario& s, const util::ProcessOptions& opt, int
                      scales.length_to_si(d.thickness()), d.global_cells());
     disk_commands(nullptr, s.aircraft, scales, commands);
   }
+  // Resolved rotors: zones turning behind sliding interfaces, substeps per flight step.
+  std::optional<ResolvedFlight> resolved;
+  std::vector<double> omega;
+  if (s.solver.rotor_model == scenario::RotorModel::resolved && !s.aircraft.rotors.empty()) {
+    resolved.emplace(s, scales, run, pose_of(state, scales));
+    disk_commands(nullptr, s.aircraft, scales, commands);
+    if (rank == 0)
+      spdlog::info("resolved rotors: {} behind sliding interfaces ({}), {} solver substeps per flight step of {} s",
+                   s.aircraft.rotors.size(), s.solver.resolved.conservative ? "conservative fluxes" : "eq. (4) ghost states",
+                   resolved->substeps(), s.time.dt_s);
+  }
+  std::optional<RotorLoadsCsv> loads_csv;
+  std::vector<std::string> rotor_names;
+  for (const scenario::RotorSpec& r : s.aircraft.rotors) rotor_names.push_back(r.name);
+  if (resolved && rank == 0 && !opt.out_dir.empty()) loads_csv.emplace(opt.out_dir / "rotor_loads.csv", rotor_names);
+  std::vector<double> angles(rotor_names.size());
   if (e.output_every > 0) run.write_output(t);
   // The viewer's lattice, in body axes (the scenario's field_origin_m, field_spacing_m), and
   // its optional planes.
@@ -143,9 +161,17 @@ int run_on_bus(const scenario::Scenario& s, const util::ProcessOptions& opt, int
     timing.add(timing.imbalance_s, clock);
     if (disks) rotor_loads = disks->evaluate(commands, body_motion(state, pose, scales), solver, false);
     timing.add(timing.sources_s, clock);
-    const auto wall = solver.wall_forces(pose.translation);
+    std::vector<RotorLoad> resolved_loads;
+    const auto wall = resolved ? resolved->patch_forces() : solver.wall_forces(pose.translation);
+    if (resolved) {
+      rotor_loads = resolved_loads = resolved->rotor_loads();
+      const std::vector<RotorLoad> whole = resolved->whole_rotor_loads();
+      for (std::size_t i = 0; i < angles.size(); ++i) angles[i] = resolved->rotors().angle(i);
+      if (loads_csv) loads_csv->write(n, state.time_s(), angles, whole, scales);
+    }
     timing.add(timing.solver_s, clock);
-    bus.publish_forces(n, state.time_s(), run.mesh(), wall, scales, s.aircraft, rotor_loads, pose);
+    bus.publish_forces(n, state.time_s(), run.mesh(), wall, scales, s.aircraft, rotor_loads, pose,
+                       resolved ? resolved->patch_rotor() : std::span<const int>{});
     if (sampler && n % s.output.field_every == 0) {
       const int lattices = 1 + static_cast<int>(plane_samplers.size());
       const GradientField& gradients = solver.state_gradients();  // once for all lattices (a halo exchange and a pass)
@@ -163,12 +189,19 @@ int run_on_bus(const scenario::Scenario& s, const util::ProcessOptions& opt, int
       disk_commands(&cmd, s.aircraft, scales, commands);
       (void)disks->evaluate(commands, body_motion(state, pose, scales), solver, true);
     }
+    if (resolved) {
+      disk_commands(&cmd, s.aircraft, scales, commands);
+      omega.clear();
+      for (const DiskCommand& c : commands) omega.push_back(c.stopped ? 0.0 : c.omega);
+    }
     timing.add(timing.sources_s, clock);
+    const double t_from = t;
     state = bus.wait_state(n + 1);
     timing.add(timing.bus_s, clock);
     t = scales.time_to_nondim(state.time_s());
     try {
-      const InnerStats st = run.advance(dt, pose_of(state, scales), t);
+      const InnerStats st = resolved ? resolved->advance(dt, pose, pose_of(state, scales), t_from, omega)
+                                     : run.advance(dt, pose_of(state, scales), t);
       timing.add(timing.solver_s, clock);
       timing.inner_iterations += st.iterations;
       ++timing.steps;

@@ -78,14 +78,15 @@ void SolverBus::wait_for_run_readers(const scenario::Scenario& s) { service::wai
 
 void SolverBus::publish_forces(std::int64_t step, double time_s, const Mesh& mesh, std::span<const PatchForce> forces,
                                const ReferenceScales& scales, const scenario::Aircraft& aircraft,
-                               std::span<const RotorLoad> rotor_loads, const RigidPose& pose) {
+                               std::span<const RotorLoad> rotor_loads, const RigidPose& pose,
+                               std::span<const int> patch_rotor) {
   msg::Forces f;
   f.step(step);
   f.time_s(time_s);
   f.rank(rank_);
   f.rank_count(ranks_);
   for (std::size_t k = 0; k < mesh.patches.size(); ++k) {
-    if (mesh.patches[k].kind != BoundaryKind::wall) continue;
+    if (mesh.patches[k].kind != BoundaryKind::wall || (k < patch_rotor.size() && patch_rotor[k] >= 0)) continue;
     msg::PartLoad part;
     part.part(mesh.patches[k].name);
     part.force_inertial_n(to_msg(forces[k].force_inertial, scales.force_n()));

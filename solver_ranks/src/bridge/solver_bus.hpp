@@ -31,9 +31,12 @@ class SolverBus {
   void publish_run_info(const scenario::Scenario& s, const std::string& run_id, std::size_t surface_triangles);
   void publish_surface(const WallSurface& surface, double length_m);
   // Wall patches by name, then each rotor's load (part = rotor name) if rotors are modelled.
+  // A patch with patch_rotor[k] >= 0 is a resolved rotor's wall: its load is in that rotor's
+  // part, not sent on its own.
   void publish_forces(std::int64_t step, double time_s, const Mesh& mesh, std::span<const PatchForce> forces,
                       const ReferenceScales& scales, const scenario::Aircraft& aircraft,
-                      std::span<const RotorLoad> rotor_loads, const RigidPose& pose);
+                      std::span<const RotorLoad> rotor_loads, const RigidPose& pose,
+                      std::span<const int> patch_rotor = {});
   // This rank's slab of a sampled lattice ("volume" or "plane_<k>", one of lattice_count sent
   // per step), 16-bit quantised per quantity (speeds in m/s, p and the Q-criterion in solver
   // units, as the viewer's iso values are given).

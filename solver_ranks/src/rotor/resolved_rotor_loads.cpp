@@ -5,23 +5,25 @@
 
 namespace flightsim::solver {
 
+bool is_rotor_wall(const std::string& patch, const std::string& rotor) {
+  const std::string prefix = "wall_" + rotor;
+  return patch.starts_with(prefix) && (patch.size() == prefix.size() || patch[prefix.size()] == '_');
+}
+
 std::vector<RotorLoad> resolved_rotor_loads(const Mesh& mesh, std::span<const PatchForce> forces,
                                             std::span<const ResolvedRotor> rotors) {
   std::vector<RotorLoad> out;
   for (const ResolvedRotor& r : rotors) {
-    const std::string prefix = "wall_" + r.name;
     RotorLoad load;
     bool any = false;
     for (std::size_t k = 0; k < mesh.patches.size(); ++k) {
       const Patch& p = mesh.patches[k];
-      if (p.kind != BoundaryKind::wall || !p.name.starts_with(prefix)) continue;
-      // wall_<R> or wall_<R>_...: not wall_<R>X of another rotor named R + something.
-      if (p.name.size() > prefix.size() && p.name[prefix.size()] != '_') continue;
+      if (p.kind != BoundaryKind::wall || !is_rotor_wall(p.name, r.name)) continue;
       load.force_body += forces[k].force_body;
       load.moment_body += forces[k].moment_body;
       any = true;
     }
-    if (!any) throw MeshError("resolved rotor \"" + r.name + "\": no wall patch " + prefix + " or " + prefix + "_* in the mesh");
+    if (!any) throw MeshError("resolved rotor \"" + r.name + "\": no wall patch wall_" + r.name + " or wall_" + r.name + "_* in the mesh");
     const Vec3 moment_hub = load.moment_body - cross(r.hub, load.force_body);
     load.thrust = dot(load.force_body, r.axis);
     load.torque = -r.spin * dot(moment_hub, r.axis);

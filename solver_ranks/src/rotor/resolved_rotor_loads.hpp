@@ -21,6 +21,9 @@ struct ResolvedRotor {
   int spin = 1;       // +1: turning right-handed about the axis
 };
 
+// A wall patch of rotor `rotor`: wall_<R> or wall_<R>_..., not wall_<R>X of a rotor named R + X.
+[[nodiscard]] bool is_rotor_wall(const std::string& patch, const std::string& rotor);
+
 // Throws MeshError if a rotor has no wall patch (with an exchange: on no rank).
 [[nodiscard]] std::vector<RotorLoad> resolved_rotor_loads(const Mesh& mesh, std::span<const PatchForce> forces,
                                                           std::span<const ResolvedRotor> rotors);

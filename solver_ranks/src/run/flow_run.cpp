@@ -24,8 +24,12 @@ CheckpointIdentity FlowRun::identity() const noexcept {
 }
 
 InnerStats FlowRun::advance(double dt, const RigidPose& next, double t_next) {
+  return advance_zones(dt, std::span<const RigidPose>(&next, 1), t_next);
+}
+
+InnerStats FlowRun::advance_zones(double dt, std::span<const RigidPose> next, double t_next) {
   try {
-    return solver_.advance(dt, next);
+    return solver_.advance_zones(dt, next);
   } catch (const NumericalBreakdown& e) {
     std::string what = e.what();
     if (!out_.dir.empty()) {

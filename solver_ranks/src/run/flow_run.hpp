@@ -42,6 +42,8 @@ class FlowRun {
 
   // q^n -> q^{n+1} at time t_next; on breakdown writes the failure files and throws RunFailure.
   InnerStats advance(double dt, const RigidPose& next, double t_next);
+  // The same with a pose per zone (FlowSolver::advance_zones).
+  InnerStats advance_zones(double dt, std::span<const RigidPose> next, double t_next);
 
   // VTU piece of this rank, and (rank 0) the PVTU and the PVD entry for time t (non-dim).
   void write_output(double t);

@@ -135,7 +135,7 @@ TEST_F(ScenarioErrors, SeveralErrorsAreReportedTogetherInFileOrder) {
     EXPECT_EQ(found[0], at(3, 14, "time.dt_s", "a number > 0", "'0'"));
     EXPECT_EQ(found[1], at(4, 17, "solver.model", "one of [fixture, euler]", "'eular'", "did you mean 'euler'?"));
     EXPECT_EQ(found[2], at(4, 24, "solver.rank", "a known key", "'rank'",
-                           "did you mean 'ranks'? valid keys: [model, ranks, rotor_model, fixture, euler, actuator_disk]"));
+                           "did you mean 'ranks'? valid keys: [model, ranks, rotor_model, fixture, euler, actuator_disk, resolved]"));
     EXPECT_EQ(found[3], at(5, 22, "wind.velocity_m_s", "a sequence of 3 numbers [x, y, z]", "a sequence of 2"));
     EXPECT_EQ(found[4], at(5, 30, "wind.speed_km_h",
                            "only one of [velocity_m_s, velocity_km_h, speed_m_s, speed_km_h]",

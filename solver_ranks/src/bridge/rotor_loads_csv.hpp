@@ -1,0 +1,28 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+// rotor_loads.csv of a flight with resolved rotors (rank 0): per step and rotor the angle it
+// has turned, thrust, shaft torque and force in body axes, summed over the ranks, in SI with
+// 17 significant digits (the forces topic carries the same loads per rank).
+#include "numerics/nondim.hpp"
+#include "rotor/actuator_disk.hpp"
+
+#include <cstdint>
+#include <filesystem>
+#include <fstream>
+#include <span>
+#include <string>
+#include <vector>
+
+namespace flightsim::solver {
+
+class RotorLoadsCsv {
+ public:
+  RotorLoadsCsv(const std::filesystem::path& file, const std::vector<std::string>& rotors);
+  void write(std::int64_t step, double time_s, std::span<const double> angle_rad, std::span<const RotorLoad> loads,
+             const ReferenceScales& scales);
+
+ private:
+  std::ofstream out_;
+};
+
+}  // namespace flightsim::solver

@@ -1,0 +1,83 @@
+// SPDX-License-Identifier: MIT
+// A flight with resolved rotors through the launcher and the bus (issue 4): the Euler solver
+// on 2 MPI ranks turns a rotor zone behind its sliding interface in substeps, its blades'
+// loads go to dynamics_svc as one part named after the rotor, and the rotor's angle follows
+// the commanded signed rpm. The rotor is alone (no body), 2 blades of 0.5 m in an 8.7 k-cell
+// mesh that the test makes (3 s); held in all but the vertical, open loop at 600 rpm. (Slowing,
+// stopping and reversing: motion/test_spinning_rotors.cpp.)
+#include <gtest/gtest.h>
+
+#include <meshgen/aircraft_file.hpp>
+#include <meshgen/generate.hpp>
+#include <meshgen/mesh_request.hpp>
+
+#include <cmath>
+#include <fstream>
+#include <iostream>
+
+#include "plot/csv_table.hpp"
+#include "run_helpers.hpp"
+
+namespace flightsim {
+namespace {
+namespace fs = std::filesystem;
+namespace mg = meshgen;
+using namespace std::chrono_literals;
+
+constexpr double dt = 0.01, mass = 2.0, g = 9.80665;
+constexpr int steps = 6, substeps = 6;
+
+void write_rotor_mesh(const fs::path& aircraft, const fs::path& file) {
+  const auto ac = mg::load_aircraft_file(aircraft);
+  mg::MeshRequest req = mg::single_rotor_mesh_request(ac.rotors.front(), mg::Preset::coarse, {.resolved = true});
+  req.sizes.blade_m = 0.04, req.sizes.interface_m = 0.08, req.sizes.far_m = 1.5, req.sizes.growth = 0.4;
+  req.sizes.far_field_radius_m = 5.0;
+  (void)mg::generate_mesh(req, file);
+}
+
+std::string scenario_text(const fs::path& aircraft, const fs::path& mesh) {
+  return "name: resolved-flight\n"
+         "aircraft: " + aircraft.string() + "\n"
+         "time: {dt_s: 0.01, steps: " + std::to_string(steps) + "}\n"
+         "solver:\n"
+         "  model: euler\n  ranks: 2\n  rotor_model: resolved\n"
+         "  euler: {mesh_file: " + mesh.string() + ", max_inner: 3, tolerance: 1e-2, output_every: 0}\n"
+         "  resolved: {substeps: " + std::to_string(substeps) + "}\n"
+         "bus: {peer_timeout_s: 60, startup_timeout_s: 60}\n"
+         "dynamics: {dofs: {x: fixed, y: free, z: fixed, roll: fixed, yaw: fixed, pitch: fixed}}\n"
+         "control: {law: open_loop, open_loop: {rpm: 600}}\n"
+         "output: {record: false, video: false}\n";
+}
+
+TEST(ResolvedFlight, RotorTurnsAtItsCommandedRpmAndItsLoadReachesDynamicsOnce) {
+  const fs::path aircraft = fs::path(FLIGHTSIM_TEST_DIR) / "resolved_rotor_aircraft.yaml";
+  const fs::path dir = testing::temp_folder("resolved-flight");
+  write_rotor_mesh(aircraft, dir / "rotor.msh");
+  const fs::path scenario = dir / "resolved_flight.yaml";
+  std::ofstream(scenario) << scenario_text(aircraft, dir / "rotor.msh");
+  const fs::path out = dir / "run";
+  const auto launcher = testing::start_launcher(scenario, out, testing::unique_run_id("resolved-flight"));
+  ASSERT_EQ(testing::wait_launcher(launcher, 600s), 0) << testing::read_file(launcher.output);
+
+  const auto loads = plot::CsvTable::read(out / "rotor_loads.csv");
+  const auto trajectory = plot::CsvTable::read(out / "trajectory.csv");
+  ASSERT_EQ(loads.rows(), static_cast<std::size_t>(steps));
+  ASSERT_EQ(trajectory.rows(), static_cast<std::size_t>(steps + 1));
+  for (std::size_t n = 0; n < loads.rows(); ++n) {
+    // The angle integrates the commanded rpm: 36 deg per step at 600 rpm.
+    EXPECT_NEAR(loads.column("L_angle_deg")[n], 36.0 * n, 1e-9) << "step " << n;
+    // dynamics_svc got the rotor's vertical force once: v(n+1) = v(n) + dt (F_y / m - g).
+    const double fy = mass * ((trajectory.column("vy_m_s")[n + 1] - trajectory.column("vy_m_s")[n]) / dt + g);
+    EXPECT_NEAR(fy, loads.column("L_fy_body_n")[n], 1e-9 * (1.0 + std::abs(fy))) << "step " << n;
+    std::cout << "step " << n << ": angle " << loads.column("L_angle_deg")[n] << " deg, thrust "
+              << loads.column("L_thrust_n")[n] << " N, torque " << loads.column("L_torque_nm")[n] << " N m\n";
+  }
+  // The blades push the air down: thrust along the axis, and a torque against the turn.
+  EXPECT_GT(loads.column("L_thrust_n")[steps - 1], 0.0);
+  EXPECT_GT(loads.column("L_torque_nm")[steps - 1], 0.0);
+  const std::string log = testing::read_file(out / "logs" / "solver_rank_0.log");
+  EXPECT_NE(log.find("6 solver substeps per flight step"), std::string::npos) << log;
+}
+
+}  // namespace
+}  // namespace flightsim
