@@ -2,6 +2,9 @@
 // "Wait for the message of step n from these peers" (DESIGN §2): gathers one message per
 // peer for a given step, keeps messages of later steps for later, and on timeout names
 // exactly who is missing. Every message carries its step; nothing is guessed.
+// A step that takes longer than the timeout (a solver turning resolved rotors in substeps)
+// is not a missing peer: while any other process of the run says on the status topic that it
+// is "computing", the wait goes on, and it times out `timeout` after the last such word.
 #pragma once
 
 #include <chrono>
@@ -47,17 +50,22 @@ class StepCollector {
   // peer_of(msg) gives the index of the sender in `peers` (e.g. msg.rank()).
   StepCollector(Participant& participant, std::vector<std::string> peers,
                 std::function<std::size_t(const Msg&)> peer_of)
-      : reader_(participant), peers_(std::move(peers)), peer_of_(std::move(peer_of)) {}
+      : reader_(participant), status_(participant), self_(participant.options().who), peers_(std::move(peers)),
+        peer_of_(std::move(peer_of)) {}
 
   // One message of `step` from every peer, in peer order. Messages of earlier steps are
   // dropped (a late joiner is sent the writer's history); later ones are kept.
   std::vector<Msg> wait(std::int64_t step, std::chrono::milliseconds timeout) {
-    const auto deadline = std::chrono::steady_clock::now() + timeout;
+    auto deadline = std::chrono::steady_clock::now() + timeout;
     for (;;) {
       if (auto ready = take_complete(step)) return std::move(*ready);
       if (util::stop_requested()) throw StopRequested();
+      note_computing();
       const auto now = std::chrono::steady_clock::now();
-      if (now >= deadline) throw timeout_error(step, timeout);
+      if (now >= deadline) {
+        if (now - last_computing_ >= timeout) throw timeout_error(step, timeout);
+        deadline = last_computing_ + timeout;
+      }
       const auto slice = std::min<std::chrono::steady_clock::duration>(deadline - now, std::chrono::milliseconds(50));
       if (auto sample = reader_.pop(std::chrono::duration_cast<std::chrono::milliseconds>(slice) +
                                     std::chrono::milliseconds(1))) {
@@ -70,12 +78,19 @@ class StepCollector {
   // collector that is only waited on now and then, so that its queue does not grow.
   void discard_before(std::int64_t step) {
     while (auto sample = reader_.pop(std::chrono::milliseconds(0))) file(std::move(*sample), step);
+    note_computing();  // keeps the status queue short
     pending_.erase(pending_.begin(), pending_.lower_bound(step));
   }
 
   [[nodiscard]] Reader<Msg>& reader() noexcept { return reader_; }
 
  private:
+  // Status samples so far: the latest time another process said it is computing.
+  void note_computing() {
+    while (auto st = status_.pop(std::chrono::milliseconds(0)))
+      if (st->state() == "computing" && st->who() != self_) last_computing_ = std::chrono::steady_clock::now();
+  }
+
   void file(Msg&& sample, std::int64_t current) {
     const std::int64_t step = sample.step();
     if (step < current) return;
@@ -127,6 +142,9 @@ class StepCollector {
   }
 
   Reader<Msg> reader_;
+  Reader<msg::Status> status_;
+  std::string self_;
+  std::chrono::steady_clock::time_point last_computing_{};
   std::vector<std::string> peers_;
   std::function<std::size_t(const Msg&)> peer_of_;
   std::map<std::int64_t, std::vector<std::optional<Msg>>> pending_;

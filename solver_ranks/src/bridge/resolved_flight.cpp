@@ -67,7 +67,7 @@ ResolvedFlight::ResolvedFlight(const scenario::Scenario& s, const ReferenceScale
 }
 
 InnerStats ResolvedFlight::advance(double dt, const RigidPose& from, const RigidPose& to, double t,
-                                   std::span<const double> omega) {
+                                   std::span<const double> omega, const std::function<void(int, int)>& progress) {
   const double h = dt / substeps_, w = 1.0 / substeps_;
   std::fill(mean_.begin(), mean_.end(), PatchForce{});
   InnerStats total;
@@ -84,6 +84,7 @@ InnerStats ResolvedFlight::advance(double dt, const RigidPose& from, const Rigid
       mean_[p].force_inertial += w * f[p].force_inertial, mean_[p].moment_inertial += w * f[p].moment_inertial;
       mean_[p].force_body += w * f[p].force_body, mean_[p].moment_body += w * f[p].moment_body;
     }
+    if (progress) progress(k, substeps_);
   }
   have_mean_ = true;
   return total;

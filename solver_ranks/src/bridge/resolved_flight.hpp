@@ -14,6 +14,7 @@
 #include "run/flow_run.hpp"
 #include "scenario/scenario.hpp"
 
+#include <functional>
 #include <span>
 #include <vector>
 
@@ -30,7 +31,9 @@ class ResolvedFlight {
 
   // From `from` at t to `to` at t + dt, each rotor turning at omega[i] (rad per solver time
   // unit, its own spin way). Sums the inner iterations; RunFailure as FlowRun::advance.
-  InnerStats advance(double dt, const RigidPose& from, const RigidPose& to, double t, std::span<const double> omega);
+  // progress(k, m) after substep k of m (the bus says "computing" with it).
+  InnerStats advance(double dt, const RigidPose& from, const RigidPose& to, double t, std::span<const double> omega,
+                     const std::function<void(int, int)>& progress = {});
 
   // The walls' loads for the forces topic: after advance, the mean over its substeps; before,
   // those of the current state (collective then). Per rank (partial sums).

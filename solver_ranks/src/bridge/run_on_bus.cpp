@@ -200,7 +200,9 @@ int run_on_bus(const scenario::Scenario& s, const util::ProcessOptions& opt, int
     timing.add(timing.bus_s, clock);
     t = scales.time_to_nondim(state.time_s());
     try {
-      const InnerStats st = resolved ? resolved->advance(dt, pose, pose_of(state, scales), t_from, omega)
+      // A resolved step takes long: "computing" beats keep the other processes' waits open.
+      const auto beat = [&](int k, int m) { bus.beat("computing", n, "substep " + std::to_string(k) + "/" + std::to_string(m)); };
+      const InnerStats st = resolved ? resolved->advance(dt, pose, pose_of(state, scales), t_from, omega, beat)
                                      : run.advance(dt, pose_of(state, scales), t);
       timing.add(timing.solver_s, clock);
       timing.inner_iterations += st.iterations;

@@ -4,8 +4,10 @@
 
 #include <unistd.h>
 
+#include <atomic>
 #include <thread>
 
+#include "bus/heartbeat.hpp"
 #include "bus/step_collector.hpp"
 #include "bus/writer.hpp"
 
@@ -69,6 +71,46 @@ TEST(StepCollector, TimeoutNamesTheMissingPeer) {
     EXPECT_EQ(std::string(e.what()),
               "timed out after 1.5 s waiting for forces of step 0 from solver_rank_1 (have: solver_rank_0)");
   }
+}
+
+// A peer in the middle of a long step says "computing" (status topic): the wait goes on past
+// its timeout, and ends when the messages come (a resolved-rotor solver's substeps).
+TEST(StepCollector, AComputingPeerIsWaitedForPastTheTimeout) {
+  Pair p(run_id("computing"));
+  Heartbeat heartbeat(p.sender);
+  std::thread peer([&] {
+    for (int k = 0; k < 30; ++k) {  // 3 s of substeps, 6 times the timeout
+      heartbeat.beat("computing", 0, "substep " + std::to_string(k));
+      std::this_thread::sleep_for(100ms);
+    }
+    p.writer.write(forces(0, 0));
+    p.writer.write(forces(0, 1));
+  });
+  const auto started = std::chrono::steady_clock::now();
+  std::vector<msg::Forces> got;
+  EXPECT_NO_THROW(got = p.collector.wait(0, 500ms));
+  peer.join();
+  EXPECT_EQ(got.size(), 2u);
+  EXPECT_GT(std::chrono::steady_clock::now() - started, 2500ms);
+}
+
+// Other states ("running", as a viewer beats while it draws) do not hold a wait open.
+TEST(StepCollector, OnlyComputingHoldsTheWaitOpen) {
+  Pair p(run_id("running"));
+  Heartbeat heartbeat(p.sender);
+  std::atomic<bool> stop{false};
+  std::thread peer([&] {
+    while (!stop) {
+      heartbeat.beat("running", 0);
+      std::this_thread::sleep_for(50ms);
+    }
+  });
+  const auto started = std::chrono::steady_clock::now();
+  EXPECT_THROW((void)p.collector.wait(0, 500ms), PeerTimeout);
+  const auto waited = std::chrono::steady_clock::now() - started;
+  stop = true;
+  peer.join();
+  EXPECT_LT(waited, 1500ms);
 }
 
 TEST(StepCollector, AStepTwiceFromOnePeerIsAProtocolError) {
