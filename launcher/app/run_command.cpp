@@ -242,7 +242,7 @@ int run_command(const RunOptions& options) {
       failure = e.what();
     }
     // A peer that stays silent is reported by the processes themselves (by name); this
-    // watchdog only catches a run in which nothing moves at all.
+    // watchdog only catches a run in which nothing moves at all (no step, nobody computing).
     const double patience_s = s.bus.startup_timeout_s + 2.0 * s.bus.peer_timeout_s + 5.0;
     auto last_change = Clock::now();
     std::int64_t last_step = -1;
@@ -271,6 +271,7 @@ int run_command(const RunOptions& options) {
         break;
       }
       while (auto st = status.pop(std::chrono::milliseconds(0))) {
+        if (st->state() == "computing") last_change = Clock::now();  // a long step, moving (resolved substeps)
         if (st->who() == "dynamics_svc" && st->last_step() > progress.step) {
           progress.step = st->last_step();
           progress.steps_per_s = st->steps_per_s();

@@ -3,8 +3,10 @@
 // on 2 MPI ranks turns a rotor zone behind its sliding interface in substeps, its blades'
 // loads go to dynamics_svc as one part named after the rotor, and the rotor's angle follows
 // the commanded signed rpm. The rotor is alone (no body), 2 blades of 0.5 m in an 8.7 k-cell
-// mesh that the test makes (3 s); held in all but the vertical, open loop at 600 rpm. (Slowing,
-// stopping and reversing: motion/test_spinning_rotors.cpp.)
+// mesh that the test makes (3 s); held in all but the vertical, open loop at 600 rpm. A flight
+// step (120 substeps, about 3 s) outlasts the bus timeout of 1 s: the solver's "computing" beats
+// keep the other processes' waits open. (Slowing, stopping and reversing:
+// motion/test_spinning_rotors.cpp.)
 #include <gtest/gtest.h>
 
 #include <meshgen/aircraft_file.hpp>
@@ -25,7 +27,7 @@ namespace mg = meshgen;
 using namespace std::chrono_literals;
 
 constexpr double dt = 0.01, mass = 2.0, g = 9.80665;
-constexpr int steps = 6, substeps = 6;
+constexpr int steps = 6, substeps = 120;
 
 void write_rotor_mesh(const fs::path& aircraft, const fs::path& file) {
   const auto ac = mg::load_aircraft_file(aircraft);
@@ -43,7 +45,7 @@ std::string scenario_text(const fs::path& aircraft, const fs::path& mesh) {
          "  model: euler\n  ranks: 2\n  rotor_model: resolved\n"
          "  euler: {mesh_file: " + mesh.string() + ", max_inner: 3, tolerance: 1e-2, output_every: 0}\n"
          "  resolved: {substeps: " + std::to_string(substeps) + "}\n"
-         "bus: {peer_timeout_s: 60, startup_timeout_s: 60}\n"
+         "bus: {peer_timeout_s: 1, startup_timeout_s: 60}\n"
          "dynamics: {dofs: {x: fixed, y: free, z: fixed, roll: fixed, yaw: fixed, pitch: fixed}}\n"
          "control: {law: open_loop, open_loop: {rpm: 600}}\n"
          "output: {record: false, video: false}\n";
@@ -64,7 +66,7 @@ TEST(ResolvedFlight, RotorTurnsAtItsCommandedRpmAndItsLoadReachesDynamicsOnce) {
   ASSERT_EQ(loads.rows(), static_cast<std::size_t>(steps));
   ASSERT_EQ(trajectory.rows(), static_cast<std::size_t>(steps + 1));
   for (std::size_t n = 0; n < loads.rows(); ++n) {
-    // The angle integrates the commanded rpm: 36 deg per step at 600 rpm.
+    // The angle integrates the commanded rpm: 36 deg per flight step at 600 rpm.
     EXPECT_NEAR(loads.column("L_angle_deg")[n], 36.0 * n, 1e-9) << "step " << n;
     // dynamics_svc got the rotor's vertical force once: v(n+1) = v(n) + dt (F_y / m - g).
     const double fy = mass * ((trajectory.column("vy_m_s")[n + 1] - trajectory.column("vy_m_s")[n]) / dt + g);
@@ -76,7 +78,7 @@ TEST(ResolvedFlight, RotorTurnsAtItsCommandedRpmAndItsLoadReachesDynamicsOnce) {
   EXPECT_GT(loads.column("L_thrust_n")[steps - 1], 0.0);
   EXPECT_GT(loads.column("L_torque_nm")[steps - 1], 0.0);
   const std::string log = testing::read_file(out / "logs" / "solver_rank_0.log");
-  EXPECT_NE(log.find("6 solver substeps per flight step"), std::string::npos) << log;
+  EXPECT_NE(log.find("120 solver substeps per flight step"), std::string::npos) << log;
 }
 
 }  // namespace
