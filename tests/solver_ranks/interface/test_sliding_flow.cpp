@@ -10,7 +10,6 @@
 
 #include <gtest/gtest.h>
 
-#include <unistd.h>
 
 #include <cmath>
 #include <cstdio>
@@ -22,16 +21,7 @@ namespace fs = flightsim::solver;
 namespace {
 
 // Built once for the whole file (about 1 s of meshing).
-const fs::RawMesh& raw_two_zones() {
-  static const fs::RawMesh raw = [] {
-    const auto file = std::filesystem::temp_directory_path() / ("sliding_flow_" + std::to_string(::getpid()) + ".msh");
-    fs::testing::write_two_zone_mesh(file);
-    fs::RawMesh r = fs::read_gmsh_file(file);
-    std::filesystem::remove(file);
-    return r;
-  }();
-  return raw;
-}
+const fs::RawMesh& raw_two_zones() { return fs::testing::two_zone_raw_mesh(); }
 
 std::vector<fs::InterfaceAxis> axes() { return fs::testing::two_zone_axes(); }
 std::vector<fs::RigidPose> poses(const fs::Mesh& mesh, double t, double omega) {

@@ -1,7 +1,10 @@
 // SPDX-License-Identifier: MIT
 #include "two_zone_mesh.hpp"
 
+#include "mesh/gmsh_reader.hpp"
 #include "motion/turning_zones.hpp"
+
+#include <unistd.h>
 
 #include <meshgen/generate.hpp>
 #include <meshgen/mesh_request.hpp>
@@ -47,6 +50,17 @@ void write_mesh(const std::filesystem::path& file, bool conformal, double size) 
 void write_two_zone_mesh(const std::filesystem::path& file) { write_mesh(file, false, 1.0); }
 void write_two_zone_mesh(const std::filesystem::path& file, double size) { write_mesh(file, false, size); }
 void write_two_zone_conformal_mesh(const std::filesystem::path& file, double size) { write_mesh(file, true, size); }
+
+const RawMesh& two_zone_raw_mesh() {
+  static const RawMesh raw = [] {
+    const auto file = std::filesystem::temp_directory_path() / ("two_zones_" + std::to_string(::getpid()) + ".msh");
+    write_two_zone_mesh(file);
+    RawMesh r = read_gmsh_file(file);
+    std::filesystem::remove(file);
+    return r;
+  }();
+  return raw;
+}
 
 std::vector<InterfaceAxis> two_zone_axes() {
   std::vector<InterfaceAxis> a;

@@ -4,30 +4,20 @@
 // angle about the rotor's axis in its spin sense, and the body's pose between two flight
 // states is interpolated for the substeps. On the two-zone case of two_zone_mesh.hpp.
 #include "assembly/sliding_interface.hpp"
-#include "mesh/gmsh_reader.hpp"
 #include "mesh/mesh_builder.hpp"
 #include "motion/spinning_rotors.hpp"
 #include "two_zone_mesh.hpp"
 
 #include <gtest/gtest.h>
 
-#include <unistd.h>
-
 #include <cmath>
-#include <filesystem>
 
 namespace fs = flightsim::solver;
 
 namespace {
 
 const fs::Mesh& two_zones() {
-  static const fs::Mesh mesh = [] {
-    const auto file = std::filesystem::temp_directory_path() / ("spinning_rotors_" + std::to_string(::getpid()) + ".msh");
-    fs::testing::write_two_zone_mesh(file);
-    fs::Mesh m = fs::build_mesh(fs::read_gmsh_file(file));
-    std::filesystem::remove(file);
-    return m;
-  }();
+  static const fs::Mesh mesh = fs::build_mesh(fs::testing::two_zone_raw_mesh());
   return mesh;
 }
 
