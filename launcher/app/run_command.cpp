@@ -272,7 +272,9 @@ int run_command(const RunOptions& options) {
       }
       while (auto st = status.pop(std::chrono::milliseconds(0))) {
         if (st->state() == "computing") last_change = Clock::now();  // a long step, moving (resolved substeps)
+        if (st->state() == "computing" && st->who() == "solver_rank_0") progress.detail = "solver " + st->detail();
         if (st->who() == "dynamics_svc" && st->last_step() > progress.step) {
+          progress.detail.clear();
           progress.step = st->last_step();
           progress.steps_per_s = st->steps_per_s();
         }

@@ -18,3 +18,8 @@ if(TARGET flightsim::meshgen)
     LIBS flightsim_launcher_mesh flightsim::meshgen)
   target_compile_definitions(test_launcher_mesh PRIVATE FLIGHTSIM_CONFIGS_DIR="${PROJECT_SOURCE_DIR}/configs")
 endif()
+
+# The live progress line (no processes).
+flightsim_add_gtest(test_launcher_progress
+  SOURCES test_progress_line.cpp
+  LIBS flightsim_launcher_app)
