@@ -1,8 +1,9 @@
 // SPDX-License-Identifier: MIT
 #pragma once
-// rotor_loads.csv of a flight with resolved rotors (rank 0): per step and rotor the angle it
-// has turned, thrust, shaft torque and force in body axes, summed over the ranks, in SI with
-// 17 significant digits (the forces topic carries the same loads per rank).
+// rotor_loads.csv of a flight on the Euler solver (rank 0): per step and rotor the angle it
+// has turned (integrated from the commanded rpm), thrust, shaft torque and force in body
+// axes, summed over the ranks, in SI with 17 significant digits (the forces topic carries the
+// same loads per rank). Resolved rotors and actuator disks alike.
 #include "numerics/nondim.hpp"
 #include "rotor/actuator_disk.hpp"
 

@@ -129,7 +129,8 @@ int run_on_bus(const scenario::Scenario& s, const util::ProcessOptions& opt, int
   std::optional<RotorLoadsCsv> loads_csv;
   std::vector<std::string> rotor_names;
   for (const scenario::RotorSpec& r : s.aircraft.rotors) rotor_names.push_back(r.name);
-  if (resolved && rank == 0 && !opt.out_dir.empty()) loads_csv.emplace(opt.out_dir / "rotor_loads.csv", rotor_names);
+  if ((resolved || disks) && rank == 0 && !opt.out_dir.empty())
+    loads_csv.emplace(opt.out_dir / "rotor_loads.csv", rotor_names);
   std::vector<double> angles(rotor_names.size());
   if (e.output_every > 0) run.write_output(t);
   // The viewer's lattice, in body axes (the scenario's field_origin_m, field_spacing_m), and
@@ -159,7 +160,17 @@ int run_on_bus(const scenario::Scenario& s, const util::ProcessOptions& opt, int
       solver.exchange()->sum(std::span<double>(&none, 1));
     }
     timing.add(timing.imbalance_s, clock);
-    if (disks) rotor_loads = disks->evaluate(commands, body_motion(state, pose, scales), solver, false);
+    if (disks) {
+      rotor_loads = disks->evaluate(commands, body_motion(state, pose, scales), solver, false);
+      // The disks' thrust and torque are the whole rotor's; their force is this rank's part.
+      std::vector<RotorLoad> whole(rotor_loads.begin(), rotor_loads.end());
+      std::vector<double> force(3 * whole.size());
+      for (std::size_t i = 0; i < whole.size(); ++i)
+        force[3 * i] = whole[i].force_body.x, force[3 * i + 1] = whole[i].force_body.y, force[3 * i + 2] = whole[i].force_body.z;
+      if (solver.exchange()) solver.exchange()->sum(force);
+      for (std::size_t i = 0; i < whole.size(); ++i) whole[i].force_body = {force[3 * i], force[3 * i + 1], force[3 * i + 2]};
+      if (loads_csv) loads_csv->write(n, state.time_s(), angles, whole, scales);
+    }
     timing.add(timing.sources_s, clock);
     std::vector<RotorLoad> resolved_loads;
     const auto wall = resolved ? resolved->patch_forces() : solver.wall_forces(pose.translation);
@@ -188,6 +199,8 @@ int run_on_bus(const scenario::Scenario& s, const util::ProcessOptions& opt, int
     if (disks) {
       disk_commands(&cmd, s.aircraft, scales, commands);
       (void)disks->evaluate(commands, body_motion(state, pose, scales), solver, true);
+      for (std::size_t i = 0; i < angles.size() && i < commands.size(); ++i)
+        if (!commands[i].stopped) angles[i] += commands[i].omega * dt;  // for rotor_loads.csv
     }
     if (resolved) {
       disk_commands(&cmd, s.aircraft, scales, commands);
