@@ -99,19 +99,4 @@ std::span<const PatchForce> ResolvedFlight::patch_forces() {
 
 std::vector<RotorLoad> ResolvedFlight::rotor_loads() const { return resolved_rotor_loads(run_.mesh(), mean_, rotors_); }
 
-std::vector<RotorLoad> ResolvedFlight::whole_rotor_loads() {
-  std::vector<double> sums(12 * mean_.size());
-  for (std::size_t p = 0; p < mean_.size(); ++p) {
-    const Vec3* v[4] = {&mean_[p].force_inertial, &mean_[p].moment_inertial, &mean_[p].force_body, &mean_[p].moment_body};
-    for (int k = 0; k < 4; ++k) sums[12 * p + 3 * k] = v[k]->x, sums[12 * p + 3 * k + 1] = v[k]->y, sums[12 * p + 3 * k + 2] = v[k]->z;
-  }
-  if (Exchange* ex = run_.solver().exchange()) ex->sum(sums);
-  std::vector<PatchForce> whole(mean_.size());
-  for (std::size_t p = 0; p < whole.size(); ++p) {
-    Vec3* v[4] = {&whole[p].force_inertial, &whole[p].moment_inertial, &whole[p].force_body, &whole[p].moment_body};
-    for (int k = 0; k < 4; ++k) *v[k] = {sums[12 * p + 3 * k], sums[12 * p + 3 * k + 1], sums[12 * p + 3 * k + 2]};
-  }
-  return resolved_rotor_loads(run_.mesh(), whole, rotors_);
-}
-
 }  // namespace flightsim::solver

@@ -38,10 +38,8 @@ class ResolvedFlight {
   // The walls' loads for the forces topic: after advance, the mean over its substeps; before,
   // those of the current state (collective then). Per rank (partial sums).
   [[nodiscard]] std::span<const PatchForce> patch_forces();
-  // Each rotor's load from the last patch_forces(): this rank's part, and (collective) the
-  // whole rotor's, summed over the ranks.
+  // Each rotor's load from the last patch_forces(): this rank's part (scalars included).
   [[nodiscard]] std::vector<RotorLoad> rotor_loads() const;
-  [[nodiscard]] std::vector<RotorLoad> whole_rotor_loads();
   // Per patch: the rotor it belongs to (its index in the aircraft), -1 for the body's.
   [[nodiscard]] std::span<const int> patch_rotor() const noexcept { return patch_rotor_; }
   [[nodiscard]] int substeps() const noexcept { return substeps_; }

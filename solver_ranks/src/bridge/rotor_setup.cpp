@@ -55,6 +55,29 @@ void disk_commands(const msg::RotorCmd* cmd, const scenario::Aircraft& aircraft,
   }
 }
 
+std::vector<RotorLoad> summed_over_ranks(std::span<const RotorLoad> loads, Exchange* exchange,
+                                         bool scalars_per_rank) {
+  std::vector<RotorLoad> out(loads.begin(), loads.end());
+  if (!exchange) return out;
+  constexpr std::size_t width = 11;
+  std::vector<double> sums(width * out.size());
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    const RotorLoad& l = out[i];
+    const double row[width] = {l.force_body.x,   l.force_body.y,   l.force_body.z,   l.moment_body.x,
+                               l.moment_body.y,  l.moment_body.z,  l.inplane_body.x, l.inplane_body.y,
+                               l.inplane_body.z, l.thrust,         l.torque};
+    std::copy(row, row + width, sums.begin() + static_cast<std::ptrdiff_t>(width * i));
+  }
+  exchange->sum(sums);
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    const double* r = &sums[width * i];
+    RotorLoad& l = out[i];
+    l.force_body = {r[0], r[1], r[2]}, l.moment_body = {r[3], r[4], r[5]}, l.inplane_body = {r[6], r[7], r[8]};
+    if (scalars_per_rank) l.thrust = r[9], l.torque = r[10];
+  }
+  return out;
+}
+
 BodyMotion body_motion(const msg::State& s, const RigidPose& pose, const ReferenceScales& scales) {
   return {.pose = pose, .velocity_inertial = vec(s.velocity_m_s(), scales.speed_to_nondim(1.0)),
           .rates_body = vec(s.body_rates_rad_s(), scales.rate_to_nondim(1.0))};

@@ -9,6 +9,7 @@
 #include "flightsim/msg/RotorCmd.h"
 #include "flightsim/msg/State.h"
 
+#include <span>
 #include <vector>
 
 namespace flightsim::solver {
@@ -24,5 +25,11 @@ void disk_commands(const msg::RotorCmd* cmd, const scenario::Aircraft& aircraft,
                    std::vector<DiskCommand>& out);
 
 [[nodiscard]] BodyMotion body_motion(const msg::State& s, const RigidPose& pose, const ReferenceScales& scales);
+
+// Each rotor's whole load from this rank's parts (collective): force, moment and in-plane force
+// summed over the ranks, and thrust and torque too when they are per rank (resolved rotors;
+// an actuator disk's are already the whole rotor's).
+[[nodiscard]] std::vector<RotorLoad> summed_over_ranks(std::span<const RotorLoad> loads, Exchange* exchange,
+                                                       bool scalars_per_rank);
 
 }  // namespace flightsim::solver

@@ -162,13 +162,7 @@ int run_on_bus(const scenario::Scenario& s, const util::ProcessOptions& opt, int
     timing.add(timing.imbalance_s, clock);
     if (disks) {
       rotor_loads = disks->evaluate(commands, body_motion(state, pose, scales), solver, false);
-      // The disks' thrust and torque are the whole rotor's; their force is this rank's part.
-      std::vector<RotorLoad> whole(rotor_loads.begin(), rotor_loads.end());
-      std::vector<double> force(3 * whole.size());
-      for (std::size_t i = 0; i < whole.size(); ++i)
-        force[3 * i] = whole[i].force_body.x, force[3 * i + 1] = whole[i].force_body.y, force[3 * i + 2] = whole[i].force_body.z;
-      if (solver.exchange()) solver.exchange()->sum(force);
-      for (std::size_t i = 0; i < whole.size(); ++i) whole[i].force_body = {force[3 * i], force[3 * i + 1], force[3 * i + 2]};
+      const auto whole = summed_over_ranks(rotor_loads, solver.exchange(), false);
       if (loads_csv) loads_csv->write(n, state.time_s(), angles, whole, scales);
     }
     timing.add(timing.sources_s, clock);
@@ -176,7 +170,7 @@ int run_on_bus(const scenario::Scenario& s, const util::ProcessOptions& opt, int
     const auto wall = resolved ? resolved->patch_forces() : solver.wall_forces(pose.translation);
     if (resolved) {
       rotor_loads = resolved_loads = resolved->rotor_loads();
-      const std::vector<RotorLoad> whole = resolved->whole_rotor_loads();
+      const auto whole = summed_over_ranks(rotor_loads, solver.exchange(), true);
       for (std::size_t i = 0; i < angles.size(); ++i) angles[i] = resolved->rotors().angle(i);
       if (loads_csv) loads_csv->write(n, state.time_s(), angles, whole, scales);
     }

@@ -16,7 +16,7 @@ namespace flightsim::solver {
 class SpinningRotors {
  public:
   // Every rotor must have its zone rotor_<R> (MeshError naming the rotor and the zones there are).
-  SpinningRotors(const Mesh& mesh, std::span<const RotorTurn> rotors) : n_zones_(mesh.zones.size()) {
+  SpinningRotors(const Mesh& mesh, std::span<const RotorTurn> rotors) : poses_(mesh.zones.size()) {
     for (const RotorTurn& r : rotors) {
       const std::vector<TurningZone> z = turning_zones(mesh, std::span<const RotorTurn>(&r, 1), 1.0);
       if (z.empty()) {
@@ -27,7 +27,6 @@ class SpinningRotors {
       rotors_.push_back({z.front().zone, r.hub, r.axis, r.spin >= 0 ? 1 : -1});
     }
     angle_.assign(rotors_.size(), 0.0);
-    poses_.resize(n_zones_);
   }
 
   // Turns rotor i by omega[i] dt: omega in rad per solver time unit, positive turning the rotor
@@ -54,10 +53,9 @@ class SpinningRotors {
     Vec3 hub, axis;
     int spin;
   };
-  std::size_t n_zones_;
+  std::vector<RigidPose> poses_;  // one per mesh zone
   std::vector<Rotor> rotors_;
   std::vector<double> angle_;
-  std::vector<RigidPose> poses_;
 };
 
 // The pose a fraction s in [0, 1] of the way from a to b: translation linearly, attitude by
