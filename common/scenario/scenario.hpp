@@ -8,6 +8,7 @@
 #include <array>
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <map>
 #include <string>
 #include <vector>
@@ -38,6 +39,15 @@ enum class TurnMode { accelerating, constant_speed };
 enum class PhaseEnd { never, after_s, at_s, stable, lift_balanced, speed_reached, yaw_beyond };
 enum class LogLevel { trace, debug, info, warn, error };
 
+// A nacelle that tilts its rotor (DESIGN §4 zone tree body -> tilt -> spin): the rotor and
+// its zone turn about the line (pivot_m, axis) by the rotor command's tilt_rad, right-handed.
+// The default axis -z turns an upward thrust forwards for a positive tilt (towards cruise).
+struct NacelleTilt {
+  Vec3 pivot_m{};                   // body axes, from the CG
+  Vec3 axis{0.0, 0.0, -1.0};        // unit, body axes (normalised by the loader)
+  bool operator==(const NacelleTilt&) const = default;
+};
+
 struct RotorSpec {
   std::string name;                 // e.g. FLU
   Vec3 hub_m{};                     // hub centre in body axes, from the CG
@@ -52,6 +62,7 @@ struct RotorSpec {
   double collective_rad = 0.0;      // blade pitch at 0.75 R
   std::string airfoil = "naca0012";
   double hover_rpm = 0.0;
+  std::optional<NacelleTilt> tilt{};  // none: the rotor's axis is fixed in the body
 
   bool operator==(const RotorSpec&) const = default;
 };
@@ -173,6 +184,7 @@ struct DynamicsConfig {
 struct OpenLoopControl {
   double rpm = 0.0;                              // every rotor
   std::map<std::string, double> rpm_per_rotor;  // overrides, by rotor name
+  double tilt_rad = 0.0;                         // nacelle tilt of every tilting rotor
 
   bool operator==(const OpenLoopControl&) const = default;
 };

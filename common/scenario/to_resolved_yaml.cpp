@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "scenario/to_resolved_yaml.hpp"
 
+#include <numbers>
 #include <yaml-cpp/yaml.h>
 
 #include "scenario/detail/yaml_reader.hpp"
@@ -51,6 +52,12 @@ void rotor(YAML::Emitter& out, const RotorSpec& r) {
   number(out, "collective_rad", r.collective_rad);
   text(out, "airfoil", r.airfoil);
   number(out, "hover_rpm", r.hover_rpm);
+  if (r.tilt) {
+    out << YAML::Key << "tilt" << YAML::Value << YAML::BeginMap;
+    vec3(out, "pivot_m", r.tilt->pivot_m);
+    vec3(out, "axis", r.tilt->axis);
+    out << YAML::EndMap;
+  }
   out << YAML::EndMap;
 }
 
@@ -260,7 +267,9 @@ std::string to_resolved_yaml(const Scenario& s) {
   for (const auto& [name, rpm] : s.control.open_loop.rpm_per_rotor) {
     out << YAML::Key << YAML::DoubleQuoted << name << YAML::Value << format_number(rpm);
   }
-  out << YAML::EndMap << YAML::EndMap;
+  out << YAML::EndMap;
+  number(out, "tilt_deg", s.control.open_loop.tilt_rad * 180.0 / std::numbers::pi);
+  out << YAML::EndMap;
   octorotor_pd(out, s.control.octorotor_pd);
   tiltrotor(out, s.control.tiltrotor);
   out << YAML::EndMap;

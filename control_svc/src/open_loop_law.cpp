@@ -18,6 +18,7 @@ std::vector<RotorSetpoint> open_loop_setpoints(const scenario::Aircraft& aircraf
     const auto it = c.open_loop.rpm_per_rotor.find(rotor.name);
     sp.rpm = limit_rpm(it != c.open_loop.rpm_per_rotor.end() ? it->second : c.open_loop.rpm, c);
     sp.collective_rad = rotor.collective_rad;
+    if (rotor.tilt) sp.tilt_rad = c.open_loop.tilt_rad;  // a fixed rotor has no nacelle to tilt
     out.push_back(sp);
   }
   return out;

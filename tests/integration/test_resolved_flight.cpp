@@ -37,17 +37,18 @@ void write_rotor_mesh(const fs::path& aircraft, const fs::path& file) {
   (void)mg::generate_mesh(req, file);
 }
 
-std::string scenario_text(const fs::path& aircraft, const fs::path& mesh) {
+std::string scenario_text(const fs::path& aircraft, const fs::path& mesh, int n_steps = steps, int n_substeps = substeps,
+                          const std::string& open_loop = "{rpm: 600}") {
   return "name: resolved-flight\n"
          "aircraft: " + aircraft.string() + "\n"
-         "time: {dt_s: 0.01, steps: " + std::to_string(steps) + "}\n"
+         "time: {dt_s: 0.01, steps: " + std::to_string(n_steps) + "}\n"
          "solver:\n"
          "  model: euler\n  ranks: 2\n  rotor_model: resolved\n"
          "  euler: {mesh_file: " + mesh.string() + ", max_inner: 3, tolerance: 1e-2, output_every: 0}\n"
-         "  resolved: {substeps: " + std::to_string(substeps) + "}\n"
+         "  resolved: {substeps: " + std::to_string(n_substeps) + "}\n"
          "bus: {peer_timeout_s: 1, startup_timeout_s: 60}\n"
          "dynamics: {dofs: {x: fixed, y: free, z: fixed, roll: fixed, yaw: fixed, pitch: fixed}}\n"
-         "control: {law: open_loop, open_loop: {rpm: 600}}\n"
+         "control: {law: open_loop, open_loop: " + open_loop + "}\n"
          "output: {record: false, video: false}\n";
 }
 
@@ -79,6 +80,40 @@ TEST(ResolvedFlight, RotorTurnsAtItsCommandedRpmAndItsLoadReachesDynamicsOnce) {
   EXPECT_GT(loads.column("L_torque_nm")[steps - 1], 0.0);
   const std::string log = testing::read_file(out / "logs" / "solver_rank_0.log");
   EXPECT_NE(log.find("120 solver substeps per flight step"), std::string::npos) << log;
+}
+
+// The same rotor in a nacelle pivoting 0.15 m below its hub (zone tree body -> tilt -> spin),
+// commanded open loop to 30 degrees of tilt: the nacelle starts there, and the rotor's force
+// leans forwards with its axis, (sin 30, cos 30, 0) in body axes, up to the blades' in-plane force.
+TEST(ResolvedFlight, ATiltedNacelleCarriesTheRotorAndItsThrust) {
+  const fs::path dir = testing::temp_folder("resolved-tilt");
+  fs::create_directories(dir);
+  std::string text = testing::read_file(fs::path(FLIGHTSIM_TEST_DIR) / "resolved_rotor_aircraft.yaml");
+  const std::string entry = "spin: 1}";
+  ASSERT_NE(text.find(entry), std::string::npos);
+  text.replace(text.find(entry), entry.size(), "spin: 1, tilt: {pivot_m: [0.0, -0.15, 0.0]}}");
+  const fs::path aircraft = dir / "tilting_rotor.yaml";
+  std::ofstream(aircraft) << text;
+  write_rotor_mesh(aircraft, dir / "rotor.msh");
+  const fs::path scenario = dir / "resolved_tilt.yaml";
+  constexpr int n_steps = 3;
+  std::ofstream(scenario) << scenario_text(aircraft, dir / "rotor.msh", n_steps, 60, "{rpm: 600, tilt_deg: 30}");
+  const fs::path out = dir / "run";
+  const auto launcher = testing::start_launcher(scenario, out, testing::unique_run_id("resolved-tilt"));
+  ASSERT_EQ(testing::wait_launcher(launcher, 600s), 0) << testing::read_file(launcher.output);
+
+  const auto loads = plot::CsvTable::read(out / "rotor_loads.csv");
+  ASSERT_EQ(loads.rows(), static_cast<std::size_t>(n_steps));
+  for (std::size_t n = 0; n < loads.rows(); ++n) {
+    EXPECT_NEAR(loads.column("L_tilt_deg")[n], n == 0 ? 0.0 : 30.0, 1e-12) << "step " << n;  // step 0: before the first command
+    if (n == 0) continue;
+    const double fx = loads.column("L_fx_body_n")[n], fy = loads.column("L_fy_body_n")[n];
+    const double lean = std::atan2(fx, fy) * 180.0 / M_PI;
+    std::cout << "step " << n << ": thrust " << loads.column("L_thrust_n")[n] << " N, body force (" << fx << ", " << fy
+              << ") N, leaning " << lean << " deg\n";
+    EXPECT_GT(loads.column("L_thrust_n")[n], 0.0);
+    EXPECT_NEAR(lean, 30.0, 5.0) << "step " << n;
+  }
 }
 
 }  // namespace

@@ -151,6 +151,10 @@ if(TARGET flightsim::meshgen)
     SOURCES motion/test_spinning_rotors.cpp
     LIBS flightsim::solver flightsim_two_zone_mesh flightsim_solver_test_support)
   target_include_directories(test_solver_spinning_rotors PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/interface)
+  flightsim_add_gtest(test_solver_tilting_zone
+    SOURCES interface/test_tilting_zone.cpp
+    LIBS flightsim::solver flightsim::meshgen flightsim_solver_test_support
+    LABELS verification)
   flightsim_add_gtest(test_solver_resolved_loads
     SOURCES rotor/test_resolved_loads.cpp
     LIBS flightsim::solver flightsim::meshgen flightsim_solver_test_support)

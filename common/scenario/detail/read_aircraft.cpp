@@ -25,7 +25,7 @@ constexpr std::string_view blade_keys[] = {"axis",        "spin",      "radius_m
 constexpr std::string_view rotor_keys[] = {"name",         "hub_m",     "axis",        "spin",
                                            "radius_m",     "blades",    "root_chord_m", "tip_chord_m",
                                            "root_cutout",  "twist_deg", "twist_rad",   "collective_deg",
-                                           "collective_rad", "airfoil", "hover_rpm"};
+                                           "collective_rad", "airfoil", "hover_rpm", "tilt"};
 
 // Keys every rotor needs, from its own entry or from rotor_defaults.
 constexpr std::string_view required_blade_keys[] = {"radius_m", "blades", "root_chord_m", "tip_chord_m",
@@ -84,6 +84,22 @@ void read_blade_keys(const MapReader& map, RotorSpec& rotor, std::set<std::strin
   (void)map.number("hover_rpm", rotor.hover_rpm, Range::positive());
 }
 
+// `tilt: {pivot_m: [x, y, z], axis: [ax, ay, az]}`: the nacelle's pivot line (axis optional).
+void read_tilt(const Field& field, RotorSpec& rotor) {
+  const MapReader map(field, {"pivot_m", "axis"});
+  if (!map.valid()) return;
+  NacelleTilt tilt;
+  (void)map.vec3("pivot_m", tilt.pivot_m, {}, true);
+  if (const auto f = map.get("axis")) {
+    if (const auto axis = read_vec3(*f)) {
+      const double norm = std::hypot((*axis)[0], (*axis)[1], (*axis)[2]);
+      if (norm > 0.0) tilt.axis = {(*axis)[0] / norm, (*axis)[1] / norm, (*axis)[2] / norm};
+      else f->report("a non-zero tilt axis", describe(f->node));
+    }
+  }
+  rotor.tilt = tilt;
+}
+
 std::vector<RotorSpec> read_rotors(const MapReader& aircraft) {
   RotorSpec defaults;
   std::set<std::string, std::less<>> default_keys;
@@ -109,6 +125,7 @@ std::vector<RotorSpec> read_rotors(const MapReader& aircraft) {
     }
     (void)map.vec3("hub_m", rotor.hub_m, {}, true);
     read_blade_keys(map, rotor, seen);
+    if (const auto f = map.get("tilt")) read_tilt(*f, rotor);
     if (!map.has("spin")) map.report_missing("spin");
     for (const std::string_view key : required_blade_keys) {
       if (!seen.contains(key)) map.report_missing(key, "give it here or in rotor_defaults");

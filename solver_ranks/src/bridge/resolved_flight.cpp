@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <tuple>
 
 namespace flightsim::solver {
 
@@ -21,9 +22,14 @@ std::vector<ResolvedRotor> resolved_rotors(const scenario::Aircraft& ac, double 
   return out;
 }
 
-std::vector<RotorTurn> turns_of(std::span<const ResolvedRotor> rotors) {
+// Each rotor's turn and, for a tilting one, its nacelle's tilt line (solver units).
+std::vector<RotorTurn> turns_of(const scenario::Aircraft& ac, std::span<const ResolvedRotor> rotors, double l) {
   std::vector<RotorTurn> out;
-  for (const ResolvedRotor& r : rotors) out.push_back({r.name, r.hub, r.axis, r.spin, 0.0});
+  for (std::size_t i = 0; i < rotors.size(); ++i) {
+    const ResolvedRotor& r = rotors[i];
+    out.push_back({r.name, r.hub, r.axis, r.spin, 0.0});
+    if (const auto& t = ac.rotors[i].tilt) out.back().tilt = TiltLine{vec(t->pivot_m, l), (1.0 / norm(vec(t->axis))) * vec(t->axis)};
+  }
   return out;
 }
 
@@ -42,14 +48,19 @@ ResolvedFlight::ResolvedFlight(const scenario::Scenario& s, const ReferenceScale
                                const RigidPose& body)
     : run_(run),
       rotors_(resolved_rotors(s.aircraft, scales.length_to_nondim(1.0))),
-      spinning_(run.mesh(), turns_of(rotors_)),
+      turns_(turns_of(s.aircraft, rotors_, scales.length_to_nondim(1.0))),
+      spinning_(run.mesh(), turns_),
       substeps_(resolved_substeps(s)) {
   // The solver's pose (the body axes of the wall loads) is its first zone's.
-  if (run.mesh().zones.front().starts_with("rotor_"))
-    throw MeshError("resolved rotors: the mesh's first volume group is \"" + run.mesh().zones.front() +
+  const std::string& first = run.mesh().zones.front();
+  if (first.starts_with("rotor_") || first.starts_with("tilt_"))
+    throw MeshError("resolved rotors: the mesh's first volume group is \"" + first +
                     "\"; it must be the body's zone (the one that does not turn)");
   std::vector<InterfaceAxis> axes;
-  for (const ResolvedRotor& r : rotors_) axes.push_back({r.name, r.hub, r.axis});
+  for (const RotorTurn& r : turns_) {
+    axes.push_back({r.name, r.hub, r.axis});
+    if (r.tilt) axes.push_back({"tilt_" + r.name, r.tilt->pivot, r.tilt->axis});
+  }
   FlowSolver& solver = run.solver();
   solver.set_interfaces(axes, s.solver.resolved.conservative);
   solver.set_zone_poses(spinning_.poses(body));
@@ -66,13 +77,25 @@ ResolvedFlight::ResolvedFlight(const scenario::Scenario& s, const ReferenceScale
   mean_.resize(mesh.patches.size());
 }
 
+void ResolvedFlight::place_nacelles(std::span<const double> tilt, const RigidPose& body) {
+  spinning_.set_tilt(tilt);
+  run_.solver().set_zone_poses(spinning_.poses(body));
+}
+
 InnerStats ResolvedFlight::advance(double dt, const RigidPose& from, const RigidPose& to, double t,
-                                   std::span<const double> omega, const std::function<void(int, int)>& progress) {
+                                   std::span<const double> omega, std::span<const double> tilt,
+                                   const std::function<void(int, int)>& progress) {
   const double h = dt / substeps_, w = 1.0 / substeps_;
   std::fill(mean_.begin(), mean_.end(), PatchForce{});
+  std::vector<double> tilt_from(spinning_.size()), tilt_now(spinning_.size());
+  for (std::size_t i = 0; i < tilt_from.size(); ++i) tilt_from[i] = spinning_.tilt(i);
   InnerStats total;
   for (int k = 1; k <= substeps_; ++k) {
     spinning_.turn(omega, h);
+    // The nacelles move at a constant rate over the step, to the commanded tilt at its end.
+    for (std::size_t i = 0; i < tilt_now.size() && i < tilt.size(); ++i)
+      tilt_now[i] = tilt_from[i] + (tilt[i] - tilt_from[i]) * k / substeps_;
+    spinning_.set_tilt(tilt_now);
     const RigidPose body = interpolated(from, to, static_cast<double>(k) / substeps_);
     const InnerStats st = run_.advance_zones(h, spinning_.poses(body), t + k * h);
     total.iterations += st.iterations;
@@ -97,6 +120,11 @@ std::span<const PatchForce> ResolvedFlight::patch_forces() {
   return mean_;
 }
 
-std::vector<RotorLoad> ResolvedFlight::rotor_loads() const { return resolved_rotor_loads(run_.mesh(), mean_, rotors_); }
+std::vector<RotorLoad> ResolvedFlight::rotor_loads() const {
+  // Thrust along each rotor's axis as its nacelle holds it now.
+  std::vector<ResolvedRotor> now(rotors_);
+  for (std::size_t i = 0; i < now.size(); ++i) std::tie(now[i].hub, now[i].axis) = spinning_.hub_and_axis(i);
+  return resolved_rotor_loads(run_.mesh(), mean_, now);
+}
 
 }  // namespace flightsim::solver

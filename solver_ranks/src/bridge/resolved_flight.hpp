@@ -6,6 +6,8 @@
 // goes from state(n) to state(n + 1) and each rotor turns at its commanded signed rpm. The
 // forces of step n + 1 are the mean of the walls' loads over the substeps (blade passage runs
 // faster than the flight step samples); each rotor's walls report as one part named after it.
+// A rotor with a nacelle (aircraft file `tilt`) turns inside its tilt zone, which follows the
+// commanded tilt_rad; its thrust is reported along its tilted axis.
 #include "assembly/wall_forces.hpp"
 #include "motion/spinning_rotors.hpp"
 #include "numerics/nondim.hpp"
@@ -29,11 +31,16 @@ class ResolvedFlight {
   // Couples the interfaces and places the zones with the body at `body`. Collective.
   ResolvedFlight(const scenario::Scenario& s, const ReferenceScales& scales, FlowRun& run, const RigidPose& body);
 
+  // Puts the nacelles at `tilt` (rad per rotor) with the body at `body`, without motion: the
+  // first command's tilt, before the first step. Collective.
+  void place_nacelles(std::span<const double> tilt, const RigidPose& body);
+
   // From `from` at t to `to` at t + dt, each rotor turning at omega[i] (rad per solver time
-  // unit, its own spin way). Sums the inner iterations; RunFailure as FlowRun::advance.
-  // progress(k, m) after substep k of m (the bus says "computing" with it).
+  // unit, its own spin way) and each nacelle moving to tilt[i] (rad) at a constant rate. Sums
+  // the inner iterations; RunFailure as FlowRun::advance. progress(k, m) after substep k of m
+  // (the bus says "computing" with it).
   InnerStats advance(double dt, const RigidPose& from, const RigidPose& to, double t, std::span<const double> omega,
-                     const std::function<void(int, int)>& progress = {});
+                     std::span<const double> tilt, const std::function<void(int, int)>& progress = {});
 
   // The walls' loads for the forces topic: after advance, the mean over its substeps; before,
   // those of the current state (collective then). Per rank (partial sums).
@@ -48,6 +55,7 @@ class ResolvedFlight {
  private:
   FlowRun& run_;
   std::vector<ResolvedRotor> rotors_;
+  std::vector<RotorTurn> turns_;
   SpinningRotors spinning_;
   int substeps_;
   std::vector<int> patch_rotor_;

@@ -11,13 +11,14 @@ RotorLoadsCsv::RotorLoadsCsv(const std::filesystem::path& file, const std::vecto
   if (!out_) throw std::runtime_error("cannot write " + file.string());
   out_ << "step,time_s";
   for (const std::string& r : rotors)
-    out_ << ',' << r << "_angle_deg," << r << "_thrust_n," << r << "_torque_nm," << r << "_fx_body_n," << r
+    out_ << ',' << r << "_angle_deg," << r << "_tilt_deg," << r << "_thrust_n," << r << "_torque_nm," << r << "_fx_body_n," << r
          << "_fy_body_n," << r << "_fz_body_n";
   out_ << '\n';
 }
 
 void RotorLoadsCsv::write(std::int64_t step, double time_s, std::span<const double> angle_rad,
-                          std::span<const RotorLoad> loads, const ReferenceScales& scales) {
+                          std::span<const double> tilt_rad, std::span<const RotorLoad> loads,
+                          const ReferenceScales& scales) {
   char buf[32];
   auto put = [&](double v) {
     std::snprintf(buf, sizeof buf, ",%.17g", v);
@@ -29,6 +30,7 @@ void RotorLoadsCsv::write(std::int64_t step, double time_s, std::span<const doub
   const double f = scales.force_n(), m = scales.moment_nm();
   for (std::size_t i = 0; i < loads.size(); ++i) {
     put(i < angle_rad.size() ? angle_rad[i] * 180.0 / std::numbers::pi : 0.0);
+    put(i < tilt_rad.size() ? tilt_rad[i] * 180.0 / std::numbers::pi : 0.0);
     put(loads[i].thrust * f), put(loads[i].torque * m);
     put(loads[i].force_body.x * f), put(loads[i].force_body.y * f), put(loads[i].force_body.z * f);
   }

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 // rotor_loads.csv of a flight on the Euler solver (rank 0): per step and rotor the angle it
-// has turned (integrated from the commanded rpm), thrust, shaft torque and force in body
+// has turned (integrated from the commanded rpm), its nacelle's tilt (0 without one), thrust, shaft torque and force in body
 // axes, summed over the ranks, in SI with 17 significant digits (the forces topic carries the
 // same loads per rank). Resolved rotors and actuator disks alike.
 #include "numerics/nondim.hpp"
@@ -19,8 +19,8 @@ namespace flightsim::solver {
 class RotorLoadsCsv {
  public:
   RotorLoadsCsv(const std::filesystem::path& file, const std::vector<std::string>& rotors);
-  void write(std::int64_t step, double time_s, std::span<const double> angle_rad, std::span<const RotorLoad> loads,
-             const ReferenceScales& scales);
+  void write(std::int64_t step, double time_s, std::span<const double> angle_rad, std::span<const double> tilt_rad,
+             std::span<const RotorLoad> loads, const ReferenceScales& scales);
 
  private:
   std::ofstream out_;

@@ -51,7 +51,7 @@ void disk_commands(const msg::RotorCmd* cmd, const scenario::Aircraft& aircraft,
       if (c.rotor() == r.name)
         out[i] = {.omega = rpm_to_omega(c.rpm(), scales), .collective = c.collective_rad(),
                   .cyclic_lateral = c.cyclic_lateral_rad(), .cyclic_longitudinal = c.cyclic_longitudinal_rad(),
-                  .stopped = c.stopped()};
+                  .tilt = c.tilt_rad(), .stopped = c.stopped()};
   }
 }
 

@@ -117,7 +117,7 @@ int run_on_bus(const scenario::Scenario& s, const util::ProcessOptions& opt, int
   }
   // Resolved rotors: zones turning behind sliding interfaces, substeps per flight step.
   std::optional<ResolvedFlight> resolved;
-  std::vector<double> omega;
+  std::vector<double> omega, tilt;
   if (s.solver.rotor_model == scenario::RotorModel::resolved && !s.aircraft.rotors.empty()) {
     resolved.emplace(s, scales, run, pose_of(state, scales));
     disk_commands(nullptr, s.aircraft, scales, commands);
@@ -163,7 +163,7 @@ int run_on_bus(const scenario::Scenario& s, const util::ProcessOptions& opt, int
     if (disks) {
       rotor_loads = disks->evaluate(commands, body_motion(state, pose, scales), solver, false);
       const auto whole = summed_over_ranks(rotor_loads, solver.exchange(), false);
-      if (loads_csv) loads_csv->write(n, state.time_s(), angles, whole, scales);
+      if (loads_csv) loads_csv->write(n, state.time_s(), angles, {}, whole, scales);  // disks do not tilt
     }
     timing.add(timing.sources_s, clock);
     std::vector<RotorLoad> resolved_loads;
@@ -171,8 +171,9 @@ int run_on_bus(const scenario::Scenario& s, const util::ProcessOptions& opt, int
     if (resolved) {
       rotor_loads = resolved_loads = resolved->rotor_loads();
       const auto whole = summed_over_ranks(rotor_loads, solver.exchange(), true);
-      for (std::size_t i = 0; i < angles.size(); ++i) angles[i] = resolved->rotors().angle(i);
-      if (loads_csv) loads_csv->write(n, state.time_s(), angles, whole, scales);
+      std::vector<double> tilts(angles.size());
+      for (std::size_t i = 0; i < angles.size(); ++i) angles[i] = resolved->rotors().angle(i), tilts[i] = resolved->rotors().tilt(i);
+      if (loads_csv) loads_csv->write(n, state.time_s(), angles, tilts, whole, scales);
     }
     timing.add(timing.solver_s, clock);
     bus.publish_forces(n, state.time_s(), run.mesh(), wall, scales, s.aircraft, rotor_loads, pose,
@@ -198,8 +199,9 @@ int run_on_bus(const scenario::Scenario& s, const util::ProcessOptions& opt, int
     }
     if (resolved) {
       disk_commands(&cmd, s.aircraft, scales, commands);
-      omega.clear();
-      for (const DiskCommand& c : commands) omega.push_back(c.stopped ? 0.0 : c.omega);
+      omega.clear(), tilt.clear();
+      for (const DiskCommand& c : commands) omega.push_back(c.stopped ? 0.0 : c.omega), tilt.push_back(c.tilt);
+      if (n == 0) resolved->place_nacelles(tilt, pose);  // start where the first command holds them
     }
     timing.add(timing.sources_s, clock);
     const double t_from = t;
@@ -209,7 +211,7 @@ int run_on_bus(const scenario::Scenario& s, const util::ProcessOptions& opt, int
     try {
       // A resolved step takes long: "computing" beats keep the other processes' waits open.
       const auto beat = [&](int k, int m) { bus.beat("computing", n, "substep " + std::to_string(k) + "/" + std::to_string(m)); };
-      const InnerStats st = resolved ? resolved->advance(dt, pose, pose_of(state, scales), t_from, omega, beat)
+      const InnerStats st = resolved ? resolved->advance(dt, pose, pose_of(state, scales), t_from, omega, tilt, beat)
                                      : run.advance(dt, pose_of(state, scales), t);
       timing.add(timing.solver_s, clock);
       timing.inner_iterations += st.iterations;

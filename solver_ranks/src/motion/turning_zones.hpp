@@ -6,17 +6,25 @@
 #include "mesh/mesh.hpp"
 #include "motion/rigid_pose.hpp"
 
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
 
 namespace flightsim::solver {
 
+// A nacelle's tilt line (body axes): the rotor's zone sits in the zone tilt_<R>, which turns
+// about it (zone tree body -> tilt -> spin, DESIGN §4).
+struct TiltLine {
+  Vec3 pivot, axis;
+};
+
 struct RotorTurn {
   std::string name;  // R of the zone rotor_<R>
-  Vec3 hub, axis;    // body axes
+  Vec3 hub, axis;    // body axes, at zero tilt
   int spin = 1;      // +1: right-handed about the axis
   double rpm = 0.0;
+  std::optional<TiltLine> tilt{};
 };
 
 struct TurningZone {

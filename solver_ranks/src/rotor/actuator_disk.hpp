@@ -47,6 +47,7 @@ struct DiskDiscretisation {
 struct DiskCommand {
   double omega = 0.0;  // rad per solver time unit; positive turns the rotor its own `spin` way
   double collective = 0.0, cyclic_lateral = 0.0, cyclic_longitudinal = 0.0;
+  double tilt = 0.0;   // nacelle tilt (rad), for rotors in a tilt zone
   bool stopped = false;
 };
 

@@ -2,6 +2,7 @@
 // Errors in the aircraft file are reported in that file, together with the scenario's.
 #include <gtest/gtest.h>
 
+#include "scenario/to_resolved_yaml.hpp"
 #include "scenario_test_files.hpp"
 
 namespace flightsim::scenario {
@@ -91,6 +92,25 @@ TEST_F(ScenarioAircraftErrors, RotorEntriesAreCheckedOneByOne) {
   EXPECT_EQ(found[4], at(13, 53, "rotors[2].airfoil", "a NACA 4-digit airfoil such as 'naca0012'", "'clark_y'"));
   EXPECT_EQ(found[5].key, "rotors[2].rootcutout");
   EXPECT_EQ(found[5].hint.substr(0, 33), "did you mean 'root_cutout'? valid");
+}
+
+TEST_F(ScenarioAircraftErrors, NacelleTiltIsReadWithItsAxisNormalisedAndChecked) {
+  dir.write("a.yaml", aircraft_text(11, "  - {name: A, hub_m: [0.3, 0, 0], spin: 1, radius_m: 0.1, "
+                                        "tilt: {pivot_m: [0.2, -0.1, 0], axis: [0, 0, -2]}}"));
+  const Aircraft a = load_scenario(scenario_file).aircraft;
+  ASSERT_TRUE(a.rotors[0].tilt.has_value());
+  EXPECT_EQ(a.rotors[0].tilt->pivot_m, (Vec3{0.2, -0.1, 0.0}));
+  EXPECT_EQ(a.rotors[0].tilt->axis, (Vec3{0.0, 0.0, -1.0}));
+  EXPECT_FALSE(a.rotors[1].tilt.has_value());
+  const Scenario back = load_scenario(dir.write("r.yaml", to_resolved_yaml(load_scenario(scenario_file))));
+  EXPECT_EQ(back.aircraft.rotors[0].tilt, a.rotors[0].tilt);  // written back by to_resolved_yaml
+  const auto found = issues(aircraft_text(11, "  - {name: A, hub_m: [0.3, 0, 0], spin: 1, radius_m: 0.1, "
+                                              "tilt: {axis: [0, 0, 0], pivot: [0, 0, 0]}}"));
+  ASSERT_EQ(found.size(), 3u);
+  EXPECT_EQ(found[0], at(11, 65, "rotors[0].tilt.pivot_m", "a value (required key)", "no key 'pivot_m' in this mapping"));
+  EXPECT_EQ(found[1], at(11, 72, "rotors[0].tilt.axis", "a non-zero tilt axis", "a sequence of 3"));
+  EXPECT_EQ(found[2].key, "rotors[0].tilt.pivot");  // unknown key, with the valid ones
+  EXPECT_EQ(found[2].hint, "did you mean 'pivot_m'? valid keys: [pivot_m, axis]");
 }
 
 TEST_F(ScenarioAircraftErrors, AircraftNeedsRotorsAndItsRequiredKeys) {

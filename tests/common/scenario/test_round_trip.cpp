@@ -2,6 +2,8 @@
 // to_resolved_yaml writes every value; load_scenario reads it back to an equal Scenario.
 #include <gtest/gtest.h>
 
+#include <numbers>
+
 #include "scenario_test_files.hpp"
 
 namespace flightsim::scenario {
@@ -44,7 +46,7 @@ TEST(ScenarioRoundTrip, NonDefaultValuesAndAwkwardNumbersSurvive) {
                     "          body_rates_deg_s: [0.1, 0.2, 0.3]}\n"
                     "dynamics: {gravity_m_s2: 1.62, dofs: {x: fixed, pitch: fixed}}\n"
                     "control: {law: octorotor_pd, rpm_min: -4000, rpm_max: 4000, rpm_limited: false,\n"
-                    "          open_loop: {rpm: 1234.5, rpm_per_rotor: {FLU: 0, RRL: -1930}},\n"
+                    "          open_loop: {rpm: 1234.5, rpm_per_rotor: {FLU: 0, RRL: -1930}, tilt_deg: 12.5},\n"
                     "          octorotor_pd: {allocation: failure_aware, trim_rpm: 1900.5, roll: {kp: 1, kd: 2, ki: 3},\n"
                     "            pitch: {kp: 0.1, kd: 0.2}, yaw: {kp: 1e5, kd: 0}, altitude: {kp: 7, kd: 3},\n"
                     "            climb_rate: {kp: 1, kd: 0}, speed: {kp: 0.05, kd: 0.01}},\n"
@@ -69,6 +71,7 @@ TEST(ScenarioRoundTrip, NonDefaultValuesAndAwkwardNumbersSurvive) {
   const Scenario s = load_scenario(file);
   EXPECT_EQ(s.description, "quotes \" and: colons, # hashes");
   EXPECT_EQ(s.control.open_loop.rpm_per_rotor.at("RRL"), -1930.0);
+  EXPECT_DOUBLE_EQ(s.control.open_loop.tilt_rad, 12.5 * std::numbers::pi / 180.0);
   EXPECT_EQ(s.dynamics.dofs[5], DofMode::fixed);
   EXPECT_EQ(s.dynamics.dofs[4], DofMode::free);
   EXPECT_EQ(s.solver.fixture.force_body_n[1], -2e-300);

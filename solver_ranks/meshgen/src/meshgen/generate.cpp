@@ -31,6 +31,38 @@ void check_sizes(const MeshSizes& s) {
     throw GeometryError("mesh sizes, growth and far-field radius must be > 0");
 }
 
+// A nacelle's tilt zone holds its rotor at every tilt, so it is a cylinder about the tilt line
+// as wide as the rotor zone's reach: an airframe part inside it (a wing under the rotor)
+// would have to tilt with it. Named here rather than as an anonymous volume balance.
+void refuse_tilt_zones_through(int body, const MeshRequest& r) {
+  namespace occ = gmsh::model::occ;
+  for (const RotorZoneSpec& z : r.rotors) {
+    if (!z.tilt) continue;
+    gmsh::vectorpair common;
+    std::vector<gmsh::vectorpair> map;
+    const int probe = add_tilt_cylinder(*z.tilt);
+    occ::intersect({{3, probe}}, {{3, body}}, common, map, -1, true, false);
+    occ::synchronize();
+    double shared = 0.0;
+    for (const auto& [dim, tag] : common)
+      if (dim == 3) {
+        double v = 0.0;
+        occ::getMass(3, tag, v);
+        shared += v;
+      }
+    occ::remove(common, true);
+    occ::synchronize();
+    if (shared > 0.0) {
+      std::ostringstream os;
+      os << "rotor '" << z.name << "': its tilt zone (a cylinder of radius " << z.tilt->radius_m
+         << " m about the tilt line through (" << z.tilt->pivot_m[0] << ", " << z.tilt->pivot_m[1] << ", "
+         << z.tilt->pivot_m[2] << ") m, holding the rotor at every tilt) cuts " << shared
+         << " m^3 of the airframe; move the pivot or the rotor clear of the wing and fuselage by the zone's radius";
+      throw GeometryError(os.str());
+    }
+  }
+}
+
 // The body zone in the current model: the far-field sphere minus the aircraft and a copy of
 // every rotor zone's cylinder, with its groups and size fields.
 void build_body_zone(const MeshRequest& r) {
@@ -44,12 +76,18 @@ void build_body_zone(const MeshRequest& r) {
   double tool_volume = 0.0;
   if (body != -1) tools.emplace_back(3, body);
   for (const RotorZoneSpec& z : r.rotors) {
-    tools.emplace_back(3, add_zone_cylinder(z));
-    tool_volume += M_PI * z.zone_radius_m * z.zone_radius_m * 2.0 * z.zone_half_height_m;
+    if (z.tilt) {
+      tools.emplace_back(3, add_tilt_cylinder(*z.tilt));
+      tool_volume += M_PI * z.tilt->radius_m * z.tilt->radius_m * (z.tilt->s_max_m - z.tilt->s_min_m);
+    } else {
+      tools.emplace_back(3, add_zone_cylinder(z));
+      tool_volume += M_PI * z.zone_radius_m * z.zone_radius_m * 2.0 * z.zone_half_height_m;
+    }
   }
   occ::synchronize();
   double body_volume = 0.0;
   if (body != -1) occ::getMass(3, body, body_volume);
+  if (body != -1) refuse_tilt_zones_through(body, r);
   std::vector<gmsh::vectorpair> map;
   occ::cut({{3, sphere}}, tools, out, map);
   occ::synchronize();
@@ -66,7 +104,7 @@ void build_body_zone(const MeshRequest& r) {
   const double sphere_volume = 4.0 / 3.0 * M_PI * R_far * R_far * R_far;
   const double expected = sphere_volume - body_volume - tool_volume;
   if (std::abs(zone_volume - expected) > 1e-7 * sphere_volume)
-    throw GeometryError("rotor zones overlap the body or each other (volume balance off by " +
+    throw GeometryError("rotor or tilt zones overlap the body or each other (volume balance off by " +
                         std::to_string(zone_volume - expected) + " m^3)");
 
   std::vector<int> farfield, walls, interfaces;
@@ -79,7 +117,10 @@ void build_body_zone(const MeshRequest& r) {
     }
     bool on_interface = false;
     for (std::size_t i = 0; i < r.rotors.size() && !on_interface; ++i)
-      if (all_on(pts, [&](const Vec3& p) { return on_zone_boundary(r.rotors[i], p, tol); }))
+      if (all_on(pts, [&](const Vec3& p) {
+            const RotorZoneSpec& z = r.rotors[i];
+            return z.tilt ? on_tilt_boundary(*z.tilt, p, tol) : on_zone_boundary(z, p, tol);
+          }))
         outer[i].push_back(s), interfaces.push_back(s), on_interface = true;
     if (!on_interface) walls.push_back(s);
   }
@@ -87,7 +128,10 @@ void build_body_zone(const MeshRequest& r) {
   physical(2, farfield, std::string(farfield_name));
   if (body != -1) physical(2, walls, std::string(body_wall_name));
   else if (!walls.empty()) throw GeometryError("unexpected wall surfaces in the body zone");
-  for (std::size_t i = 0; i < r.rotors.size(); ++i) physical(2, outer[i], interface_outer_name(r.rotors[i].name));
+  for (std::size_t i = 0; i < r.rotors.size(); ++i) {
+    const RotorZoneSpec& z = r.rotors[i];
+    physical(2, outer[i], interface_outer_name(z.tilt ? tilt_zone_name(z.name) : z.name));
+  }
 
   std::vector<double> fields;
   if (!interfaces.empty()) fields.push_back(threshold_field(interfaces, r.sizes.interface_m, r.sizes));
@@ -113,6 +157,44 @@ void build_rotor_zone(const MeshRequest& r, std::size_t i) {
   std::vector<double> fields{static_cast<double>(threshold_field(inner, r.sizes.interface_m, r.sizes))};
   if (!walls.empty()) fields.push_back(threshold_field(walls, r.sizes.blade_m, r.sizes));
   set_background(fields);
+}
+
+// Rotor i's tilt zone in the current model: its cylinder minus the rotor zone's, holding the
+// rotor interface's outer side and its own interface's inner side.
+void build_tilt_zone(const MeshRequest& r, std::size_t i) {
+  namespace occ = gmsh::model::occ;
+  const RotorZoneSpec& z = r.rotors[i];
+  const TiltZoneSpec& t = *z.tilt;
+  const double tol = 1e-6 * r.sizes.far_field_radius_m;
+  const int cylinder = add_tilt_cylinder(t), hole = add_zone_cylinder(z);
+  gmsh::vectorpair out;
+  std::vector<gmsh::vectorpair> map;
+  occ::cut({{3, cylinder}}, {{3, hole}}, out, map);
+  occ::synchronize();
+  int zone = -1;
+  for (const auto& [dim, tag] : out)
+    if (dim == 3) {
+      if (zone != -1) throw GeometryError("rotor '" + z.name + "': its tilt zone splits into several volumes");
+      zone = tag;
+    }
+  double volume = 0.0;
+  if (zone != -1) occ::getMass(3, zone, volume);
+  const double expected = M_PI * (t.radius_m * t.radius_m * (t.s_max_m - t.s_min_m) -
+                                  z.zone_radius_m * z.zone_radius_m * 2.0 * z.zone_half_height_m);
+  if (zone == -1 || std::abs(volume - expected) > 1e-7 * expected)
+    throw GeometryError("rotor '" + z.name + "': its zone does not fit inside its tilt zone");
+  std::vector<int> own, rotor_side;
+  for (const int s : boundary_surfaces(zone)) {
+    const auto pts = sample_surface(s);
+    if (all_on(pts, [&](const Vec3& p) { return on_tilt_boundary(t, p, tol); })) own.push_back(s);
+    else if (all_on(pts, [&](const Vec3& p) { return on_zone_boundary(z, p, tol); })) rotor_side.push_back(s);
+    else throw GeometryError("rotor '" + z.name + "': a surface of its tilt zone is on neither interface");
+  }
+  physical(3, {zone}, tilt_zone_name(z.name));
+  physical(2, own, interface_inner_name(tilt_zone_name(z.name)));
+  physical(2, rotor_side, interface_outer_name(z.name));
+  own.insert(own.end(), rotor_side.begin(), rotor_side.end());
+  set_background({static_cast<double>(threshold_field(own, r.sizes.interface_m, r.sizes))});
 }
 
 // A meshed zone's nodes and its physical groups' elements, copied out of its Gmsh model.
@@ -236,17 +318,20 @@ MeshStats generate_mesh_unguarded(const MeshRequest& r, const std::filesystem::p
     st.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return st;
   }
+  // Body first, then each rotor zone, each tilting rotor's tilt zone after its rotor's.
   std::vector<MeshPiece> pieces;
-  for (std::size_t i = 0; i <= r.rotors.size(); ++i) {
-    const bool body = i == r.rotors.size();
-    gmsh::model::add(body ? "body" : r.rotors[i].name);
-    if (body) build_body_zone(r);
-    else build_rotor_zone(r, i);
+  auto mesh_piece = [&](const std::string& model, auto&& build) {
+    gmsh::model::add(model);
+    build();
     gmsh::model::mesh::generate(3);
     pieces.push_back(extract_current_model());
     gmsh::model::remove();
+  };
+  mesh_piece("body", [&] { build_body_zone(r); });
+  for (std::size_t i = 0; i < r.rotors.size(); ++i) {
+    mesh_piece(r.rotors[i].name, [&] { build_rotor_zone(r, i); });
+    if (r.rotors[i].tilt) mesh_piece(tilt_zone_name(r.rotors[i].name), [&] { build_tilt_zone(r, i); });
   }
-  std::rotate(pieces.begin(), pieces.end() - 1, pieces.end());  // body first
   MeshStats st;
   for (const MeshPiece& p : pieces) {
     if (p.cells == 0) throw GeometryError("zone '" + p.zone + "' has no cells after meshing");

@@ -19,7 +19,7 @@
 namespace flightsim::meshgen {
 
 struct ZoneCells {
-  std::string zone;  // body, rotor_<R>
+  std::string zone;  // body, rotor_<R>, tilt_<R>
   std::size_t cells = 0;
 };
 

@@ -86,15 +86,18 @@ MeshInventory inspect_mesh(const std::filesystem::path& file) {
   gmsh::vectorpair groups;
   gmsh::model::getPhysicalGroups(groups, 3);
   int bodies = 0, body_index = -1;
-  std::map<std::string, int> rotor_zones;  // rotor -> zone index
+  // Turning zones by their interfaces' infix: rotor_<R> -> R, tilt_<R> -> tilt_<R>.
+  std::map<std::string, int> rotor_zones;
+  std::map<std::string, std::string> zone_of_infix;
   for (const auto& [dim, tag] : groups) {
     ZoneInfo z;
     gmsh::model::getPhysicalName(dim, tag, z.name);
     const int index = static_cast<int>(inv.zones.size());
     const std::uint64_t bit = index < 64 ? std::uint64_t{1} << index : 0;
     if (z.name == body_zone_name) ++bodies, body_index = index;
-    else if (const auto r = rotor_of_zone(z.name)) rotor_zones[*r] = index;
-    else inv.issues.push_back("volume group '" + z.name + "' is neither 'body' nor 'rotor_<name>'");
+    else if (const auto r = rotor_of_zone(z.name)) rotor_zones[*r] = index, zone_of_infix[*r] = z.name;
+    else if (tilting_rotor_of_zone(z.name)) rotor_zones[z.name] = index, zone_of_infix[z.name] = z.name;
+    else inv.issues.push_back("volume group '" + z.name + "' is neither 'body' nor 'rotor_<name>' nor 'tilt_<name>'");
     for (const detail::ElementBlock& blk : detail::group_elements(dim, tag)) {
       z.cells += blk.tags.size();
       const LocalFaces* local = faces_of(blk.type);
@@ -129,6 +132,16 @@ MeshInventory inspect_mesh(const std::filesystem::path& file) {
     const std::uint64_t both = (std::uint64_t{1} << a) | (std::uint64_t{1} << b);
     return static_cast<std::size_t>(std::count_if(zones_of_node.begin(), zones_of_node.end(),
                                                   [&](const auto& kv) { return (kv.second & both) == both; }));
+  };
+
+  // The zone holding a turning zone: its nacelle's tilt zone, else the body.
+  auto parent_of = [&](const std::string& infix) {
+    const std::string tilt = tilt_zone_name(infix);
+    return !tilting_rotor_of_zone(infix) && rotor_zones.count(tilt) ? tilt : std::string(body_zone_name);
+  };
+  auto zone_named = [&](const std::string& infix) {
+    const auto it = zone_of_infix.find(infix);
+    return it != zone_of_infix.end() ? it->second : rotor_zone_name(infix);
   };
 
   gmsh::model::getPhysicalGroups(groups, 2);
@@ -176,7 +189,8 @@ MeshInventory inspect_mesh(const std::filesystem::path& file) {
     if (loose > 0) inv.issues.push_back("group '" + g.name + "': " + std::to_string(loose) + " faces bound no cell");
     if (zones.size() == 1) g.zone = *zones.begin();
     else inv.issues.push_back("group '" + g.name + "' is not in exactly one zone");
-    const std::string rotor_zone = rotor_zone_name(g.meaning.rotor);
+    const std::string rotor_zone = g.meaning.role == GroupRole::rotor_wall ? rotor_zone_name(g.meaning.rotor)
+                                                                            : zone_named(g.meaning.rotor);
     switch (g.meaning.role) {
       case GroupRole::unknown:
         inv.issues.push_back("surface group '" + g.name + "' has no known role (farfield*, wall_body*, wall_<rotor>*, "
@@ -184,8 +198,11 @@ MeshInventory inspect_mesh(const std::filesystem::path& file) {
         break;
       case GroupRole::farfield:
       case GroupRole::body_wall:
-      case GroupRole::interface_outer:
         if (g.zone != body_zone_name) inv.issues.push_back("group '" + g.name + "' must bound the body zone");
+        break;
+      case GroupRole::interface_outer:
+        if (g.zone != parent_of(g.meaning.rotor))
+          inv.issues.push_back("group '" + g.name + "' must bound zone '" + parent_of(g.meaning.rotor) + "'");
         break;
       case GroupRole::rotor_wall:
       case GroupRole::interface_inner:
@@ -202,10 +219,11 @@ MeshInventory inspect_mesh(const std::filesystem::path& file) {
 
   for (const auto& [r, zone] : rotor_zones) {
     const auto i = inner.find(r), o = outer.find(r);
-    const std::size_t with_body = shared_between(zone, body_index);
+    const std::string parent = parent_of(r);
+    const std::size_t with_body = shared_between(zone, parent == body_zone_name ? body_index : rotor_zones.at(parent));
     for (const auto& [other, other_zone] : rotor_zones)
       if (other > r && shared_between(zone, other_zone) > 0)
-        inv.issues.push_back("rotor zones '" + rotor_zone_name(r) + "' and '" + rotor_zone_name(other) + "' share nodes");
+        inv.issues.push_back("zones '" + zone_named(r) + "' and '" + zone_named(other) + "' share nodes");
     if (i == inner.end() && o == outer.end()) {
       // Conformal: the zone is part of one mesh with the body zone.
       if (with_body == 0)
@@ -215,12 +233,12 @@ MeshInventory inspect_mesh(const std::filesystem::path& file) {
       continue;
     }
     if (i == inner.end() || o == outer.end()) {
-      inv.issues.push_back("rotor zone '" + rotor_zone_name(r) + "' lacks interface_" + r + "_inner or _outer");
+      inv.issues.push_back("zone '" + zone_named(r) + "' lacks interface_" + r + "_inner or _outer");
       continue;
     }
     if (with_body > 0)
-      inv.issues.push_back(std::to_string(with_body) + " nodes are shared by '" + rotor_zone_name(r) +
-                           "' and 'body' (a sliding interface must be meshed independently on each side)");
+      inv.issues.push_back(std::to_string(with_body) + " nodes are shared by '" + zone_named(r) + "' and '" + parent +
+                           "' (a sliding interface must be meshed independently on each side)");
     // The two sides discretise one surface: their areas agree to the chord error of the
     // coarser side (well under 1 % for 20+ faces around the circumference).
     const double ai = inv.groups[static_cast<std::size_t>(i->second)].area_m2;
@@ -230,7 +248,7 @@ MeshInventory inspect_mesh(const std::filesystem::path& file) {
     ++inv.interface_pairs;
   }
   for (const auto& [r, idx] : inner)
-    if (!rotor_zones.count(r)) inv.issues.push_back("interface group for rotor '" + r + "' without zone rotor_" + r);
+    if (!rotor_zones.count(r)) inv.issues.push_back("interface group for '" + r + "' without zone " + zone_named(r));
   return inv;
 }
 

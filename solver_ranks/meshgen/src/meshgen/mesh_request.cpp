@@ -25,10 +25,35 @@ Preset parse_preset(std::string_view name) {
   throw GeometryError("unknown mesh preset '" + std::string(name) + "' (valid: coarse, medium, fine)");
 }
 
+namespace {
+
+// The rotor zone's rims sampled every half degree: the cylinder's farthest points from the
+// tilt line and its extreme positions along it lie on them (side lines and caps are convex
+// combinations of rim points, and both measures are convex along a segment).
+TiltZoneSpec tilt_zone_around(const RotorZoneSpec& z, const Vec3& pivot, const Vec3& tilt_axis) {
+  const Vec3 t = normalized(tilt_axis);
+  const RotorFrame f = z.frame();
+  double rho = 0.0, s_lo = 1e300, s_hi = -1e300;
+  for (const double side : {-1.0, 1.0})
+    for (int k = 0; k < 720; ++k) {
+      const double a = k * M_PI / 360.0;
+      const Vec3 p = z.hub_m + side * z.zone_half_height_m * z.axis +
+                     z.zone_radius_m * (std::cos(a) * f.e1 + std::sin(a) * f.e2) - pivot;
+      const double s = dot(p, t);
+      rho = std::max(rho, norm(p - s * t)), s_lo = std::min(s_lo, s), s_hi = std::max(s_hi, s);
+    }
+  // A gap of 8 % of the zone radius (at least) for the tilt zone's own cells round the rotor zone.
+  const double gap = 0.08 * z.zone_radius_m;
+  return {.pivot_m = pivot, .axis = t, .radius_m = rho + gap, .s_min_m = s_lo - gap, .s_max_m = s_hi + gap};
+}
+
+}  // namespace
+
 RotorZoneSpec rotor_zone_spec(const scenario::RotorSpec& rotor, const RotorZoneOptions& opt) {
   std::ostringstream bad;
   if (rotor.name.empty() || rotor.name == "body" || rotor.name.find_first_of(" \t/") != std::string::npos)
     bad << "rotor name '" << rotor.name << "' must be non-empty, without spaces or '/', and not 'body'; ";
+  if (rotor.name.starts_with("tilt_")) bad << "rotor name '" << rotor.name << "' must not start with 'tilt_' (the nacelles' zones); ";
   if (!(rotor.radius_m > 0.0)) bad << "radius_m must be > 0; ";
   if (opt.resolved) {
     if (rotor.blades < 1) bad << "blades must be >= 1 for a resolved rotor; ";
@@ -74,6 +99,7 @@ RotorZoneSpec rotor_zone_spec(const scenario::RotorSpec& rotor, const RotorZoneO
   } else {
     z.zone_half_height_m = extent;
   }
+  if (rotor.tilt) z.tilt = tilt_zone_around(z, rotor.tilt->pivot_m, rotor.tilt->axis);
   return z;
 }
 
@@ -187,6 +213,11 @@ std::string request_key_text(const MeshRequest& r) {
     put(os, " zone_radius", z.zone_radius_m), put(os, " zone_half_height", z.zone_half_height_m);
     put(os, " hub_radius", z.hub_radius_m), put(os, " hub_half_height", z.hub_half_height_m);
     put(os, " blade_start", z.blade_start_m);
+    if (z.tilt) {
+      put(os, " tilt_pivot", z.tilt->pivot_m), put(os, " tilt_axis", z.tilt->axis);
+      put(os, " tilt_radius", z.tilt->radius_m), put(os, " tilt_s_min", z.tilt->s_min_m);
+      put(os, " tilt_s_max", z.tilt->s_max_m);
+    }
   }
   return os.str();
 }
@@ -196,9 +227,12 @@ std::string request_key_text(const MeshRequest& r) {
 namespace flightsim::meshgen {
 
 MeshRequest conformal(MeshRequest r) {
-  for (const RotorZoneSpec& z : r.rotors)
+  for (const RotorZoneSpec& z : r.rotors) {
     if (z.resolved)
       throw GeometryError("rotor '" + z.name + "': conformal zones need bladeless rotors (actuator disks)");
+    if (z.tilt)
+      throw GeometryError("rotor '" + z.name + "': a tilting nacelle needs the sliding layout, not conformal zones");
+  }
   r.conformal_zones = true;
   // Measured on the octorotor (README): with the sliding sizes the far field and the growth
   // around eight disks made 232k cells. Disks at R/10 (10 cells across R), growth 0.3 and a

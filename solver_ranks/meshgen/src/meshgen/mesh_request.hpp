@@ -8,6 +8,7 @@
 
 #include <scenario/scenario.hpp>
 
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -20,6 +21,16 @@ enum class BodyShape { none, multicopter, tiltrotor };
 [[nodiscard]] std::string_view name_of(Preset p) noexcept;
 // "coarse" | "medium" | "fine"; throws GeometryError listing the valid names otherwise.
 [[nodiscard]] Preset parse_preset(std::string_view name);
+
+// A nacelle's tilt zone (DESIGN §4 zone tree body -> tilt -> spin): a cylinder about the
+// tilt line (pivot_m, axis) holding the rotor zone at every tilt angle, behind its own sliding
+// interface with the body zone (groups tilt_<R>, interface_tilt_<R>_inner/_outer).
+struct TiltZoneSpec {
+  Vec3 pivot_m{};
+  Vec3 axis{0.0, 0.0, -1.0};
+  double radius_m = 0.0;
+  double s_min_m = 0.0, s_max_m = 0.0;  // axial extent along the tilt axis from the pivot
+};
 
 // One rotor zone: a cylinder about the rotor axis (radius zone_radius_m, axial extent
 // ±zone_half_height_m about the hub) holding the blades (resolved) or nothing (actuator disk:
@@ -37,6 +48,7 @@ struct RotorZoneSpec {
   double hub_half_height_m = 0.0;
   double blade_start_m = 0.0;       // inner end of the blade solid (inside the hub when there is one)
   double hover_rpm = 0.0;           // carried for provenance; the mesh does not depend on it
+  std::optional<TiltZoneSpec> tilt{}; // set: the zone sits in its nacelle's tilt zone
 
   [[nodiscard]] RotorFrame frame() const { return rotor_frame(hub_m, axis, spin); }
 };
@@ -50,7 +62,10 @@ struct RotorZoneOptions {
 };
 
 // Zone from the rotor's parameters; its half height is the blade's axial extent plus the
-// clearance, its radius radius_factor R. Throws GeometryError for unusable parameters.
+// clearance, its radius radius_factor R. A tilting rotor gets the smallest tilt cylinder that
+// holds its zone with a margin (distance from a line and position along it do not change as
+// the zone turns about it, so it holds the zone at every tilt). Throws GeometryError for
+// unusable parameters.
 [[nodiscard]] RotorZoneSpec rotor_zone_spec(const scenario::RotorSpec& rotor, const RotorZoneOptions& opt);
 
 // Mesh sizes (m) and gradation: h(d) = min(h_far, h_0 + growth d) away from each sized surface.

@@ -31,6 +31,14 @@ bool on_zone_boundary(const RotorZoneSpec& z, const Vec3& p, double tol) {
   return side || cap;
 }
 
+bool on_tilt_boundary(const TiltZoneSpec& t, const Vec3& p, double tol) {
+  const Vec3 d = p - t.pivot_m;
+  const double s = dot(d, t.axis), rad = norm(d - s * t.axis);
+  const bool side = std::abs(rad - t.radius_m) < tol && s > t.s_min_m - tol && s < t.s_max_m + tol;
+  const bool cap = (std::abs(s - t.s_min_m) < tol || std::abs(s - t.s_max_m) < tol) && rad < t.radius_m + tol;
+  return side || cap;
+}
+
 std::vector<int> boundary_surfaces(int volume) {
   gmsh::vectorpair out;
   gmsh::model::getBoundary({{3, volume}}, out, false, false, false);

@@ -16,6 +16,7 @@ std::string joined(std::string_view a, std::string_view b, std::string_view c = 
 }  // namespace
 
 std::string rotor_zone_name(std::string_view rotor) { return joined("rotor_", rotor); }
+std::string tilt_zone_name(std::string_view rotor) { return joined("tilt_", rotor); }
 std::string rotor_wall_name(std::string_view rotor) { return joined("wall_", rotor); }
 std::string interface_inner_name(std::string_view rotor) { return joined("interface_", rotor, "_inner"); }
 std::string interface_outer_name(std::string_view rotor) { return joined("interface_", rotor, "_outer"); }
@@ -34,6 +35,11 @@ GroupName parse_surface_group(std::string_view name) {
 
 std::optional<std::string> rotor_of_zone(std::string_view name) {
   if (starts(name, "rotor_") && name.size() > 6) return std::string(name.substr(6));
+  return std::nullopt;
+}
+
+std::optional<std::string> tilting_rotor_of_zone(std::string_view name) {
+  if (starts(name, "tilt_") && name.size() > 5) return std::string(name.substr(5));
   return std::nullopt;
 }
 

@@ -56,6 +56,11 @@ int add_zone_cylinder(const RotorZoneSpec& z) {
   return gmsh::model::occ::addCylinder(base[0], base[1], base[2], h[0], h[1], h[2], z.zone_radius_m);
 }
 
+int add_tilt_cylinder(const TiltZoneSpec& t) {
+  const Vec3 base = t.pivot_m + t.s_min_m * t.axis, h = (t.s_max_m - t.s_min_m) * t.axis;
+  return gmsh::model::occ::addCylinder(base[0], base[1], base[2], h[0], h[1], h[2], t.radius_m);
+}
+
 int add_rotor_zone(const RotorZoneSpec& z, int layers) {
   namespace occ = gmsh::model::occ;
   if (!z.resolved) {

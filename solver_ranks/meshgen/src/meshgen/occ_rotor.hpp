@@ -14,6 +14,8 @@ namespace flightsim::meshgen {
 // The zone's cylinder (radius zone_radius_m, ±zone_half_height_m about the hub): the body
 // zone's tool, and the shape of the rotor zone before the blades are cut out.
 [[nodiscard]] int add_zone_cylinder(const RotorZoneSpec& zone);
+// The tilt zone's cylinder about its tilt line (OCC volume tag).
+[[nodiscard]] int add_tilt_cylinder(const TiltZoneSpec& tilt);
 
 // The rotor zone's volume: cylinder minus blades and hub (resolved), or an extruded disk whose
 // mesh is `layers` prism layers (actuator disk). Returns the volume tag; the model is synchronised.
