@@ -151,6 +151,9 @@ if(TARGET flightsim::meshgen)
     SOURCES motion/test_spinning_rotors.cpp
     LIBS flightsim::solver flightsim_two_zone_mesh flightsim_solver_test_support)
   target_include_directories(test_solver_spinning_rotors PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/interface)
+  flightsim_solver_mpi_test(test_solver_lattice_turning_zone SOURCES sampling/test_lattice_turning_zone.cpp RANKS 1 2)
+  target_link_libraries(test_solver_lattice_turning_zone PRIVATE flightsim_two_zone_mesh)
+  target_include_directories(test_solver_lattice_turning_zone PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   flightsim_add_gtest(test_solver_tilting_zone
     SOURCES interface/test_tilting_zone.cpp
     LIBS flightsim::solver flightsim::meshgen flightsim_solver_test_support

@@ -181,10 +181,10 @@ int run_on_bus(const scenario::Scenario& s, const util::ProcessOptions& opt, int
     if (sampler && n % s.output.field_every == 0) {
       const int lattices = 1 + static_cast<int>(plane_samplers.size());
       const GradientField& gradients = solver.state_gradients();  // once for all lattices (a halo exchange and a pass)
-      sampler->sample(solver.conserved(), solver.gas(), pose, gradients);
+      sampler->sample(solver.conserved(), solver.gas(), pose, gradients, solver.zone_poses());
       bus.publish_field(n, state.time_s(), *sampler, scales, "volume", lattices);
       for (std::size_t k = 0; k < plane_samplers.size(); ++k) {
-        plane_samplers[k].sample(solver.conserved(), solver.gas(), pose, gradients);
+        plane_samplers[k].sample(solver.conserved(), solver.gas(), pose, gradients, solver.zone_poses());
         bus.publish_field(n, state.time_s(), plane_samplers[k], scales, "plane_" + std::to_string(k), lattices);
       }
       timing.add(timing.field_s, clock);

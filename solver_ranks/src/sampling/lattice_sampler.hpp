@@ -2,7 +2,9 @@
 #pragma once
 // Samples the flow onto a regular lattice in body axes for the viewer (issue 8, field_slice):
 // each lattice point takes the values of the cell whose centre is nearest (over all ranks;
-// ties to the lower rank), found once since the grid is the body's. Rank r then holds the
+// ties to the lower rank), found once since the grid is the body's. Points in a zone that
+// turns in the body (a resolved rotor, a nacelle) are found again at each sample among that
+// zone's cells, at their place in the zone's own frame, so the picture turns with the blades. Rank r then holds the
 // whole lattice summed over ranks and publishes its slab of z-planes (slab()). Values: speed
 // and u, v, w of the air in the inertial frame, u v w in body axes, p, and the Q-criterion
 // from the cell's velocity gradient, all in solver units.
@@ -13,6 +15,8 @@
 #include "parallel/exchange.hpp"
 
 #include <array>
+#include <memory>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -40,8 +44,10 @@ class LatticeSampler {
   LatticeSampler(const Mesh& mesh, const LatticeGeometry& g, Exchange* exchange);
 
   // Fills values() for the whole lattice (quantity-major: values()[q * size + point]).
-  // `grad`: the owned cells' gradients of the primitives (inertial). Collective.
-  void sample(const Field5& q, const GasParams& gas, const RigidPose& pose, const GradientField& grad);
+  // `grad`: the owned cells' gradients of the primitives (inertial). `zone_poses`: one per
+  // mesh zone (FlowSolver::zone_poses()), or empty when no zone moves in the body's. Collective.
+  void sample(const Field5& q, const GasParams& gas, const RigidPose& pose, const GradientField& grad,
+              std::span<const RigidPose> zone_poses = {});
 
   [[nodiscard]] const std::vector<double>& values() const noexcept { return values_; }
   [[nodiscard]] const LatticeGeometry& geometry() const noexcept { return geometry_; }
@@ -51,10 +57,18 @@ class LatticeSampler {
  private:
   LatticeGeometry geometry_;
   Exchange* exchange_;
-  std::vector<std::uint32_t> point_;  // lattice points this rank owns
+  const Mesh& mesh_;
+  std::vector<std::uint32_t> point_;  // lattice points this rank owns (in the body's zone)
   std::vector<CellIdx> cell_;         // and their cells
+  std::vector<std::uint32_t> turning_point_;  // points in other zones (every rank), and their zones
+  std::vector<ZoneIdx> turning_zone_;
   std::vector<double> values_;
+  std::vector<double> distance_, owner_;      // per turning point, scratch of sample()
+  std::vector<CellIdx> nearest_;
   std::array<int, 2> slab_{};
+  std::shared_ptr<const class CentreBuckets> buckets_;
+  void write_values(std::size_t p, CellIdx c, const Field5& q, const GasParams& gas, const Rotation& rot,
+                    const GradientField& grad);
 };
 
 }  // namespace flightsim::solver

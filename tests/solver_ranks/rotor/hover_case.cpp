@@ -38,7 +38,7 @@ HoverResult run_hover(const HoverCase& c) {
                   .root_chord = 0.15, .tip_chord = 0.15, .twist = c.twist_deg * std::numbers::pi / 180.0, .blades = 4,
                   .polar = &naca0012()};
   ActuatorDisk disk(rotor, DiskDiscretisation{.radial = c.radial_stations, .azimuthal = c.azimuthal_stations,
-                                       .thickness = 1.0 / c.cells_per_radius, .tip_loss = c.tip_loss},
+                                       .thickness = static_cast<double>(c.disk_layers) / c.cells_per_radius, .tip_loss = c.tip_loss},
                     mesh, nullptr);
   const DiskCommand cmd{.omega = c.tip_mach, .collective = c.collective_deg * std::numbers::pi / 180.0};
   std::vector<CellSource> sources;

@@ -19,8 +19,9 @@ struct HoverCase {
   int inner = 10;
   double dt = 1e6;             // physical step: huge for a steady state
   bool tip_loss = false;
-  double twist_deg = -10.0;
+  double twist_deg = -40.0;    // near the ideal twist: the inflow nearly uniform, as momentum theory assumes
   int cells_per_radius = 6;    // core spacing R / n; the disk plane is a plane of cell centres
+  int disk_layers = 3;         // cell layers the disk's force is spread over (thickness layers R / n)
   int radial_stations = 5, azimuthal_stations = 24;
   Reconstruction reconstruction = Reconstruction::limited;
 };

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // Captive actuator disk in hover (issue 5): induced velocity against momentum theory, far
 // wake, thrust against rpm and reversed rotation. Steady states on a 43 k hexahedra box with
-// R / 6 cells at the disk (about 90 s each on one core). One test, so that ctest's one
+// R / 6 cells at the disk (1.5 to 3 min each on one core). One test, so that ctest's one
 // process per test computes the hover once.
 #include "rotor/hover_case.hpp"
 
@@ -14,16 +14,19 @@ namespace flightsim::solver::testing {
 namespace {
 
 const HoverResult& hover() {
-  static const HoverResult r = run_hover(HoverCase{.calls = 150});
+  static const HoverResult r = run_hover(HoverCase{.calls = 300});
   return r;
 }
 
-// The disk's mean inflow runs 20-26 % above momentum theory on this mesh (23-26 % at R / 6,
-// 21 % at R / 10, 18 % unlimited): the slipstream edge is smeared over two cells, the wake
-// does not contract fully (w / v_d = 1.5 instead of 2) and the disk draws more air for its
-// thrust. It is not a start-up transient: 450 disk evaluations instead of 150 give 1.223 v_h
-// instead of 1.229 with the wake then reaching 4 R down. The issue's 5 % is not reached; the
-// bound below holds the measured figure.
+// The test rotor has a near-ideal twist (-40 degrees, linear), so its inflow is nearly uniform,
+// as momentum theory's v_h assumes, and its force is spread over three cell layers (R / 2), as
+// flights spread theirs over the rotor zone's prism layers. Measured: 1.030 v_h at the disk
+// after 150 disk evaluations, 1.013 after 300, 1.014 after 600 (converged); wake peak 2.0 v_h.
+// The force in one cell layer gives 1.10 v_h; a uniformly loaded disk 1.08 in one layer and
+// 1.03 in three (the pressure jump across a single layer is under-resolved). A tip-loaded rotor
+// (twist -10 degrees) gives 1.15 in three layers, 1.23 in one, where annular momentum theory
+// predicts about 0.95: its slipstream edge, which carries most of the thrust, is smeared over
+// the outer cells (solver_ranks/README.md).
 TEST(ActuatorDiskHover, MomentumTheoryRpmSquaredAndReversedRotation) {
   const HoverResult& r = hover();
   const double ratio = r.load.mean_inflow / r.v_h, wake = r.wake_peak / r.v_h;
@@ -31,12 +34,14 @@ TEST(ActuatorDiskHover, MomentumTheoryRpmSquaredAndReversedRotation) {
               r.load.thrust, r.v_h, r.load.mean_inflow, ratio, r.wake_peak, wake);
   RecordProperty("inflow_over_v_h", std::to_string(ratio));
   RecordProperty("wake_peak_over_v_h", std::to_string(wake));
-  EXPECT_GT(ratio, 1.0);
-  EXPECT_LT(ratio, 1.3);
+  EXPECT_NEAR(ratio, 1.0, 0.05);
   EXPECT_NEAR(wake, 2.0, 0.2);
 
   // Thrust with rpm squared at fixed collective (the flow is self-similar up to Mach effects).
-  const HoverResult slow = run_hover(HoverCase{.tip_mach = 0.42, .calls = 150});
+  // Pseudo-time to the steady state grows as the flow slows: 0.7 x the rpm gets 1 / 0.7 x the
+  // disk evaluations (with 150 and 150 the ratio was 0.978, still converging; 600 and 900 give
+  // 0.997).
+  const HoverResult slow = run_hover(HoverCase{.tip_mach = 0.42, .calls = 430});
   const double rpm_ratio = slow.load.thrust / r.load.thrust / (0.7 * 0.7);
   std::printf("T(0.7 rpm) / T(rpm) / 0.49 = %.4f\n", rpm_ratio);
   RecordProperty("thrust_ratio_over_rpm_squared", std::to_string(rpm_ratio));
