@@ -120,10 +120,11 @@ flightsim_add_gtest(test_solver_hover_bemt
   SOURCES rotor/test_hover_bemt.cpp
   LIBS flightsim::solver_numerics)
 
-flightsim_add_gtest(test_solver_rotor_descent_long
-  SOURCES rotor/test_vortex_ring_long.cpp
+# The vortex-ring descent table (15 min on one core: the longest test of the suite).
+flightsim_add_gtest(test_solver_rotor_descent
+  SOURCES rotor/test_vortex_ring.cpp
   LIBS flightsim_solver_rotor_cases
-  LABELS verification long)
+  LABELS verification)
 
 # The viewer's lattice sampled from the flow (issue 8).
 flightsim_solver_mpi_test(test_solver_lattice_sampler SOURCES sampling/test_lattice_sampler.cpp RANKS 1 2 3)
