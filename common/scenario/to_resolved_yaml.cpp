@@ -1,7 +1,6 @@
 // SPDX-License-Identifier: MIT
 #include "scenario/to_resolved_yaml.hpp"
 
-#include <numbers>
 #include <yaml-cpp/yaml.h>
 
 #include "scenario/detail/yaml_reader.hpp"
@@ -268,7 +267,7 @@ std::string to_resolved_yaml(const Scenario& s) {
     out << YAML::Key << YAML::DoubleQuoted << name << YAML::Value << format_number(rpm);
   }
   out << YAML::EndMap;
-  number(out, "tilt_deg", s.control.open_loop.tilt_rad * 180.0 / std::numbers::pi);
+  number(out, "tilt_rad", s.control.open_loop.tilt_rad);
   out << YAML::EndMap;
   octorotor_pd(out, s.control.octorotor_pd);
   tiltrotor(out, s.control.tiltrotor);

@@ -3,7 +3,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 #include <regex>
 #include <set>
 #include <string>
@@ -14,8 +13,6 @@ namespace flightsim::scenario::detail {
 
 namespace {
 
-constexpr double deg = std::numbers::pi / 180.0;
-constexpr double half_pi = std::numbers::pi / 2.0;
 
 // Keys allowed both per rotor and in `rotor_defaults`; a rotor adds its name and hub.
 constexpr std::string_view blade_keys[] = {"axis",        "spin",      "radius_m",       "blades",
@@ -31,16 +28,13 @@ constexpr std::string_view rotor_keys[] = {"name",         "hub_m",     "axis", 
 constexpr std::string_view required_blade_keys[] = {"radius_m", "blades", "root_chord_m", "tip_chord_m",
                                                     "hover_rpm"};
 
-// An angle given either as `<base>_deg` or `<base>_rad`, within ±90°.
-void read_blade_angle(const MapReader& map, std::string_view deg_key, std::string_view rad_key, double& out_rad) {
-  const auto which = map.one_of({deg_key, rad_key}, false);
-  if (!which) return;
-  if (*which == 0) {
-    double degrees = 0.0;
-    if (map.number(deg_key, degrees, Range::closed(-90.0, 90.0))) out_rad = degrees * deg;
-  } else {
-    (void)map.number(rad_key, out_rad, Range::closed(-half_pi, half_pi));
-  }
+// A direction, normalised; a zero vector is reported as not `what`.
+void read_unit_axis(const Field& field, Vec3& out, std::string_view what) {
+  const auto axis = read_vec3(field);
+  if (!axis) return;
+  const double norm = std::hypot((*axis)[0], (*axis)[1], (*axis)[2]);
+  if (norm > 0.0) out = {(*axis)[0] / norm, (*axis)[1] / norm, (*axis)[2] / norm};
+  else field.report(std::string(what), describe(field.node));
 }
 
 // Reads whichever blade keys `map` holds onto `rotor`; adds the keys present to `seen`.
@@ -48,16 +42,7 @@ void read_blade_keys(const MapReader& map, RotorSpec& rotor, std::set<std::strin
   for (const std::string_view key : blade_keys) {
     if (map.has(key)) seen.emplace(key);
   }
-  if (const auto f = map.get("axis")) {
-    if (const auto axis = read_vec3(*f)) {
-      const double norm = std::hypot((*axis)[0], (*axis)[1], (*axis)[2]);
-      if (norm > 0.0) {
-        rotor.axis = {(*axis)[0] / norm, (*axis)[1] / norm, (*axis)[2] / norm};
-      } else {
-        f->report("a non-zero thrust axis", describe(f->node));
-      }
-    }
-  }
+  if (const auto f = map.get("axis")) read_unit_axis(*f, rotor.axis, "a non-zero thrust axis");
   if (const auto f = map.get("spin")) {
     if (f->node.IsScalar() && (f->node.Scalar() == "1" || f->node.Scalar() == "-1" || f->node.Scalar() == "+1")) {
       rotor.spin = f->node.Scalar() == "-1" ? -1 : 1;
@@ -70,8 +55,8 @@ void read_blade_keys(const MapReader& map, RotorSpec& rotor, std::set<std::strin
   (void)map.number("root_chord_m", rotor.root_chord_m, Range::positive());
   (void)map.number("tip_chord_m", rotor.tip_chord_m, Range::positive());
   (void)map.number("root_cutout", rotor.root_cutout, Range::half_open(0.0, 1.0));
-  read_blade_angle(map, "twist_deg", "twist_rad", rotor.twist_rad);
-  read_blade_angle(map, "collective_deg", "collective_rad", rotor.collective_rad);
+  read_angle(map, "twist_deg", "twist_rad", rotor.twist_rad, -90.0, 90.0);
+  read_angle(map, "collective_deg", "collective_rad", rotor.collective_rad, -90.0, 90.0);
   if (const auto f = map.get("airfoil")) {
     static const std::regex naca4{"naca[0-9]{4}"};
     const auto name = read_text(*f);
@@ -90,13 +75,7 @@ void read_tilt(const Field& field, RotorSpec& rotor) {
   if (!map.valid()) return;
   NacelleTilt tilt;
   (void)map.vec3("pivot_m", tilt.pivot_m, {}, true);
-  if (const auto f = map.get("axis")) {
-    if (const auto axis = read_vec3(*f)) {
-      const double norm = std::hypot((*axis)[0], (*axis)[1], (*axis)[2]);
-      if (norm > 0.0) tilt.axis = {(*axis)[0] / norm, (*axis)[1] / norm, (*axis)[2] / norm};
-      else f->report("a non-zero tilt axis", describe(f->node));
-    }
-  }
+  if (const auto f = map.get("axis")) read_unit_axis(*f, tilt.axis, "a non-zero tilt axis");
   rotor.tilt = tilt;
 }
 

@@ -26,19 +26,6 @@ void read_gains(const MapReader& parent, std::string_view key, PdGains& gains) {
   (void)map.number("ki", gains.ki, Range::non_negative());
 }
 
-// An angle as `<base>_deg` or `<base>_rad` in [lo_deg, hi_deg].
-void read_angle(const MapReader& map, std::string_view deg_key, std::string_view rad_key, double& out_rad,
-                double lo_deg, double hi_deg) {
-  const auto which = map.one_of({deg_key, rad_key}, false);
-  if (!which) return;
-  double value = 0.0;
-  if (*which == 0) {
-    if (map.number(deg_key, value, Range::closed(lo_deg, hi_deg))) out_rad = value * deg;
-  } else {
-    (void)map.number(rad_key, out_rad, Range::closed(lo_deg * deg, hi_deg * deg));
-  }
-}
-
 // A speed as `<base>_m_s` or `<base>_km_h` (non-negative).
 bool read_speed(const MapReader& map, std::string_view m_s_key, std::string_view km_h_key, double& out_m_s,
                 bool required) {

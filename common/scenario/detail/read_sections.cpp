@@ -177,13 +177,12 @@ ControlRefs read_control(const Field& field, ControlConfig& control) {
   }
   const auto f = map.get("open_loop");
   if (!f) return refs;
-  const MapReader open_loop(*f, {"rpm", "rpm_per_rotor", "tilt_deg"});
+  const MapReader open_loop(*f, {"rpm", "rpm_per_rotor", "tilt_deg", "tilt_rad"});
   // With limits on, an open-loop command outside them could never be obeyed.
   const bool limits_ok = control.rpm_min < control.rpm_max;  // else already reported
   const Range rpm_range = control.rpm_limited && limits_ok ? Range::closed(control.rpm_min, control.rpm_max) : Range{};
   (void)open_loop.number("rpm", control.open_loop.rpm, rpm_range);
-  double tilt_deg = 0.0;
-  if (open_loop.number("tilt_deg", tilt_deg, Range::closed(-120.0, 120.0))) control.open_loop.tilt_rad = tilt_deg * std::numbers::pi / 180.0;
+  read_angle(open_loop, "tilt_deg", "tilt_rad", control.open_loop.tilt_rad, -120.0, 120.0);
   if (const auto table = open_loop.get("rpm_per_rotor")) {
     if (auto entries = map_entries(*table, true)) {
       for (MapEntry& entry : *entries) {

@@ -5,6 +5,7 @@
 #include <charconv>
 #include <cmath>
 #include <map>
+#include <numbers>
 #include <system_error>
 
 #include "scenario/detail/edit_distance.hpp"
@@ -333,6 +334,19 @@ bool MapReader::vec3(std::string_view key, Vec3& out, const Range& range, bool r
   const auto value = read_vec3(*f, range);
   if (value) out = *value;
   return value.has_value();
+}
+
+void read_angle(const MapReader& map, std::string_view deg_key, std::string_view rad_key, double& out_rad,
+                double lo_deg, double hi_deg) {
+  constexpr double deg = std::numbers::pi / 180.0;
+  const auto which = map.one_of({deg_key, rad_key}, false);
+  if (!which) return;
+  double value = 0.0;
+  if (*which == 0) {
+    if (map.number(deg_key, value, Range::closed(lo_deg, hi_deg))) out_rad = value * deg;
+  } else {
+    (void)map.number(rad_key, out_rad, Range::closed(lo_deg * deg, hi_deg * deg));
+  }
 }
 
 }  // namespace flightsim::scenario::detail

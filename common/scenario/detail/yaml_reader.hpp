@@ -160,4 +160,9 @@ class MapReader {
   bool valid_ = false;
 };
 
+// An angle given as `<base>_deg` or `<base>_rad` (at most one of them), in [lo_deg, hi_deg];
+// `out_rad` is left as it is when neither is there.
+void read_angle(const MapReader& map, std::string_view deg_key, std::string_view rad_key, double& out_rad,
+                double lo_deg, double hi_deg);
+
 }  // namespace flightsim::scenario::detail

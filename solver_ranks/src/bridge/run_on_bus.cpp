@@ -131,7 +131,7 @@ int run_on_bus(const scenario::Scenario& s, const util::ProcessOptions& opt, int
   for (const scenario::RotorSpec& r : s.aircraft.rotors) rotor_names.push_back(r.name);
   if ((resolved || disks) && rank == 0 && !opt.out_dir.empty())
     loads_csv.emplace(opt.out_dir / "rotor_loads.csv", rotor_names);
-  std::vector<double> angles(rotor_names.size());
+  std::vector<double> angles(rotor_names.size()), tilts(rotor_names.size());  // for rotor_loads.csv
   if (e.output_every > 0) run.write_output(t);
   // The viewer's lattice, in body axes (the scenario's field_origin_m, field_spacing_m), and
   // its optional planes.
@@ -171,7 +171,6 @@ int run_on_bus(const scenario::Scenario& s, const util::ProcessOptions& opt, int
     if (resolved) {
       rotor_loads = resolved_loads = resolved->rotor_loads();
       const auto whole = summed_over_ranks(rotor_loads, solver.exchange(), true);
-      std::vector<double> tilts(angles.size());
       for (std::size_t i = 0; i < angles.size(); ++i) angles[i] = resolved->rotors().angle(i), tilts[i] = resolved->rotors().tilt(i);
       if (loads_csv) loads_csv->write(n, state.time_s(), angles, tilts, whole, scales);
     }

@@ -166,16 +166,16 @@ void LatticeSampler::sample(const Field5& q, const GasParams& gas, const RigidPo
     const int rank = exchange_ ? exchange_->rank() : 0;
     distance_.assign(nt, none), owner_.assign(nt, none), nearest_.assign(nt, 0);
     const LatticeGeometry& g = geometry_;
+    const auto same = [&](const RigidPose& z) {
+      return z.translation.x == pose.translation.x && z.translation.y == pose.translation.y &&
+             z.translation.z == pose.translation.z && z.attitude.w == pose.attitude.w && z.attitude.x == pose.attitude.x &&
+             z.attitude.y == pose.attitude.y && z.attitude.z == pose.attitude.z;
+    };
     for (std::size_t m = 0; m < nt; ++m) {
       const std::size_t p = turning_point_[m];
       const int i = static_cast<int>(p % g.dims[0]), j = static_cast<int>(p / g.dims[0] % g.dims[1]),
                 k = static_cast<int>(p / (static_cast<std::size_t>(g.dims[0]) * g.dims[1]));
       Vec3 x{g.origin.x + i * g.spacing.x, g.origin.y + j * g.spacing.y, g.origin.z + k * g.spacing.z};
-      const auto same = [&](const RigidPose& z) {
-        return z.translation.x == pose.translation.x && z.translation.y == pose.translation.y &&
-               z.translation.z == pose.translation.z && z.attitude.w == pose.attitude.w && z.attitude.x == pose.attitude.x &&
-               z.attitude.y == pose.attitude.y && z.attitude.z == pose.attitude.z;
-      };
       if (turning_zone_[m] < zone_poses.size() && !same(zone_poses[turning_zone_[m]])) {  // else it is where it was
         const RigidPose& z = zone_poses[turning_zone_[m]];
         const Vec3 world = pose.translation + apply(rot, x) - z.translation;

@@ -36,6 +36,8 @@ struct LatticeGeometry {
 [[nodiscard]] LatticeGeometry plane_lattice(const LatticeGeometry& volume, int normal_axis, double offset,
                                             std::array<int, 2> dims);
 
+class CentreBuckets;  // the owned cells' centres, binned for nearest-centre searches
+
 class LatticeSampler {
  public:
   static constexpr std::array<const char*, 6> quantities{"speed", "u", "v", "w", "p", "q_criterion"};
@@ -66,7 +68,7 @@ class LatticeSampler {
   std::vector<double> distance_, owner_;      // per turning point, scratch of sample()
   std::vector<CellIdx> nearest_;
   std::array<int, 2> slab_{};
-  std::shared_ptr<const class CentreBuckets> buckets_;
+  std::shared_ptr<const CentreBuckets> buckets_;
   void write_values(std::size_t p, CellIdx c, const Field5& q, const GasParams& gas, const Rotation& rot,
                     const GradientField& grad);
 };

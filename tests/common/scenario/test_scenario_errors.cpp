@@ -27,10 +27,10 @@ TEST_F(ScenarioErrors, UnknownKeyGetsDidYouMeanAndTheValidKeys) {
   const auto found = issues(minimal_scenario_head() + "control:\n  open_loop:\n    rmp: 1930\n");
   ASSERT_EQ(found.size(), 1u);
   EXPECT_EQ(found[0], at(6, 5, "control.open_loop.rmp", "a known key", "'rmp'",
-                         "did you mean 'rpm'? valid keys: [rpm, rpm_per_rotor, tilt_deg]"));
+                         "did you mean 'rpm'? valid keys: [rpm, rpm_per_rotor, tilt_deg, tilt_rad]"));
   EXPECT_EQ(format_issue(found[0]), file.string() +
                                         ":6:5: control.open_loop.rmp: expected a known key, found 'rmp'; "
-                                        "did you mean 'rpm'? valid keys: [rpm, rpm_per_rotor, tilt_deg]");
+                                        "did you mean 'rpm'? valid keys: [rpm, rpm_per_rotor, tilt_deg, tilt_rad]");
 }
 
 TEST_F(ScenarioErrors, UnknownKeyFarFromEveryValidKeyListsThemWithoutAGuess) {

@@ -87,7 +87,7 @@ MeshInventory inspect_mesh(const std::filesystem::path& file) {
   gmsh::model::getPhysicalGroups(groups, 3);
   int bodies = 0, body_index = -1;
   // Turning zones by their interfaces' infix: rotor_<R> -> R, tilt_<R> -> tilt_<R>.
-  std::map<std::string, int> rotor_zones;
+  std::map<std::string, int> turning_zones;
   std::map<std::string, std::string> zone_of_infix;
   for (const auto& [dim, tag] : groups) {
     ZoneInfo z;
@@ -95,8 +95,8 @@ MeshInventory inspect_mesh(const std::filesystem::path& file) {
     const int index = static_cast<int>(inv.zones.size());
     const std::uint64_t bit = index < 64 ? std::uint64_t{1} << index : 0;
     if (z.name == body_zone_name) ++bodies, body_index = index;
-    else if (const auto r = rotor_of_zone(z.name)) rotor_zones[*r] = index, zone_of_infix[*r] = z.name;
-    else if (tilting_rotor_of_zone(z.name)) rotor_zones[z.name] = index, zone_of_infix[z.name] = z.name;
+    else if (const auto r = rotor_of_zone(z.name)) turning_zones[*r] = index, zone_of_infix[*r] = z.name;
+    else if (tilting_rotor_of_zone(z.name)) turning_zones[z.name] = index, zone_of_infix[z.name] = z.name;
     else inv.issues.push_back("volume group '" + z.name + "' is neither 'body' nor 'rotor_<name>' nor 'tilt_<name>'");
     for (const detail::ElementBlock& blk : detail::group_elements(dim, tag)) {
       z.cells += blk.tags.size();
@@ -137,7 +137,7 @@ MeshInventory inspect_mesh(const std::filesystem::path& file) {
   // The zone holding a turning zone: its nacelle's tilt zone, else the body.
   auto parent_of = [&](const std::string& infix) {
     const std::string tilt = tilt_zone_name(infix);
-    return !tilting_rotor_of_zone(infix) && rotor_zones.count(tilt) ? tilt : std::string(body_zone_name);
+    return !tilting_rotor_of_zone(infix) && turning_zones.count(tilt) ? tilt : std::string(body_zone_name);
   };
   auto zone_named = [&](const std::string& infix) {
     const auto it = zone_of_infix.find(infix);
@@ -217,16 +217,16 @@ MeshInventory inspect_mesh(const std::filesystem::path& file) {
       std::count_if(faces.begin(), faces.end(), [](const auto& kv) { return kv.second.cells == 1 && !kv.second.grouped; }));
   if (open > 0) inv.issues.push_back(std::to_string(open) + " boundary faces are in no surface group");
 
-  for (const auto& [r, zone] : rotor_zones) {
+  for (const auto& [r, zone] : turning_zones) {
     const auto i = inner.find(r), o = outer.find(r);
     const std::string parent = parent_of(r);
-    const std::size_t with_body = shared_between(zone, parent == body_zone_name ? body_index : rotor_zones.at(parent));
-    for (const auto& [other, other_zone] : rotor_zones)
+    const std::size_t with_parent = shared_between(zone, parent == body_zone_name ? body_index : turning_zones.at(parent));
+    for (const auto& [other, other_zone] : turning_zones)
       if (other > r && shared_between(zone, other_zone) > 0)
         inv.issues.push_back("zones '" + zone_named(r) + "' and '" + zone_named(other) + "' share nodes");
     if (i == inner.end() && o == outer.end()) {
       // Conformal: the zone is part of one mesh with the body zone.
-      if (with_body == 0)
+      if (with_parent == 0)
         inv.issues.push_back("rotor zone '" + rotor_zone_name(r) + "' has no interface groups and shares no node with "
                              "'body' (neither sliding nor conformal)");
       else ++inv.conformal_zones;
@@ -236,8 +236,8 @@ MeshInventory inspect_mesh(const std::filesystem::path& file) {
       inv.issues.push_back("zone '" + zone_named(r) + "' lacks interface_" + r + "_inner or _outer");
       continue;
     }
-    if (with_body > 0)
-      inv.issues.push_back(std::to_string(with_body) + " nodes are shared by '" + zone_named(r) + "' and '" + parent +
+    if (with_parent > 0)
+      inv.issues.push_back(std::to_string(with_parent) + " nodes are shared by '" + zone_named(r) + "' and '" + parent +
                            "' (a sliding interface must be meshed independently on each side)");
     // The two sides discretise one surface: their areas agree to the chord error of the
     // coarser side (well under 1 % for 20+ faces around the circumference).
@@ -248,7 +248,7 @@ MeshInventory inspect_mesh(const std::filesystem::path& file) {
     ++inv.interface_pairs;
   }
   for (const auto& [r, idx] : inner)
-    if (!rotor_zones.count(r)) inv.issues.push_back("interface group for '" + r + "' without zone " + zone_named(r));
+    if (!turning_zones.count(r)) inv.issues.push_back("interface group for '" + r + "' without zone " + zone_named(r));
   return inv;
 }
 
