@@ -5,6 +5,7 @@
 // of each rotor's thrust and torque every step, and prints a summary line as JSON.
 //   mpirun -np 2 flightsim_spin AIRCRAFT.yaml --out DIR [--preset coarse] [--rotor NAME]
 //          [--revolutions 1] [--steps-per-rev 180] [--output-every 30] [--inner 4] [--conservative]
+//          [--reconstruction limited|unlimited|first_order]
 #include "mesh/gmsh_reader.hpp"
 #include "motion/turning_zones.hpp"
 #include "rotor/hover_bemt.hpp"
@@ -45,6 +46,7 @@ int spin(int argc, char** argv, int rank) {
   double revolutions = 1.0;
   int steps_per_rev = 180, output_every = 30, inner = 4;
   bool conservative = false;
+  std::string reconstruction = "limited";
   app.add_option("aircraft", aircraft_file, "aircraft file (YAML)")->required();
   app.add_option("--out", out_dir, "output folder (VTU series, loads.csv)")->required();
   app.add_option("--preset", preset, "coarse | medium | fine");
@@ -55,6 +57,8 @@ int spin(int argc, char** argv, int rank) {
   app.add_option("--inner", inner, "dual-time inner iterations per step, at most (as the flights: 4)")
       ->check(CLI::PositiveNumber);
   app.add_flag("--conservative", conservative, "fluxes per overlap piece instead of eq. (4) ghost states");
+  app.add_option("--reconstruction", reconstruction, "MUSCL face states: limited | unlimited | first_order")
+      ->check(CLI::IsMember({"limited", "unlimited", "first_order"}));
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -78,7 +82,10 @@ int spin(int argc, char** argv, int rank) {
   mesh_path = broadcast(mesh_path);
   const fs::ReferenceScales scales{.length_m = 1.0};  // the mesh is in metres
   const fs::Primitive still{1.0, 0.0, 0.0, 0.0, 1.0 / 1.4};
-  fs::FlowRun run(fs::load_gmsh_mesh(mesh_path), MPI_COMM_WORLD, fs::SchemeParams{},
+  const fs::SchemeParams scheme{.reconstruction = reconstruction == "limited"     ? fs::Reconstruction::limited
+                                                 : reconstruction == "unlimited" ? fs::Reconstruction::unlimited
+                                                                                 : fs::Reconstruction::first_order};
+  fs::FlowRun run(fs::load_gmsh_mesh(mesh_path), MPI_COMM_WORLD, scheme,
                   fs::DualTimeParams{.cfl = 2.5, .max_inner = inner, .tolerance = 1e-2}, fs::BoundaryData{still},
                   {.dir = std::filesystem::path(out_dir) / "flow", .scales = scales});
   fs::FlowSolver& solver = run.solver();

@@ -334,22 +334,27 @@ void SlidingInterfaces::close_pieces(Pair& p) {
       }
     }
   };
-  // The graph has one component per part (side, caps), each with a null vector, 1 on its inner
-  // faces and -1 on its outer ones. Their parts of b are each part's mismatch of the two sides'
-  // totals (the rims' different polygons), which that part's pieces cannot carry: left out
-  // (least squares), as is the drift of r.
-  std::vector<std::uint8_t> part(n);
-  for (std::size_t i = 0; i < n_in; ++i) part[i] = static_cast<std::uint8_t>(p.overlap.inner_part[i]);
-  for (std::size_t j = 0; j < n_out; ++j) part[n_in + j] = static_cast<std::uint8_t>(p.overlap.outer_part[j]);
+  // Each connected component of the overlap graph has one null vector, 1 on its inner faces
+  // and -1 on its outer ones. Their parts of b are each component's mismatch of the two sides'
+  // totals, which its pieces cannot carry: left out (least squares), as is the drift of r.
+  // Each part (side, caps) is mostly one component, whose mismatch is the rims' different
+  // polygons; but slivers at a rim, or a face the other side does not reach, make components of
+  // their own. Left in, their mismatch grows x along their null vectors step after step, until
+  // the round-off of alpha (x_i + x_j) is no longer small (resolved rotors broke down at step 1).
+  const std::vector<std::uint32_t> component = overlap_components(p.overlap);
+  const std::size_t n_components = component.empty() ? 0 : *std::max_element(component.begin(), component.end()) + 1;
+  std::vector<double> mismatch(4 * n_components);
+  std::vector<double> count(n_components);
   auto project = [&](std::vector<double>& v) {
-    double s[surface_part_count][4] = {}, count[surface_part_count] = {};
+    std::fill(mismatch.begin(), mismatch.end(), 0.0);
+    std::fill(count.begin(), count.end(), 0.0);
     for (std::size_t i = 0; i < n; ++i) {
-      for (int c = 0; c < 4; ++c) s[part[i]][c] += i < n_in ? v[4 * i + c] : -v[4 * i + c];
-      count[part[i]] += 1.0;
+      for (int c = 0; c < 4; ++c) mismatch[4 * component[i] + c] += i < n_in ? v[4 * i + c] : -v[4 * i + c];
+      count[component[i]] += 1.0;
     }
     for (std::size_t i = 0; i < n; ++i)
       for (int c = 0; c < 4; ++c) {
-        const double m = s[part[i]][c] / count[part[i]];
+        const double m = mismatch[4 * component[i] + c] / count[component[i]];
         v[4 * i + c] -= i < n_in ? m : -m;
       }
   };

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <numeric>
 #include <sstream>
 #include <span>
 
@@ -175,6 +176,29 @@ std::vector<double> weights_outer(const InterfaceOverlap& overlap) {
   std::vector<double> w(overlap.pieces.size());
   for (std::size_t p = 0; p < w.size(); ++p) w[p] = overlap.pieces[p].area / sum[overlap.pieces[p].outer];
   return w;
+}
+
+std::vector<std::uint32_t> overlap_components(const InterfaceOverlap& overlap) {
+  const std::size_t n_in = overlap.inner_param_area.size(), n = n_in + overlap.outer_param_area.size();
+  std::vector<std::uint32_t> root(n);
+  std::iota(root.begin(), root.end(), 0u);
+  auto find = [&](std::uint32_t a) {
+    while (root[a] != a) a = root[a] = root[root[a]];
+    return a;
+  };
+  for (const OverlapPiece& piece : overlap.pieces) {
+    const std::uint32_t a = find(piece.inner), b = find(static_cast<std::uint32_t>(n_in + piece.outer));
+    if (a != b) root[std::max(a, b)] = std::min(a, b);
+  }
+  constexpr std::uint32_t unnumbered = std::numeric_limits<std::uint32_t>::max();
+  std::vector<std::uint32_t> id(n), number(n, unnumbered);
+  std::uint32_t next = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::uint32_t r = find(static_cast<std::uint32_t>(i));
+    if (number[r] == unnumbered) number[r] = next++;
+    id[i] = number[r];
+  }
+  return id;
 }
 
 }  // namespace flightsim::solver

@@ -47,4 +47,9 @@ inline constexpr double negligible_overlap = 1e-14;
 // Per piece: its share of its outer face's covered area.
 [[nodiscard]] std::vector<double> weights_outer(const InterfaceOverlap& overlap);
 
+// Connected components of the overlap graph: its nodes are the inner faces (0 .. n_in - 1) and
+// then the outer ones (n_in + j), each piece joins its two faces. Component numbers from 0, in
+// order of each component's first node; a face without pieces is a component of its own.
+[[nodiscard]] std::vector<std::uint32_t> overlap_components(const InterfaceOverlap& overlap);
+
 }  // namespace flightsim::solver

@@ -320,6 +320,27 @@ TEST(InterfaceOverlap, FullTurnGivesTheSamePieces) {
   }
 }
 
+// The conservative closure projects each component's mismatch out (sliding_interface.cpp): a
+// face without pieces and a cluster apart from the rest are components of their own.
+TEST(InterfaceOverlap, ComponentsOfTheOverlapGraph) {
+  fs::InterfaceOverlap ov;
+  ov.inner_param_area.assign(4, 1.0);
+  ov.outer_param_area.assign(3, 1.0);
+  ov.pieces = {{0, 0, 0.5}, {1, 0, 0.5}, {1, 1, 0.5}, {3, 2, 1.0}};
+  EXPECT_EQ(fs::overlap_components(ov), (std::vector<std::uint32_t>{0, 0, 1, 2, 0, 0, 2}));
+
+  const fs::RevolutionSurface surface = test_surface();
+  const fs::InterfaceSide inner(surface, gmsh_cylinder(0.15 * radius), 1e-6, "inner");
+  const fs::InterfaceSide outer(surface, reversed(gmsh_cylinder(0.11 * radius)), 1e-6, "outer");
+  const fs::InterfaceOverlap real = fs::compute_overlap(inner, outer, 0.7);
+  const std::vector<std::uint32_t> id = fs::overlap_components(real);
+  ASSERT_EQ(id.size(), inner.face_count() + outer.face_count());
+  for (const fs::OverlapPiece& piece : real.pieces) EXPECT_EQ(id[piece.inner], id[inner.face_count() + piece.outer]);
+  const std::uint32_t components = *std::max_element(id.begin(), id.end()) + 1;
+  EXPECT_GE(components, 3u);  // side and two caps never join
+  EXPECT_LE(components, 3u + static_cast<std::uint32_t>(id.size() / 100));
+}
+
 TEST(InterfaceOverlap, IdenticalMeshesOverlapFaceByFace) {
   const fs::RevolutionSurface surface = test_surface();
   const fs::InterfaceFaces faces = gmsh_cylinder(0.15 * radius);
