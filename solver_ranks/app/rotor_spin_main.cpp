@@ -5,10 +5,11 @@
 // of each rotor's thrust and torque every step, and prints a summary line as JSON.
 //   mpirun -np 2 flightsim_spin AIRCRAFT.yaml --out DIR [--preset coarse] [--rotor NAME]
 //          [--revolutions 1] [--steps-per-rev 180] [--output-every 30] [--inner 4] [--conservative]
-//          [--reconstruction limited|unlimited|first_order]
+//          [--reconstruction limited|unlimited|first_order] [--start still|slipstream]
 #include "mesh/gmsh_reader.hpp"
 #include "motion/turning_zones.hpp"
 #include "rotor/hover_bemt.hpp"
+#include "rotor/momentum_slipstream.hpp"
 #include "rotor/polar_file.hpp"
 #include "rotor/resolved_rotor_loads.hpp"
 #include "run/flow_run.hpp"
@@ -46,7 +47,7 @@ int spin(int argc, char** argv, int rank) {
   double revolutions = 1.0;
   int steps_per_rev = 180, output_every = 30, inner = 4;
   bool conservative = false;
-  std::string reconstruction = "limited";
+  std::string reconstruction = "limited", start = "still";
   app.add_option("aircraft", aircraft_file, "aircraft file (YAML)")->required();
   app.add_option("--out", out_dir, "output folder (VTU series, loads.csv)")->required();
   app.add_option("--preset", preset, "coarse | medium | fine");
@@ -59,6 +60,8 @@ int spin(int argc, char** argv, int rank) {
   app.add_flag("--conservative", conservative, "fluxes per overlap piece instead of eq. (4) ghost states");
   app.add_option("--reconstruction", reconstruction, "MUSCL face states: limited | unlimited | first_order")
       ->check(CLI::IsMember({"limited", "unlimited", "first_order"}));
+  app.add_option("--start", start, "starting flow: still air, or each rotor's momentum-theory slipstream")
+      ->check(CLI::IsMember({"still", "slipstream"}));
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -73,6 +76,16 @@ int spin(int argc, char** argv, int rank) {
     if (it == aircraft.rotors.end()) throw std::invalid_argument("no rotor '" + rotor + "' in " + aircraft_file);
     req = mg::single_rotor_mesh_request(*it, mg::parse_preset(preset), {.resolved = true});
   }
+  // Blade-element momentum theory for the same blades in hover (N): the reference.
+  auto bemt_thrust = [&](const std::string& name) {
+    const auto& spec = *std::find_if(aircraft.rotors.begin(), aircraft.rotors.end(), [&](const auto& r) { return r.name == name; });
+    const fs::AirfoilPolar polar =
+        fs::read_polar_csv(fs::find_polar_file(spec.airfoil, aircraft.source_file, {FLIGHTSIM_AIRFOIL_DIR}));
+    const fs::HoverRotor hr{.blades = spec.blades, .radius = spec.radius_m, .root_cutout = spec.root_cutout,
+                            .root_chord = spec.root_chord_m, .tip_chord = spec.tip_chord_m,
+                            .collective = spec.collective_rad, .twist = spec.twist_rad, .polar = &polar};
+    return fs::hover_bemt(hr, fs::ReferenceScales{}.rho_kg_m3, spec.hover_rpm * 2.0 * std::numbers::pi / 60.0).thrust;
+  };
   std::string mesh_path;
   if (rank == 0) {
     std::fprintf(stderr, "flightsim_spin: meshing (or reading from the cache) %s %s with resolved blades ...\n",
@@ -107,7 +120,28 @@ int spin(int argc, char** argv, int rank) {
   auto poses = [&](double t) { return fs::zone_poses_at(mesh.zones.size(), zones, t); };
   solver.set_interfaces(axes, conservative);
   solver.set_zone_poses(poses(0.0));
-  solver.set_state([&](double, double, double) { return still; });
+  // The starting flow: still air, or each rotor's momentum-theory slipstream for the thrust
+  // T = A n^2 of the aircraft file (BEMT's where it has none), so that no starting vortex has to
+  // leave first.
+  std::vector<fs::MomentumSlipstream> slipstreams;
+  if (start == "slipstream")
+    for (const auto& z : req.rotors) {
+      const double n = z.hover_rpm, A = std::numbers::pi * z.blade.radius_m * z.blade.radius_m;
+      const double T = aircraft.thrust_coefficient_n_per_rpm2 > 0.0 ? aircraft.thrust_coefficient_n_per_rpm2 * n * n
+                                                                    : bemt_thrust(z.name);
+      const fs::Vec3 axis{z.axis[0], z.axis[1], z.axis[2]};
+      slipstreams.push_back({.hub = {z.hub_m[0], z.hub_m[1], z.hub_m[2]}, .axis = (1.0 / fs::norm(axis)) * axis,
+                             .radius = z.blade.radius_m,
+                             .induced = scales.speed_to_nondim(std::sqrt(T / (2.0 * scales.rho_kg_m3 * A)))});
+    }
+  solver.set_state([&](double x, double y, double z) {
+    fs::Primitive q = still;
+    for (const fs::MomentumSlipstream& s : slipstreams) {
+      const fs::Vec3 v = fs::slipstream_velocity(s, {x, y, z});
+      q.u += v.x, q.v += v.y, q.w += v.z;
+    }
+    return q;
+  });
   const double dt = 2.0 * std::numbers::pi / omega_max / steps_per_rev;
   const int steps = static_cast<int>(std::lround(revolutions * steps_per_rev));
 
@@ -142,17 +176,8 @@ int spin(int argc, char** argv, int rank) {
   if (rank == 0) {
     double thrust = 0.0;
     for (std::size_t k = 0; k < rotors.size(); ++k) thrust += sums[2 * k];
-    // The blade-element momentum theory reference for the same blades in hover (SI).
     double bemt = 0.0;
-    for (const auto& spec : aircraft.rotors) {
-      if (!rotor.empty() && spec.name != rotor) continue;
-      const fs::AirfoilPolar polar =
-          fs::read_polar_csv(fs::find_polar_file(spec.airfoil, aircraft.source_file, {FLIGHTSIM_AIRFOIL_DIR}));
-      const fs::HoverRotor hr{.blades = spec.blades, .radius = spec.radius_m, .root_cutout = spec.root_cutout,
-                              .root_chord = spec.root_chord_m, .tip_chord = spec.tip_chord_m,
-                              .collective = spec.collective_rad, .twist = spec.twist_rad, .polar = &polar};
-      bemt += fs::hover_bemt(hr, scales.rho_kg_m3, spec.hover_rpm * 2.0 * std::numbers::pi / 60.0).thrust;
-    }
+    for (const auto& z : req.rotors) bemt += bemt_thrust(z.name);
     std::printf("{\"mesh\": \"%s\", \"cells\": %llu, \"rotors\": %zu, \"ranks\": %d, \"steps\": %d, \"revolutions\": %.3g, "
                 "\"wall_s\": %.1f, \"s_per_step\": %.3f, \"total_thrust_n\": %.2f, \"bemt_thrust_n\": %.2f, "
                 "\"interface_s\": %.2f}\n",

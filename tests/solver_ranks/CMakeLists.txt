@@ -120,6 +120,10 @@ flightsim_add_gtest(test_solver_hover_bemt
   SOURCES rotor/test_hover_bemt.cpp
   LIBS flightsim::solver_numerics)
 
+flightsim_add_gtest(test_solver_momentum_slipstream
+  SOURCES rotor/test_momentum_slipstream.cpp
+  LIBS flightsim::solver_numerics)
+
 # The vortex-ring descent table (15 min on one core: the longest test of the suite).
 flightsim_add_gtest(test_solver_rotor_descent
   SOURCES rotor/test_vortex_ring.cpp
