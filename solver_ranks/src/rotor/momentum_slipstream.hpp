@@ -10,7 +10,6 @@
 // smoothed over 5 % of R. Away from the tube: still air. A kernel: numbers in, numbers out.
 #include "numerics/vec3.hpp"
 
-#include <algorithm>
 #include <cmath>
 
 namespace flightsim::solver {
@@ -21,9 +20,14 @@ struct MomentumSlipstream {
   double induced = 0.0;             // v_i = sqrt(T / (2 rho A)), the solver's speed unit
 };
 
-// Stream-tube radius at a along the axis (infinite far above, where w vanishes).
+// The axial speed w(a) of the stream tube, against the axis.
+[[nodiscard]] inline double slipstream_speed(const MomentumSlipstream& s, double a) noexcept {
+  return s.induced * (1.0 - a / std::sqrt(a * a + s.radius * s.radius));
+}
+
+// Stream-tube radius at a along the axis (1000 R far above, where w vanishes).
 [[nodiscard]] inline double slipstream_tube_radius(const MomentumSlipstream& s, double a) noexcept {
-  const double w = s.induced * (1.0 - a / std::sqrt(a * a + s.radius * s.radius));
+  const double w = slipstream_speed(s, a);
   return w > 1e-6 * s.induced ? s.radius * std::sqrt(s.induced / w) : 1e3 * s.radius;
 }
 
@@ -31,7 +35,7 @@ struct MomentumSlipstream {
 [[nodiscard]] inline Vec3 slipstream_velocity(const MomentumSlipstream& s, const Vec3& x) noexcept {
   const Vec3 d = x - s.hub;
   const double a = dot(d, s.axis), r = norm(d - a * s.axis);
-  const double w = s.induced * (1.0 - a / std::sqrt(a * a + s.radius * s.radius));
+  const double w = slipstream_speed(s, a);
   const double inside = 0.5 * (1.0 - std::tanh((r - slipstream_tube_radius(s, a)) / (0.05 * s.radius)));
   return (-inside * w) * s.axis;
 }
