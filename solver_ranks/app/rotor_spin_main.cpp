@@ -26,6 +26,7 @@
 #include <cstdio>
 #include <fstream>
 #include <numbers>
+#include <numeric>
 #include <string>
 
 namespace fs = flightsim::solver;
@@ -76,16 +77,19 @@ int spin(int argc, char** argv, int rank) {
     if (it == aircraft.rotors.end()) throw std::invalid_argument("no rotor '" + rotor + "' in " + aircraft_file);
     req = mg::single_rotor_mesh_request(*it, mg::parse_preset(preset), {.resolved = true});
   }
-  // Blade-element momentum theory for the same blades in hover (N): the reference.
-  auto bemt_thrust = [&](const std::string& name) {
-    const auto& spec = *std::find_if(aircraft.rotors.begin(), aircraft.rotors.end(), [&](const auto& r) { return r.name == name; });
+  // Blade-element momentum theory for the same blades in hover (N), per rotor of the request:
+  // the reference, and the starting slipstream's thrust where the file has no T = A n^2.
+  std::vector<double> bemt_thrust;
+  for (const auto& z : req.rotors) {
+    const auto& spec = *std::find_if(aircraft.rotors.begin(), aircraft.rotors.end(), [&](const auto& r) { return r.name == z.name; });
     const fs::AirfoilPolar polar =
         fs::read_polar_csv(fs::find_polar_file(spec.airfoil, aircraft.source_file, {FLIGHTSIM_AIRFOIL_DIR}));
     const fs::HoverRotor hr{.blades = spec.blades, .radius = spec.radius_m, .root_cutout = spec.root_cutout,
                             .root_chord = spec.root_chord_m, .tip_chord = spec.tip_chord_m,
                             .collective = spec.collective_rad, .twist = spec.twist_rad, .polar = &polar};
-    return fs::hover_bemt(hr, fs::ReferenceScales{}.rho_kg_m3, spec.hover_rpm * 2.0 * std::numbers::pi / 60.0).thrust;
-  };
+    bemt_thrust.push_back(
+        fs::hover_bemt(hr, fs::ReferenceScales{}.rho_kg_m3, spec.hover_rpm * 2.0 * std::numbers::pi / 60.0).thrust);
+  }
   std::string mesh_path;
   if (rank == 0) {
     std::fprintf(stderr, "flightsim_spin: meshing (or reading from the cache) %s %s with resolved blades ...\n",
@@ -125,10 +129,11 @@ int spin(int argc, char** argv, int rank) {
   // leave first.
   std::vector<fs::MomentumSlipstream> slipstreams;
   if (start == "slipstream")
-    for (const auto& z : req.rotors) {
+    for (std::size_t k = 0; k < req.rotors.size(); ++k) {
+      const auto& z = req.rotors[k];
       const double n = z.hover_rpm, A = std::numbers::pi * z.blade.radius_m * z.blade.radius_m;
       const double T = aircraft.thrust_coefficient_n_per_rpm2 > 0.0 ? aircraft.thrust_coefficient_n_per_rpm2 * n * n
-                                                                    : bemt_thrust(z.name);
+                                                                    : bemt_thrust[k];
       const fs::Vec3 axis{z.axis[0], z.axis[1], z.axis[2]};
       slipstreams.push_back({.hub = {z.hub_m[0], z.hub_m[1], z.hub_m[2]}, .axis = (1.0 / fs::norm(axis)) * axis,
                              .radius = z.blade.radius_m,
@@ -176,8 +181,7 @@ int spin(int argc, char** argv, int rank) {
   if (rank == 0) {
     double thrust = 0.0;
     for (std::size_t k = 0; k < rotors.size(); ++k) thrust += sums[2 * k];
-    double bemt = 0.0;
-    for (const auto& z : req.rotors) bemt += bemt_thrust(z.name);
+    const double bemt = std::accumulate(bemt_thrust.begin(), bemt_thrust.end(), 0.0);
     std::printf("{\"mesh\": \"%s\", \"cells\": %llu, \"rotors\": %zu, \"ranks\": %d, \"steps\": %d, \"revolutions\": %.3g, "
                 "\"wall_s\": %.1f, \"s_per_step\": %.3f, \"total_thrust_n\": %.2f, \"bemt_thrust_n\": %.2f, "
                 "\"interface_s\": %.2f}\n",

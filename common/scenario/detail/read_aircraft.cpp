@@ -13,7 +13,6 @@ namespace flightsim::scenario::detail {
 
 namespace {
 
-
 // Keys allowed both per rotor and in `rotor_defaults`; a rotor adds its name and hub.
 constexpr std::string_view blade_keys[] = {"axis",        "spin",      "radius_m",       "blades",
                                            "root_chord_m", "tip_chord_m", "root_cutout", "twist_deg",
