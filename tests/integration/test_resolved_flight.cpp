@@ -6,7 +6,8 @@
 // mesh that the test makes (3 s); held in all but the vertical, open loop at 600 rpm. A flight
 // step (120 substeps, about 3 s) outlasts the bus timeout of 1 s: the solver's "computing" beats
 // keep the other processes' waits open. (Slowing, stopping and reversing:
-// motion/test_spinning_rotors.cpp.)
+// motion/test_spinning_rotors.cpp.) Last, the same rotor as an actuator disk in a tilting
+// nacelle: the disk tilts on the body's grid, and its thrust with it.
 #include <gtest/gtest.h>
 
 #include <meshgen/aircraft_file.hpp>
@@ -29,21 +30,22 @@ using namespace std::chrono_literals;
 constexpr double dt = 0.01, mass = 2.0, g = 9.80665;
 constexpr int steps = 6, substeps = 120;
 
-void write_rotor_mesh(const fs::path& aircraft, const fs::path& file) {
+void write_rotor_mesh(const fs::path& aircraft, const fs::path& file, bool resolved = true) {
   const auto ac = mg::load_aircraft_file(aircraft);
-  mg::MeshRequest req = mg::single_rotor_mesh_request(ac.rotors.front(), mg::Preset::coarse, {.resolved = true});
+  mg::MeshRequest req = mg::single_rotor_mesh_request(ac.rotors.front(), mg::Preset::coarse, {.resolved = resolved});
+  if (!resolved) req = mg::conformal(req);
   req.sizes.blade_m = 0.04, req.sizes.interface_m = 0.08, req.sizes.far_m = 1.5, req.sizes.growth = 0.4;
   req.sizes.far_field_radius_m = 5.0;
   (void)mg::generate_mesh(req, file);
 }
 
 std::string scenario_text(const fs::path& aircraft, const fs::path& mesh, int n_steps = steps, int n_substeps = substeps,
-                          const std::string& open_loop = "{rpm: 600}") {
+                          const std::string& open_loop = "{rpm: 600}", const std::string& rotor_model = "resolved") {
   return "name: resolved-flight\n"
          "aircraft: " + aircraft.string() + "\n"
          "time: {dt_s: 0.01, steps: " + std::to_string(n_steps) + "}\n"
          "solver:\n"
-         "  model: euler\n  ranks: 2\n  rotor_model: resolved\n"
+         "  model: euler\n  ranks: 2\n  rotor_model: " + rotor_model + "\n"
          "  euler: {mesh_file: " + mesh.string() + ", max_inner: 3, tolerance: 1e-2, output_every: 0}\n"
          "  resolved: {substeps: " + std::to_string(n_substeps) + "}\n"
          "bus: {peer_timeout_s: 1, startup_timeout_s: 60}\n"
@@ -85,15 +87,20 @@ TEST(ResolvedFlight, RotorTurnsAtItsCommandedRpmAndItsLoadReachesDynamicsOnce) {
 // The same rotor in a nacelle pivoting 0.15 m below its hub (zone tree body -> tilt -> spin),
 // commanded open loop to 30 degrees of tilt: the nacelle starts there, and the rotor's force
 // leans forwards with its axis, (sin 30, cos 30, 0) in body axes, up to the blades' in-plane force.
-TEST(ResolvedFlight, ATiltedNacelleCarriesTheRotorAndItsThrust) {
-  const fs::path dir = testing::temp_folder("resolved-tilt");
+fs::path write_tilting_rotor_aircraft(const fs::path& dir) {
   fs::create_directories(dir);
   std::string text = testing::read_file(fs::path(FLIGHTSIM_TEST_DIR) / "resolved_rotor_aircraft.yaml");
   const std::string entry = "spin: 1}";
-  ASSERT_NE(text.find(entry), std::string::npos);
+  if (text.find(entry) == std::string::npos) throw std::runtime_error("no '" + entry + "' in the test aircraft");
   text.replace(text.find(entry), entry.size(), "spin: 1, tilt: {pivot_m: [0.0, -0.15, 0.0]}}");
   const fs::path aircraft = dir / "tilting_rotor.yaml";
   std::ofstream(aircraft) << text;
+  return aircraft;
+}
+
+TEST(ResolvedFlight, ATiltedNacelleCarriesTheRotorAndItsThrust) {
+  const fs::path dir = testing::temp_folder("resolved-tilt");
+  const fs::path aircraft = write_tilting_rotor_aircraft(dir);
   write_rotor_mesh(aircraft, dir / "rotor.msh");
   const fs::path scenario = dir / "resolved_tilt.yaml";
   constexpr int n_steps = 3;
@@ -113,6 +120,35 @@ TEST(ResolvedFlight, ATiltedNacelleCarriesTheRotorAndItsThrust) {
               << ") N, leaning " << lean << " deg\n";
     EXPECT_GT(loads.column("L_thrust_n")[n], 0.0);
     EXPECT_NEAR(lean, 30.0, 5.0) << "step " << n;
+  }
+}
+
+// The same nacelle holding an actuator disk, commanded to 60 degrees: the disk tilts on the
+// body's grid (a conformal mesh, refined where the disk is at zero tilt), and its force leans
+// with its axis, (sin 60, cos 60, 0), up to the in-plane force of the flow it has made.
+TEST(ResolvedFlight, AnActuatorDiskTiltsWithItsNacelle) {
+  const fs::path dir = testing::temp_folder("disk-tilt");
+  const fs::path aircraft = write_tilting_rotor_aircraft(dir);
+  write_rotor_mesh(aircraft, dir / "rotor.msh", false);
+  const fs::path scenario = dir / "disk_tilt.yaml";
+  constexpr int n_steps = 8;
+  std::ofstream(scenario) << scenario_text(aircraft, dir / "rotor.msh", n_steps, 1, "{rpm: 600, tilt_deg: 60}",
+                                           "actuator_disk");
+  const fs::path out = dir / "run";
+  const auto launcher = testing::start_launcher(scenario, out, testing::unique_run_id("disk-tilt"));
+  ASSERT_EQ(testing::wait_launcher(launcher, 300s), 0) << testing::read_file(launcher.output);
+
+  const auto loads = plot::CsvTable::read(out / "rotor_loads.csv");
+  ASSERT_EQ(loads.rows(), static_cast<std::size_t>(n_steps));
+  for (std::size_t n = 0; n < loads.rows(); ++n) {
+    EXPECT_NEAR(loads.column("L_tilt_deg")[n], n == 0 ? 0.0 : 60.0, 1e-12) << "step " << n;  // step 0: before the first command
+    const double fx = loads.column("L_fx_body_n")[n], fy = loads.column("L_fy_body_n")[n];
+    const double lean = std::atan2(fx, fy) * 180.0 / M_PI;
+    std::cout << "step " << n << ": tilt " << loads.column("L_tilt_deg")[n] << " deg, thrust "
+              << loads.column("L_thrust_n")[n] << " N, body force (" << fx << ", " << fy << ") N, leaning " << lean
+              << " deg\n";
+    EXPECT_GT(loads.column("L_thrust_n")[n], 0.0);
+    EXPECT_NEAR(lean, n == 0 ? 0.0 : 60.0, 0.5) << "step " << n;
   }
 }
 

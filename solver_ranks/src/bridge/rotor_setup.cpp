@@ -32,6 +32,7 @@ ActuatorDiskSet make_actuator_disks(const scenario::Scenario& s, const Reference
                       .radius = l * r.radius_m, .root_cutout = r.root_cutout, .root_chord = l * r.root_chord_m,
                       .tip_chord = l * r.tip_chord_m, .twist = r.twist_rad, .blades = r.blades,
                       .polar = by_name[r.airfoil]});
+    if (r.tilt) rotors.back().tilt = TiltLine{vec(r.tilt->pivot_m, l), vec(r.tilt->axis)};
   }
   const scenario::ActuatorDiskConfig& d = s.solver.actuator_disk;
   return ActuatorDiskSet(rotors, std::move(polars),

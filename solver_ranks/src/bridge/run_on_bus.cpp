@@ -163,7 +163,8 @@ int run_on_bus(const scenario::Scenario& s, const util::ProcessOptions& opt, int
     if (disks) {
       rotor_loads = disks->evaluate(commands, body_motion(state, pose, scales), solver, false);
       const auto whole = summed_over_ranks(rotor_loads, solver.exchange(), false);
-      if (loads_csv) loads_csv->write(n, state.time_s(), angles, {}, whole, scales);  // disks do not tilt
+      for (std::size_t i = 0; i < tilts.size() && i < disks->disks().size(); ++i) tilts[i] = disks->disks()[i].tilt();
+      if (loads_csv) loads_csv->write(n, state.time_s(), angles, tilts, whole, scales);
     }
     timing.add(timing.sources_s, clock);
     std::vector<RotorLoad> resolved_loads;

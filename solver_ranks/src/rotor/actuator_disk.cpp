@@ -29,25 +29,28 @@ void check(const DiskRotor& r) {
   if (!(r.root_chord > 0.0 && r.tip_chord > 0.0)) throw std::invalid_argument(who + "chords must be > 0");
   if (r.polar == nullptr || r.polar->alpha_rad.size() < 2) throw std::invalid_argument(who + "no airfoil polar");
   if (!(norm(r.axis) > 0.0)) throw std::invalid_argument(who + "axis must not be zero");
+  if (r.tilt && !(norm(r.tilt->axis) > 0.0)) throw std::invalid_argument(who + "tilt axis must not be zero");
 }
 
 }  // namespace
 
 ActuatorDisk::ActuatorDisk(const DiskRotor& rotor, const DiskDiscretisation& d, const Mesh& mesh, Exchange* exchange)
-    : rotor_(rotor), tip_loss_(d.tip_loss), exchange_(exchange) {
+    : rotor_(rotor), tip_loss_(d.tip_loss), mesh_(&mesh), exchange_(exchange) {
   check(rotor_);
   rotor_.axis = unit(rotor_.axis);
   rotor_.spin = rotor_.spin >= 0 ? 1 : -1;
+  if (rotor_.tilt) rotor_.tilt->axis = unit(rotor_.tilt->axis);
   const Vec3& a = rotor_.axis;
   Vec3 aft{-1.0, 0.0, 0.0};
   if (std::abs(dot(aft, a)) > 0.9) aft = {0.0, -1.0, 0.0};  // axis along x (tiltrotor cruise): psi 0 down
-  e1_ = unit(aft - dot(aft, a) * a);
-  e2_ = cross(a, e1_);
+  e1_0_ = unit(aft - dot(aft, a) * a);
+  e2_0_ = cross(a, e1_0_);
   const double R = rotor_.radius, r_cut = rotor_.root_cutout * R;
   const CellIdx n = mesh.n_owned;
   const auto& c = mesh.cells;
 
-  // Cell size near the disk: the edge of a regular tetrahedron of the mean cell volume there.
+  // Cell size near the disk at zero tilt: the edge of a regular tetrahedron of the mean cell
+  // volume there. It sets the stations and the slab, which stay as they are when the disk tilts.
   double near[2] = {0.0, 0.0};
   for (CellIdx i = 0; i < n; ++i) {
     const Vec3 dx = Vec3{c.cx[i], c.cy[i], c.cz[i]} - rotor_.hub;
@@ -63,13 +66,37 @@ ActuatorDisk::ActuatorDisk(const DiskRotor& rotor, const DiskDiscretisation& d, 
   n_psi_ = d.azimuthal > 0 ? d.azimuthal : std::clamp(static_cast<int>(std::lround(two_pi * 0.75 * R / h)), 8, 72);
   dr_ = (R - r_cut) / n_r_;
   dpsi_ = two_pi / n_psi_;
-
   const int n_st = n_r_ * n_psi_;
+  sums_.assign(5 * static_cast<std::size_t>(n_st), 0.0);
+  ring_sums_.assign(5 * static_cast<std::size_t>(n_r_), 0.0);
+  station_force_body_.assign(n_st, Vec3{});
+  ring_density_.assign(n_r_ + 1, Vec3{});  // the last: the whole disk
+  place(0.0);
+}
+
+void ActuatorDisk::tilt_to(double tilt) {
+  if (rotor_.tilt && tilt != tilt_) place(tilt);
+}
+
+void ActuatorDisk::place(double tilt) {
+  tilt_ = tilt;
+  hub_ = rotor_.hub, axis_ = rotor_.axis, e1_ = e1_0_, e2_ = e2_0_;
+  if (rotor_.tilt) {  // the nacelle's turn, as motion/spinning_rotors.hpp turns a resolved rotor's zone
+    const RigidPose nacelle = turned_about(RigidPose{}, rotor_.tilt->pivot, rotor_.tilt->axis, tilt);
+    const Rotation rot = rotation_of(nacelle.attitude);
+    hub_ = nacelle.translation + apply(rot, rotor_.hub);
+    axis_ = apply(rot, rotor_.axis), e1_ = apply(rot, e1_0_), e2_ = apply(rot, e2_0_);
+  }
+  const double R = rotor_.radius, r_cut = rotor_.root_cutout * R;
+  const CellIdx n = mesh_->n_owned;
+  const auto& c = mesh_->cells;
+  const int n_st = n_r_ * n_psi_;
+  cells_.clear();
   std::vector<double> volume(2 * n_st + 1, 0.0);  // per station, then its local copy; then the count
   for (CellIdx i = 0; i < n; ++i) {
-    const Vec3 dx = Vec3{c.cx[i], c.cy[i], c.cz[i]} - rotor_.hub;
-    const double ax = dot(dx, a);
-    const Vec3 in_plane = dx - ax * a;
+    const Vec3 dx = Vec3{c.cx[i], c.cy[i], c.cz[i]} - hub_;
+    const double ax = dot(dx, axis_);
+    const Vec3 in_plane = dx - ax * axis_;
     const double rad = norm(in_plane);
     if (std::abs(ax) > 0.5 * thickness_ || rad < r_cut || rad >= R) continue;
     double psi = std::atan2(rotor_.spin * dot(in_plane, e2_), dot(in_plane, e1_));
@@ -91,8 +118,9 @@ ActuatorDisk::ActuatorDisk(const DiskRotor& rotor, const DiskDiscretisation& d, 
   global_cells_ = static_cast<std::size_t>(volume[2 * n_st]);
   if (global_cells_ == 0)
     throw std::runtime_error("rotor '" + rotor_.name + "': no cell centre in its disk slab (thickness " +
-                             std::to_string(thickness_) + " L): the mesh is too coarse there, or set "
-                             "solver.actuator_disk.thickness_m");
+                             std::to_string(thickness_) + " L" +
+                             (rotor_.tilt ? ", tilt " + std::to_string(tilt * 180.0 / std::numbers::pi) + " deg" : "") +
+                             "): the mesh is too coarse there, or set solver.actuator_disk.thickness_m");
   // Rings and the whole disk, global and local, for stations without cells of their own.
   std::vector<double> ring(n_r_, 0.0), ring_local(n_r_, 0.0);
   double disk = 0.0, disk_local = 0.0;
@@ -103,6 +131,7 @@ ActuatorDisk::ActuatorDisk(const DiskRotor& rotor, const DiskDiscretisation& d, 
   set_.resize(n_st);
   set_volume_.resize(n_st);
   local_fraction_.resize(n_st);
+  borrowed_ = 0;
   for (int s = 0; s < n_st; ++s) {
     const int k = s / n_psi_;
     if (volume[s] > 0.0) set_[s] = Set::own, set_volume_[s] = volume[s], local_fraction_[s] = volume[n_st + s] / volume[s];
@@ -110,14 +139,11 @@ ActuatorDisk::ActuatorDisk(const DiskRotor& rotor, const DiskDiscretisation& d, 
     else set_[s] = Set::disk, set_volume_[s] = disk, local_fraction_[s] = disk_local / disk;
     if (set_[s] != Set::own) ++borrowed_;
   }
-  sums_.assign(5 * static_cast<std::size_t>(n_st), 0.0);
-  ring_sums_.assign(5 * static_cast<std::size_t>(n_r_), 0.0);
-  station_force_body_.assign(n_st, Vec3{});
-  ring_density_.assign(n_r_ + 1, Vec3{});  // the last: the whole disk
 }
 
 RotorLoad ActuatorDisk::evaluate(const DiskCommand& cmd, const Field5& q, const GasParams& gas,
                                  const BodyMotion& motion, std::vector<CellSource>& out) {
+  tilt_to(cmd.tilt);
   sample(q, gas);
   if (exchange_) exchange_->sum(sums_);
   return loads(cmd, q, gas, motion, out);
@@ -144,7 +170,7 @@ RotorLoad ActuatorDisk::loads(const DiskCommand& cmd, const Field5& q, const Gas
 
   const Rotation rot = rotation_of(motion.pose.attitude);
   const DiskRotor& rt = rotor_;
-  const Vec3& a = rt.axis;
+  const Vec3& a = axis_;
   const double R = rt.radius, cut = rt.root_cutout;
   const double omega = cmd.stopped ? 0.0 : cmd.omega;
   RotorLoad load;
@@ -155,7 +181,7 @@ RotorLoad ActuatorDisk::loads(const DiskCommand& cmd, const Field5& q, const Gas
     const double r = cut * R + (k + 0.5) * dr_, psi = (s % n_psi_ + 0.5) * dpsi_;
     const Vec3 e_r = std::cos(psi) * e1_ + rt.spin * std::sin(psi) * e2_;
     const Vec3 e_m = -std::sin(psi) * e1_ + rt.spin * std::cos(psi) * e2_;  // forward motion
-    const Vec3 x = rt.hub + r * e_r;
+    const Vec3 x = hub_ + r * e_r;
     const double* m = set_[s] == Set::own ? &sums_[5 * s] : set_[s] == Set::ring ? &ring_sums_[5 * k] : disk_sums;
     const double rho = m[1] / m[0];
     const Vec3 u{m[2] / m[0], m[3] / m[0], m[4] / m[0]};

@@ -20,6 +20,7 @@ std::span<const RotorLoad> ActuatorDiskSet::evaluate(std::span<const DiskCommand
                                 std::to_string(disks_.size()) + " rotors");
   sources_.clear();
   sums_.clear();
+  for (std::size_t i = 0; i < disks_.size(); ++i) disks_[i].tilt_to(cmds[i].tilt);  // nacelles, where they tilt
   for (ActuatorDisk& d : disks_) {
     d.sample(solver.conserved(), solver.gas());
     sums_.insert(sums_.end(), d.station_sums().begin(), d.station_sums().end());

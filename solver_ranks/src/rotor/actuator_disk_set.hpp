@@ -17,8 +17,9 @@ class ActuatorDiskSet {
   ActuatorDiskSet(const std::vector<DiskRotor>& rotors, std::vector<std::unique_ptr<AirfoilPolar>> polars,
                   const DiskDiscretisation& d, const FlowSolver& solver);
 
-  // Loads of every rotor (this rank's part) from the solver's current state; with `apply`, the
-  // sources become the solver's for the next step. cmds in rotor order. Collective.
+  // Loads of every rotor (this rank's part) from the solver's current state, each disk at its
+  // command's nacelle tilt; with `apply`, the sources become the solver's for the next step.
+  // cmds in rotor order. Collective.
   std::span<const RotorLoad> evaluate(std::span<const DiskCommand> cmds, const BodyMotion& motion, FlowSolver& solver,
                                       bool apply);
 

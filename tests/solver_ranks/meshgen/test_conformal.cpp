@@ -114,6 +114,14 @@ TEST(MeshgenConformal, LayoutIsPartOfTheCacheKeyAndNeedsBladelessZones) {
   EXPECT_NE(mg::request_key_text(conf).find("layout=conformal"), std::string::npos);
   const mg::MeshRequest resolved = mg::single_rotor_mesh_request(small_rotor(), mg::Preset::coarse, {.resolved = true});
   EXPECT_THROW((void)mg::conformal(resolved), mg::GeometryError);
+  // A tilting disk keeps no nacelle zone: the solver tilts it on the body's grid.
+  flightsim::scenario::RotorSpec tilting = small_rotor();
+  tilting.tilt = flightsim::scenario::NacelleTilt{.pivot_m = {0.0, -0.1, 0.0}};
+  const mg::MeshRequest with_tilt = mg::single_rotor_mesh_request(tilting, mg::Preset::coarse, {.resolved = false});
+  ASSERT_TRUE(with_tilt.rotors.front().tilt.has_value());
+  const mg::MeshRequest conf_tilt = mg::conformal(with_tilt);
+  EXPECT_FALSE(conf_tilt.rotors.front().tilt.has_value());
+  EXPECT_EQ(mg::cache_key_text(conf_tilt), mg::cache_key_text(conf));
 }
 
 // Two boxes sharing a face, meshed as one: grouping the shared face is a breach that

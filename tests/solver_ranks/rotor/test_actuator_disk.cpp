@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // Actuator disk on a partition: the same loads and sources at 1, 2 and 3 ranks, sources that
-// carry exactly the loads' reaction, and the scaling laws of a disk in still air (issue 5).
+// carry exactly the loads' reaction, and the scaling laws of a disk in still air (issue 5);
+// a disk in a tilting nacelle turns with it about its tilt line (issue 4).
 #include "parallel/distribute.hpp"
 #include "rotor/actuator_disk.hpp"
 #include "rotor/polar_file.hpp"
@@ -45,6 +46,26 @@ fs::Field5 flow(const fs::Mesh& m, double scale) {
                           1.0 / 1.4 + 0.01 * y};
     fs::scatter(q, i, fs::to_conserved(w, fs::GasParams{}));
   }
+  return q;
+}
+
+// The same rotor in a nacelle pivoting 0.15 below its hub about -z (positive tilt leans the
+// thrust forwards).
+fs::DiskRotor tilting_rotor() {
+  fs::DiskRotor r = rotor();
+  r.tilt = fs::TiltLine{{1.0, 0.35, 1.0}, {0.0, 0.0, -2.0}};
+  return r;
+}
+
+// v turned right-handed about the unit vector k by angle t (Rodrigues), independent of the solver's poses.
+fs::Vec3 rodrigues(const fs::Vec3& v, const fs::Vec3& k, double t) {
+  return std::cos(t) * v + std::sin(t) * fs::cross(k, v) + (1.0 - std::cos(t)) * fs::dot(k, v) * k;
+}
+
+// Air at rest with uniform density and pressure: every station's section load is the same.
+fs::Field5 uniform_still(const fs::Mesh& m) {
+  fs::Field5 q(m.n_cells());
+  for (fs::CellIdx i = 0; i < m.n_cells(); ++i) fs::scatter(q, i, fs::to_conserved({1.0, 0.0, 0.0, 0.0, 1.0 / 1.4}, {}));
   return q;
 }
 
@@ -101,12 +122,83 @@ TEST(ActuatorDisk, InStillAirThrustGoesWithRpmSquaredAndVanishesStoppedOrAtRest)
   EXPECT_EQ(disk.evaluate(c, still, {}, {}, src).thrust, 0.0);
 }
 
-TEST(ActuatorDisk, RanksGiveTheSerialLoadsAndSources) {
+TEST(ActuatorDisk, ATiltedNacelleTurnsTheDiskItsCellsAndItsThrustAboutTheTiltLine) {
+  const fs::Mesh& m = global_mesh();
+  const fs::DiskRotor r = tilting_rotor();
+  fs::ActuatorDisk disk(r, {}, m, nullptr);
+  std::vector<fs::CellSource> src;
+  const fs::Field5 still = uniform_still(m);
+  fs::DiskCommand c = command;
+  c.cyclic_lateral = c.cyclic_longitudinal = 0.0;  // collective alone: no in-plane force
+  const double t0 = disk.evaluate(c, still, {}, {}, src).thrust;
+  const std::size_t cells0 = disk.global_cells();
+  c.tilt = 30 * deg;
+  src.clear();
+  const fs::RotorLoad load = disk.evaluate(c, still, {}, {}, src);
+  const std::size_t cells30 = disk.global_cells();
+  // Hub and axis turned about the line (pivot, -z) by 30 degrees.
+  const fs::Vec3 k{0.0, 0.0, -1.0}, pivot = r.tilt->pivot, a0 = (1.0 / fs::norm(r.axis)) * r.axis;
+  const fs::Vec3 hub = pivot + rodrigues(r.hub - pivot, k, c.tilt), axis = rodrigues(a0, k, c.tilt);
+  EXPECT_LE(fs::norm(disk.hub() - hub), 1e-15);
+  EXPECT_LE(fs::norm(disk.axis() - axis), 1e-15);
+  EXPECT_GT(axis.x, a0.x + 0.4);  // leans forwards
+  EXPECT_EQ(disk.tilt(), c.tilt);
+  // Uniform still air: the same thrust wherever the disk is, along the tilted axis.
+  EXPECT_NEAR(load.thrust, t0, 1e-13 * t0);
+  EXPECT_LE(fs::norm(load.force_body - load.thrust * axis), 1e-12 * load.thrust);
+  // The sources sit in the tilted slab, and are not the untilted disk's cells.
+  ASSERT_GT(disk.global_cells(), 50u);
+  std::size_t moved = 0;
+  for (const fs::CellSource& s : src) {
+    const fs::Vec3 d = fs::Vec3{m.cells.cx[s.cell], m.cells.cy[s.cell], m.cells.cz[s.cell]} - hub;
+    const double along = fs::dot(d, axis), across = fs::norm(d - along * axis);
+    EXPECT_LE(std::abs(along), 0.5 * disk.thickness() + 1e-14);
+    EXPECT_GE(across, r.root_cutout * r.radius - 1e-14);
+    EXPECT_LT(across, r.radius);
+    const fs::Vec3 d0 = fs::Vec3{m.cells.cx[s.cell], m.cells.cy[s.cell], m.cells.cz[s.cell]} - r.hub;
+    if (std::abs(fs::dot(d0, a0)) > 0.5 * disk.thickness()) ++moved;
+  }
+  EXPECT_GT(moved, src.size() / 4) << "of " << src.size();
+  // Back at zero tilt: bit for bit the disk as built, in a swirling flow and a moving body.
+  fs::ActuatorDisk fresh(r, {}, m, nullptr);
+  std::vector<fs::CellSource> a_src, b_src;
+  c = command;
+  const fs::Field5 q = flow(m, 1.0);
+  const fs::RotorLoad back = disk.evaluate(c, q, {}, motion, a_src), built = fresh.evaluate(c, q, {}, motion, b_src);
+  EXPECT_EQ(disk.global_cells(), cells0);
+  EXPECT_EQ(back.thrust, built.thrust);
+  EXPECT_EQ(back.torque, built.torque);
+  EXPECT_EQ(fs::norm(back.force_body - built.force_body), 0.0);
+  ASSERT_EQ(a_src.size(), b_src.size());
+  for (std::size_t i = 0; i < a_src.size(); ++i) {
+    EXPECT_EQ(a_src[i].cell, b_src[i].cell);
+    EXPECT_EQ(fs::norm(a_src[i].momentum - b_src[i].momentum), 0.0);
+  }
+  std::printf("tilted 30 deg: %zu cells (%zu at zero tilt, %zu outside its slab), thrust %.6f\n", cells30, cells0,
+              moved, load.thrust);
+}
+
+TEST(ActuatorDisk, ADiskWithoutATiltLineIgnoresTheCommandsTilt) {
+  const fs::Mesh& m = global_mesh();
+  fs::ActuatorDisk disk(rotor(), {}, m, nullptr);
+  std::vector<fs::CellSource> a, b;
+  const fs::Field5 q = flow(m, 1.0);
+  fs::DiskCommand c = command;
+  const double t0 = disk.evaluate(c, q, {}, motion, a).thrust;
+  c.tilt = 0.5;
+  EXPECT_EQ(disk.evaluate(c, q, {}, motion, b).thrust, t0);
+  EXPECT_EQ(disk.tilt(), 0.0);
+  EXPECT_EQ(a.size(), b.size());
+}
+
+namespace {
+// A partition's sums of loads and sources against the serial disk's, for one rotor and command.
+void expect_ranks_give_the_serial_disk(const fs::DiskRotor& r, const fs::DiskCommand& cmd) {
   const fs::Mesh& g = global_mesh();
   fs::RankMesh rm = fs::distribute_mesh(g, MPI_COMM_WORLD);
-  fs::ActuatorDisk par(rotor(), {}, rm.mesh, rm.exchange.get());
+  fs::ActuatorDisk par(r, {}, rm.mesh, rm.exchange.get());
   std::vector<fs::CellSource> src;
-  const fs::RotorLoad lp = par.evaluate(command, flow(rm.mesh, 1.0), {}, motion, src);
+  const fs::RotorLoad lp = par.evaluate(cmd, flow(rm.mesh, 1.0), {}, motion, src);
   std::vector<double> sums{lp.force_body.x, lp.force_body.y, lp.force_body.z, lp.moment_body.x, lp.moment_body.y,
                            lp.moment_body.z, static_cast<double>(src.size())};
   fs::Vec3 f_src{};
@@ -114,9 +206,9 @@ TEST(ActuatorDisk, RanksGiveTheSerialLoadsAndSources) {
   sums.insert(sums.end(), {f_src.x, f_src.y, f_src.z});
   rm.exchange->sum(sums);
   if (world_rank() != 0) return;
-  fs::ActuatorDisk ser(rotor(), {}, g, nullptr);
+  fs::ActuatorDisk ser(r, {}, g, nullptr);
   std::vector<fs::CellSource> src1;
-  const fs::RotorLoad l1 = ser.evaluate(command, flow(g, 1.0), {}, motion, src1);
+  const fs::RotorLoad l1 = ser.evaluate(cmd, flow(g, 1.0), {}, motion, src1);
   const double f = fs::norm(l1.force_body), mo = fs::norm(l1.moment_body);
   EXPECT_NEAR(sums[0], l1.force_body.x, 1e-12 * f);
   EXPECT_NEAR(sums[1], l1.force_body.y, 1e-12 * f);
@@ -129,4 +221,13 @@ TEST(ActuatorDisk, RanksGiveTheSerialLoadsAndSources) {
   EXPECT_NEAR(lp.torque, l1.torque, 1e-12 * std::abs(l1.torque));
   const fs::Vec3 reaction = -1.0 * fs::apply(fs::rotation_of(motion.pose.attitude), l1.force_body);
   EXPECT_LE(fs::norm(fs::Vec3{sums[7], sums[8], sums[9]} - reaction), 1e-12 * f);
+}
+}  // namespace
+
+TEST(ActuatorDisk, RanksGiveTheSerialLoadsAndSources) { expect_ranks_give_the_serial_disk(rotor(), command); }
+
+TEST(ActuatorDisk, RanksGiveTheSerialLoadsAndSourcesOfATiltedDisk) {
+  fs::DiskCommand c = command;
+  c.tilt = 25 * deg;
+  expect_ranks_give_the_serial_disk(tilting_rotor(), c);
 }

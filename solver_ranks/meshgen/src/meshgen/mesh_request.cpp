@@ -227,11 +227,12 @@ std::string request_key_text(const MeshRequest& r) {
 namespace flightsim::meshgen {
 
 MeshRequest conformal(MeshRequest r) {
-  for (const RotorZoneSpec& z : r.rotors) {
+  for (RotorZoneSpec& z : r.rotors) {
     if (z.resolved)
       throw GeometryError("rotor '" + z.name + "': conformal zones need bladeless rotors (actuator disks)");
-    if (z.tilt)
-      throw GeometryError("rotor '" + z.name + "': a tilting nacelle needs the sliding layout, not conformal zones");
+    // An actuator disk tilts on the body's grid (the solver moves it): no nacelle zone. Its
+    // refined zone stays where the disk is at zero tilt.
+    z.tilt.reset();
   }
   r.conformal_zones = true;
   // Measured on the octorotor (README): with the sliding sizes the far field and the growth

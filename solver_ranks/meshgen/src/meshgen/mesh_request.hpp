@@ -112,7 +112,8 @@ struct MeshRequest {
 [[nodiscard]] std::string request_key_text(const MeshRequest& r);
 
 // The request with conformal zones and the conformal sizes: disks at R/10 and far_m (x 1/1.6
-// per finer preset), growth 0.3, far field at 20 L. Throws GeometryError if a zone is resolved.
+// per finer preset), growth 0.3, far field at 20 L, and no nacelle zones (a tilting disk
+// moves on the body's grid). Throws GeometryError if a zone is resolved.
 [[nodiscard]] MeshRequest conformal(MeshRequest r);
 
 }  // namespace flightsim::meshgen
