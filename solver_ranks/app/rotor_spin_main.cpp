@@ -6,6 +6,7 @@
 //   mpirun -np 2 flightsim_spin AIRCRAFT.yaml --out DIR [--preset coarse] [--rotor NAME]
 //          [--revolutions 1] [--steps-per-rev 180] [--output-every 30] [--inner 4] [--conservative]
 //          [--reconstruction limited|unlimited|first_order] [--start still|slipstream]
+//          [--blade-size-m H] [--interface-size-m H]  (the preset's sizes otherwise: mesh studies)
 #include "mesh/gmsh_reader.hpp"
 #include "motion/turning_zones.hpp"
 #include "rotor/hover_bemt.hpp"
@@ -48,6 +49,7 @@ int spin(int argc, char** argv, int rank) {
   double revolutions = 1.0;
   int steps_per_rev = 180, output_every = 30, inner = 4;
   bool conservative = false;
+  double blade_size_m = 0.0, interface_size_m = 0.0;
   std::string reconstruction = "limited", start = "still";
   app.add_option("aircraft", aircraft_file, "aircraft file (YAML)")->required();
   app.add_option("--out", out_dir, "output folder (VTU series, loads.csv)")->required();
@@ -61,6 +63,10 @@ int spin(int argc, char** argv, int rank) {
   app.add_flag("--conservative", conservative, "fluxes per overlap piece instead of eq. (4) ghost states");
   app.add_option("--reconstruction", reconstruction, "MUSCL face states: limited | unlimited | first_order")
       ->check(CLI::IsMember({"limited", "unlimited", "first_order"}));
+  app.add_option("--blade-size-m", blade_size_m, "cell size on the blades instead of the preset's (m)")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--interface-size-m", interface_size_m, "cell size on the sliding interfaces instead of the preset's (m)")
+      ->check(CLI::PositiveNumber);
   app.add_option("--start", start, "starting flow: still air, or each rotor's momentum-theory slipstream")
       ->check(CLI::IsMember({"still", "slipstream"}));
   try {
@@ -77,6 +83,8 @@ int spin(int argc, char** argv, int rank) {
     if (it == aircraft.rotors.end()) throw std::invalid_argument("no rotor '" + rotor + "' in " + aircraft_file);
     req = mg::single_rotor_mesh_request(*it, mg::parse_preset(preset), {.resolved = true});
   }
+  if (blade_size_m > 0.0) req.sizes.blade_m = blade_size_m;
+  if (interface_size_m > 0.0) req.sizes.interface_m = interface_size_m;
   // Blade-element momentum theory for the same blades in hover (N), per rotor of the request:
   // the reference, and the starting slipstream's thrust where the file has no T = A n^2.
   std::vector<double> bemt_thrust;

@@ -159,6 +159,11 @@ if(TARGET flightsim::meshgen)
   flightsim_solver_mpi_test(test_solver_lattice_turning_zone SOURCES sampling/test_lattice_turning_zone.cpp RANKS 1 2)
   target_link_libraries(test_solver_lattice_turning_zone PRIVATE flightsim_two_zone_mesh)
   target_include_directories(test_solver_lattice_turning_zone PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  if(TARGET test_solver_no_allocation)
+    target_link_libraries(test_solver_no_allocation PRIVATE flightsim_two_zone_mesh)
+    target_include_directories(test_solver_no_allocation PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+    target_compile_definitions(test_solver_no_allocation PRIVATE FLIGHTSIM_HAVE_TWO_ZONE_MESH)
+  endif()
   flightsim_add_gtest(test_solver_tilting_zone
     SOURCES interface/test_tilting_zone.cpp
     LIBS flightsim::solver flightsim::meshgen flightsim_solver_test_support

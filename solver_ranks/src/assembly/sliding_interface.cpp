@@ -204,7 +204,7 @@ SlidingInterfaces::SlidingInterfaces(const Mesh& mesh, std::span<const Interface
     constexpr double tolerance = 1e-6;  // relative to the radius: the meshes' round-off, not their facets
     try {
       pairs_.push_back(Pair{ip, surface.axis, std::move(in), std::move(out), InterfaceSide(surface, inner, tolerance, "inner"),
-                            InterfaceSide(surface, outer, tolerance, "outer"), {}, {}, {}, {}, {}, states, geometry, {}, {}});
+                            InterfaceSide(surface, outer, tolerance, "outer"), {}, {}, {}, {}, {}, states, geometry, {}, {}, {}});
     } catch (const InterfaceError& e) {
       throw MeshError("interface \"" + ip.name + "\": " + e.what());
     }
@@ -233,15 +233,22 @@ void SlidingInterfaces::update(std::span<const RigidPose> zone_poses, const Grid
   for (Pair& p : pairs_) {
     const RigidPose& outer = zone_poses.size() == 1 ? zone_poses[0] : zone_poses[p.patches.outer_zone];
     const RigidPose& inner = zone_poses.size() == 1 ? zone_poses[0] : zone_poses[p.patches.inner_zone];
-    p.overlap = compute_overlap(p.inner, p.outer, relative_turn(outer, inner, p.axis));
-    p.w_inner = weights_inner(p.overlap);
-    p.w_outer = weights_outer(p.overlap);
+    compute_overlap(p.inner, p.outer, relative_turn(outer, inner, p.axis), p.overlap, p.work.overlap);
+    // The piece count changes as the zone turns: per-piece arrays take the pieces' capacity
+    // (compute_overlap reserves a bound), so that they do not grow again step after step.
+    const std::size_t room = p.overlap.pieces.capacity();
+    for (std::vector<double>* v : {&p.w_inner, &p.w_outer, &p.work.alpha}) v->reserve(room);
+    p.piece_vectors.reserve(4 * room);
+    p.by_outer.reserve(room);
+    weights_inner(p.overlap, p.w_inner);
+    weights_outer(p.overlap, p.w_outer, p.work.overlap);
     const std::size_t n_outer = p.out.local.size();
     p.outer_offset.assign(n_outer + 1, 0);
     for (const OverlapPiece& piece : p.overlap.pieces) ++p.outer_offset[piece.outer + 1];
     for (std::size_t j = 0; j < n_outer; ++j) p.outer_offset[j + 1] += p.outer_offset[j];
     p.by_outer.resize(p.overlap.pieces.size());
-    std::vector<std::uint32_t> fill(p.outer_offset.begin(), p.outer_offset.end() - 1);
+    std::vector<std::uint32_t>& fill = p.work.fill;
+    fill.assign(p.outer_offset.begin(), p.outer_offset.end() - 1);
     for (std::uint32_t k = 0; k < p.overlap.pieces.size(); ++k) p.by_outer[fill[p.overlap.pieces[k].outer]++] = k;
     for (const bool is_inner : {true, false}) {
       const SideFaces& side = is_inner ? p.in : p.out;
@@ -310,7 +317,9 @@ void SlidingInterfaces::close_pieces(Pair& p) {
   const double* g_out = g_in + 5 * n_in;
   // a_k: the piece's share of its inner face's (n A, vn A); alpha_k its area, the weight.
   p.piece_vectors.assign(4 * n_pieces, 0.0);
-  std::vector<double> alpha(n_pieces), degree(n, 0.0);
+  std::vector<double>&alpha = p.work.alpha, &degree = p.work.degree;
+  alpha.resize(n_pieces);
+  degree.assign(n, 0.0);
   for (std::size_t k = 0; k < n_pieces; ++k) {
     const OverlapPiece& piece = p.overlap.pieces[k];
     const double* g = g_in + 5 * piece.inner;
@@ -341,10 +350,12 @@ void SlidingInterfaces::close_pieces(Pair& p) {
   // polygons; but slivers at a rim, or a face the other side does not reach, make components of
   // their own. Left in, their mismatch grows x along their null vectors step after step, until
   // the round-off of alpha (x_i + x_j) is no longer small (resolved rotors broke down at step 1).
-  const std::vector<std::uint32_t> component = overlap_components(p.overlap);
+  std::vector<std::uint32_t>& component = p.work.component;
+  overlap_components(p.overlap, component, p.work.overlap);
   const std::size_t n_components = component.empty() ? 0 : *std::max_element(component.begin(), component.end()) + 1;
-  std::vector<double> mismatch(4 * n_components);
-  std::vector<double> count(n_components);
+  std::vector<double>&mismatch = p.work.mismatch, &count = p.work.count;
+  mismatch.resize(4 * n_components);
+  count.resize(n_components);
   auto project = [&](std::vector<double>& v) {
     std::fill(mismatch.begin(), mismatch.end(), 0.0);
     std::fill(count.begin(), count.end(), 0.0);
@@ -360,7 +371,9 @@ void SlidingInterfaces::close_pieces(Pair& p) {
   };
   // b: inner faces' own vectors minus their pieces' (zero up to round-off: the weights sum to
   // 1); outer faces: minus their own vectors minus their pieces'.
-  std::vector<double> b(4 * n, 0.0), x(p.multipliers), r(4 * n), d(4 * n), q(4 * n), z(4 * n);
+  std::vector<double>&b = p.work.b, &x = p.multipliers, &r = p.work.r, &d = p.work.d, &q = p.work.q, &z = p.work.z;
+  b.assign(4 * n, 0.0);
+  for (std::vector<double>* v : {&r, &d, &q, &z}) v->resize(4 * n);
   for (std::size_t k = 0; k < n_pieces; ++k)
     for (int c = 0; c < 4; ++c) {
       const double vk = p.piece_vectors[4 * k + c];
@@ -407,7 +420,6 @@ void SlidingInterfaces::close_pieces(Pair& p) {
     for (std::size_t i = 0; i < 4 * n; ++i) d[i] = z[i] + (rz[i % 4] > 0.0 ? rz_new[i % 4] / rz[i % 4] : 0.0) * d[i];
     for (int c = 0; c < 4; ++c) rz[c] = rz_new[c];
   }
-  p.multipliers = x;
   for (std::size_t k = 0; k < n_pieces; ++k) {
     const std::size_t i = p.overlap.pieces[k].inner, j = n_in + p.overlap.pieces[k].outer;
     for (int c = 0; c < 4; ++c) p.piece_vectors[4 * k + c] += alpha[k] * (x[4 * i + c] + x[4 * j + c]);

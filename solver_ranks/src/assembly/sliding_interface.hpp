@@ -95,6 +95,12 @@ class SlidingInterfaces {
     std::vector<FaceIdx> local;             // by global index: the mesh face here, or not_here
     std::vector<std::uint32_t> global;      // by this rank's face (patch order): its global index
   };
+  // A pair's work arrays, kept so that a step allocates nothing once they have grown.
+  struct Work {
+    OverlapScratch overlap;
+    std::vector<std::uint32_t> fill, component;
+    std::vector<double> alpha, degree, mismatch, count, b, r, d, q, z;  // the closure's CG
+  };
   struct Pair {
     InterfacePatches patches;
     Vec3 axis;
@@ -108,6 +114,7 @@ class SlidingInterfaces {
     std::size_t geometry_offset = 0;       // of its faces' (n, area, vn) in face_geometry_: inner, then outer
     std::vector<double> piece_vectors;     // conservative: 4 per piece, (n A, vn A) closed on both sides
     std::vector<double> multipliers;       // the last solve's l_i, m_j per component (the next one's guess)
+    Work work;
   };
   [[nodiscard]] std::size_t state_index(const Pair& p, bool inner, std::uint32_t g) const noexcept {
     return p.state_offset + 5 * (inner ? g : p.in.local.size() + g);

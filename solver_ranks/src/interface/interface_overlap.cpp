@@ -52,6 +52,14 @@ Point2 snapped(const Point2& p, double grid) noexcept {
 
 InterfaceOverlap compute_overlap(const InterfaceSide& inner, const InterfaceSide& outer, double phi,
                                  OverlapSearch search) {
+  InterfaceOverlap out;
+  OverlapScratch scratch;
+  compute_overlap(inner, outer, phi, out, scratch, search);
+  return out;
+}
+
+void compute_overlap(const InterfaceSide& inner, const InterfaceSide& outer, double phi, InterfaceOverlap& out,
+                     OverlapScratch& scratch, OverlapSearch search) {
   check_same_surface(inner, outer);
   if (!std::isfinite(phi)) {
     std::ostringstream m;
@@ -59,7 +67,7 @@ InterfaceOverlap compute_overlap(const InterfaceSide& inner, const InterfaceSide
     throw InterfaceError(m.str());
   }
   const std::size_t n_inner = inner.face_count(), n_outer = outer.face_count();
-  InterfaceOverlap out;
+  out.pieces.clear();
   auto describe = [](const InterfaceSide& side, std::vector<double>& area, std::vector<SurfacePart>& part,
                      std::vector<double>& uncovered) {
     area.resize(side.face_count()), part.resize(side.face_count()), uncovered.resize(side.face_count());
@@ -79,8 +87,9 @@ InterfaceOverlap compute_overlap(const InterfaceSide& inner, const InterfaceSide
   const double period = inner.period();
   const double grid = std::ldexp(1.0, std::ilogb(4.0 * period) - 24);
 
-  std::vector<std::uint32_t> stamp(n_outer, not_visited);
-  std::vector<std::uint32_t> candidates;
+  std::vector<std::uint32_t>& stamp = scratch.marks;
+  std::vector<std::uint32_t>& candidates = scratch.candidates;
+  stamp.assign(n_outer, not_visited);
   candidates.reserve(64);
   Polygon2 work_a, work_b;
   for (std::size_t i = 0; i < n_inner; ++i) {
@@ -150,15 +159,21 @@ InterfaceOverlap compute_overlap(const InterfaceSide& inner, const InterfaceSide
     for (auto p = first_piece; p != out.pieces.end(); ++p) covered += p->area;
     out.inner_uncovered[i] = 1.0 - covered / area_i;
   }
-  std::vector<double> covered(n_outer, 0.0);
+  std::vector<double>& covered = scratch.sums;
+  covered.assign(n_outer, 0.0);
   for (const OverlapPiece& p : out.pieces) covered[p.outer] += p.area;
   for (std::size_t j = 0; j < n_outer; ++j) out.outer_uncovered[j] = 1.0 - covered[j] / out.outer_param_area[j];
-  return out;
 }
 
 std::vector<double> weights_inner(const InterfaceOverlap& overlap) {
+  std::vector<double> w;
+  weights_inner(overlap, w);
+  return w;
+}
+
+void weights_inner(const InterfaceOverlap& overlap, std::vector<double>& w) {
   const auto& pieces = overlap.pieces;
-  std::vector<double> w(pieces.size());
+  w.resize(pieces.size());
   // Pieces are sorted by inner face: one run per face.
   for (std::size_t first = 0; first < pieces.size();) {
     std::size_t last = first;
@@ -167,20 +182,34 @@ std::vector<double> weights_inner(const InterfaceOverlap& overlap) {
     for (std::size_t p = first; p < last; ++p) w[p] = pieces[p].area / sum;
     first = last;
   }
-  return w;
 }
 
 std::vector<double> weights_outer(const InterfaceOverlap& overlap) {
-  std::vector<double> sum(overlap.outer_param_area.size(), 0.0);
-  for (const OverlapPiece& p : overlap.pieces) sum[p.outer] += p.area;
-  std::vector<double> w(overlap.pieces.size());
-  for (std::size_t p = 0; p < w.size(); ++p) w[p] = overlap.pieces[p].area / sum[overlap.pieces[p].outer];
+  std::vector<double> w;
+  OverlapScratch scratch;
+  weights_outer(overlap, w, scratch);
   return w;
 }
 
+void weights_outer(const InterfaceOverlap& overlap, std::vector<double>& w, OverlapScratch& scratch) {
+  std::vector<double>& sum = scratch.sums;
+  sum.assign(overlap.outer_param_area.size(), 0.0);
+  for (const OverlapPiece& p : overlap.pieces) sum[p.outer] += p.area;
+  w.resize(overlap.pieces.size());
+  for (std::size_t p = 0; p < w.size(); ++p) w[p] = overlap.pieces[p].area / sum[overlap.pieces[p].outer];
+}
+
 std::vector<std::uint32_t> overlap_components(const InterfaceOverlap& overlap) {
+  std::vector<std::uint32_t> id;
+  OverlapScratch scratch;
+  overlap_components(overlap, id, scratch);
+  return id;
+}
+
+void overlap_components(const InterfaceOverlap& overlap, std::vector<std::uint32_t>& id, OverlapScratch& scratch) {
   const std::size_t n_in = overlap.inner_param_area.size(), n = n_in + overlap.outer_param_area.size();
-  std::vector<std::uint32_t> root(n);
+  std::vector<std::uint32_t>& root = scratch.marks;
+  root.resize(n);
   std::iota(root.begin(), root.end(), 0u);
   auto find = [&](std::uint32_t a) {
     while (root[a] != a) a = root[a] = root[root[a]];
@@ -191,14 +220,15 @@ std::vector<std::uint32_t> overlap_components(const InterfaceOverlap& overlap) {
     if (a != b) root[std::max(a, b)] = std::min(a, b);
   }
   constexpr std::uint32_t unnumbered = std::numeric_limits<std::uint32_t>::max();
-  std::vector<std::uint32_t> id(n), number(n, unnumbered);
+  std::vector<std::uint32_t>& number = scratch.candidates;
+  number.assign(n, unnumbered);
+  id.resize(n);
   std::uint32_t next = 0;
   for (std::size_t i = 0; i < n; ++i) {
     const std::uint32_t r = find(static_cast<std::uint32_t>(i));
     if (number[r] == unnumbered) number[r] = next++;
     id[i] = number[r];
   }
-  return id;
 }
 
 }  // namespace flightsim::solver

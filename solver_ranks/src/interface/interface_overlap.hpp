@@ -37,19 +37,32 @@ enum class OverlapSearch : std::uint8_t {
 // Pieces below 1e-14 of the smaller face's area are round-off from shared edges and corners.
 inline constexpr double negligible_overlap = 1e-14;
 
+// Work arrays of the functions below, kept by a caller that recomputes an overlap every step:
+// once grown, nothing is allocated again.
+struct OverlapScratch {
+  std::vector<std::uint32_t> marks, candidates;
+  std::vector<double> sums;
+};
+
 // Overlap of `inner` turned by phi (radians, right-handed about the axis) with `outer`.
 // Throws InterfaceError when the two sides are not on the same surface.
 [[nodiscard]] InterfaceOverlap compute_overlap(const InterfaceSide& inner, const InterfaceSide& outer, double phi,
                                                OverlapSearch search = OverlapSearch::binned);
+// The same into `out`, reusing its vectors.
+void compute_overlap(const InterfaceSide& inner, const InterfaceSide& outer, double phi, InterfaceOverlap& out,
+                     OverlapScratch& scratch, OverlapSearch search = OverlapSearch::binned);
 
 // Per piece: its share of its inner face's covered area (sums to 1 over each covered face).
 [[nodiscard]] std::vector<double> weights_inner(const InterfaceOverlap& overlap);
+void weights_inner(const InterfaceOverlap& overlap, std::vector<double>& w);
 // Per piece: its share of its outer face's covered area.
 [[nodiscard]] std::vector<double> weights_outer(const InterfaceOverlap& overlap);
+void weights_outer(const InterfaceOverlap& overlap, std::vector<double>& w, OverlapScratch& scratch);
 
 // Connected components of the overlap graph: its nodes are the inner faces (0 .. n_in - 1) and
 // then the outer ones (n_in + j), each piece joins its two faces. Component numbers from 0, in
 // order of each component's first node; a face without pieces is a component of its own.
 [[nodiscard]] std::vector<std::uint32_t> overlap_components(const InterfaceOverlap& overlap);
+void overlap_components(const InterfaceOverlap& overlap, std::vector<std::uint32_t>& id, OverlapScratch& scratch);
 
 }  // namespace flightsim::solver

@@ -1,9 +1,14 @@
 // SPDX-License-Identifier: MIT
 // The time loop allocates nothing (issue 3, "speed by design"): count operator new calls
-// during advance() and wall_forces() on a moving grid.
+// during advance() and wall_forces() on a moving grid, and (issue 4) during steps of zones
+// turning behind sliding interfaces, with eq. (4) ghosts and with the conservative pieces.
 #include "mesh/gmsh_reader.hpp"
 #include "support/test_meshes.hpp"
 #include "time/flow_solver.hpp"
+#ifdef FLIGHTSIM_HAVE_TWO_ZONE_MESH
+#include "interface/two_zone_mesh.hpp"
+#include "mesh/mesh_builder.hpp"
+#endif
 
 #include <gtest/gtest.h>
 
@@ -58,3 +63,26 @@ TEST(TimeLoop, AdvanceAndForcesAllocateNothing) {
     EXPECT_EQ(allocations.load(), 0) << "gradient scheme " << static_cast<int>(gradients);
   }
 }
+
+#ifdef FLIGHTSIM_HAVE_TWO_ZONE_MESH
+TEST(TimeLoop, TurningZonesBehindSlidingInterfacesAllocateNothing) {
+  const fs::Mesh mesh = fs::build_mesh(ft::two_zone_raw_mesh());
+  const fs::Primitive wind{1.0, 0.25, -0.1, 0.15, 1.0 / 1.4};
+  const double omega = 0.3, dt = 0.2;
+  std::vector<std::vector<fs::RigidPose>> poses;  // made before counting
+  for (int n = 0; n <= 4; ++n) poses.push_back(ft::two_zone_poses(mesh, n * dt, omega));
+  for (const bool conservative : {false, true}) {
+    fs::FlowSolver solver(mesh, fs::SchemeParams{}, {.max_inner = 2}, {wind});
+    solver.set_interfaces(ft::two_zone_axes(), conservative);
+    solver.set_zone_poses(poses[0]);
+    solver.set_state([&](double x, double, double) { return fs::Primitive{1.0 + 0.05 * x, 0.25, -0.1, 0.15, 0.7}; });
+    (void)solver.advance_zones(dt, poses[1]);  // the work arrays grow to the overlaps' sizes here
+    allocations = 0;
+    counting = true;
+    for (int n = 2; n <= 4; ++n) (void)solver.advance_zones(dt, poses[n]);
+    counting = false;
+    EXPECT_EQ(allocations.load(), 0) << (conservative ? "conservative pieces" : "eq. (4) ghost states");
+  }
+}
+#endif
+
