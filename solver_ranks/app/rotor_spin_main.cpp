@@ -6,7 +6,8 @@
 //   mpirun -np 2 flightsim_spin AIRCRAFT.yaml --out DIR [--preset coarse] [--rotor NAME]
 //          [--revolutions 1] [--steps-per-rev 180] [--output-every 30] [--inner 4] [--conservative]
 //          [--reconstruction limited|unlimited|first_order] [--start still|slipstream]
-//          [--blade-size-m H] [--interface-size-m H]  (the preset's sizes otherwise: mesh studies)
+//          [--blade-size-m H] [--interface-size-m H] [--cap-clearance-chords C]  (mesh studies; the
+//          preset's sizes and 0.5 root chords from the blades to the zone's caps otherwise)
 #include "mesh/gmsh_reader.hpp"
 #include "motion/turning_zones.hpp"
 #include "rotor/hover_bemt.hpp"
@@ -49,7 +50,7 @@ int spin(int argc, char** argv, int rank) {
   double revolutions = 1.0;
   int steps_per_rev = 180, output_every = 30, inner = 4;
   bool conservative = false;
-  double blade_size_m = 0.0, interface_size_m = 0.0;
+  double blade_size_m = 0.0, interface_size_m = 0.0, cap_clearance_chords = 0.5;
   std::string reconstruction = "limited", start = "still";
   app.add_option("aircraft", aircraft_file, "aircraft file (YAML)")->required();
   app.add_option("--out", out_dir, "output folder (VTU series, loads.csv)")->required();
@@ -67,6 +68,8 @@ int spin(int argc, char** argv, int rank) {
       ->check(CLI::PositiveNumber);
   app.add_option("--interface-size-m", interface_size_m, "cell size on the sliding interfaces instead of the preset's (m)")
       ->check(CLI::PositiveNumber);
+  app.add_option("--cap-clearance-chords", cap_clearance_chords, "axial gap from the blades to the zone's caps (root chords)")
+      ->check(CLI::PositiveNumber);
   app.add_option("--start", start, "starting flow: still air, or each rotor's momentum-theory slipstream")
       ->check(CLI::IsMember({"still", "slipstream"}));
   try {
@@ -77,11 +80,11 @@ int spin(int argc, char** argv, int rank) {
   const auto aircraft = mg::load_aircraft_file(aircraft_file);
   mg::MeshRequest req;
   if (rotor.empty()) {
-    req = mg::aircraft_mesh_request(aircraft, mg::parse_preset(preset), {.resolved = true});
+    req = mg::aircraft_mesh_request(aircraft, mg::parse_preset(preset), {.resolved = true, .clearance_chords = cap_clearance_chords});
   } else {
     const auto it = std::find_if(aircraft.rotors.begin(), aircraft.rotors.end(), [&](const auto& r) { return r.name == rotor; });
     if (it == aircraft.rotors.end()) throw std::invalid_argument("no rotor '" + rotor + "' in " + aircraft_file);
-    req = mg::single_rotor_mesh_request(*it, mg::parse_preset(preset), {.resolved = true});
+    req = mg::single_rotor_mesh_request(*it, mg::parse_preset(preset), {.resolved = true, .clearance_chords = cap_clearance_chords});
   }
   if (blade_size_m > 0.0) req.sizes.blade_m = blade_size_m;
   if (interface_size_m > 0.0) req.sizes.interface_m = interface_size_m;

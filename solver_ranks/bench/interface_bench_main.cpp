@@ -65,7 +65,7 @@ Result run(const fs::Mesh& mesh, const mg::MeshRequest& req, bool conservative, 
   r.step_s = (now_s() - t0) / steps;
   const fs::InterfaceTiming& after = solver.interfaces()->timing();
   r.timing = {(after.update_s - before.update_s) / steps, (after.ghosts_s - before.ghosts_s) / steps,
-              (after.fluxes_s - before.fluxes_s) / steps};
+              (after.fluxes_s - before.fluxes_s) / steps, (after.closure_iterations - before.closure_iterations) / steps};
   r.pieces = solver.interfaces()->pieces();
   r.faces = solver.interfaces()->faces();
   return r;
@@ -98,10 +98,11 @@ int main(int argc, char** argv) {
         "\"interface_faces\": %zu, \"overlap_pieces\": %zu, \"ranks\": 1, \"inner_iterations_per_step\": 4, "
         "\"step_s\": %.6g, \"interface_s\": %.6g, \"interface_share\": %.4f, \"update_s\": %.6g, \"ghosts_s\": %.6g, "
         "\"conservative_step_s\": %.6g, \"conservative_interface_s\": %.6g, \"conservative_interface_share\": %.4f, "
-        "\"conservative_fluxes_s\": %.6g, \"target_share\": 0.15}\n",
+        "\"conservative_fluxes_s\": %.6g, \"conservative_closure_iterations_per_step\": %llu, \"target_share\": 0.15}\n",
         req.name.c_str(), mesh.n_cells(), mesh.zones.size(), req.rotors.size(), ghosts.faces, ghosts.pieces,
         ghosts.step_s, ghosts.timing.total_s(), share(ghosts), ghosts.timing.update_s, ghosts.timing.ghosts_s,
-        pieces.step_s, pieces.timing.total_s(), share(pieces), pieces.timing.fluxes_s);
+        pieces.step_s, pieces.timing.total_s(), share(pieces), pieces.timing.fluxes_s,
+        static_cast<unsigned long long>(pieces.timing.closure_iterations));
     return 0;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "interface bench: %s\n", e.what());

@@ -57,6 +57,7 @@ struct InterfacePatches {
 // Wall time spent in each part since construction (`flightsim bench interface`).
 struct InterfaceTiming {
   double update_s = 0.0, ghosts_s = 0.0, fluxes_s = 0.0;
+  std::uint64_t closure_iterations = 0;  // conservative: conjugate-gradient iterations of the closures
   [[nodiscard]] double total_s() const noexcept { return update_s + ghosts_s + fluxes_s; }
 };
 
