@@ -84,9 +84,7 @@ TEST(ResolvedFlight, RotorTurnsAtItsCommandedRpmAndItsLoadReachesDynamicsOnce) {
   EXPECT_NE(log.find("120 solver substeps per flight step"), std::string::npos) << log;
 }
 
-// The same rotor in a nacelle pivoting 0.15 m below its hub (zone tree body -> tilt -> spin),
-// commanded open loop to 30 degrees of tilt: the nacelle starts there, and the rotor's force
-// leans forwards with its axis, (sin 30, cos 30, 0) in body axes, up to the blades' in-plane force.
+// The test rotor in a nacelle pivoting 0.15 m below its hub (zone tree body -> tilt -> spin).
 fs::path write_tilting_rotor_aircraft(const fs::path& dir) {
   fs::create_directories(dir);
   std::string text = testing::read_file(fs::path(FLIGHTSIM_TEST_DIR) / "resolved_rotor_aircraft.yaml");
@@ -98,58 +96,47 @@ fs::path write_tilting_rotor_aircraft(const fs::path& dir) {
   return aircraft;
 }
 
-TEST(ResolvedFlight, ATiltedNacelleCarriesTheRotorAndItsThrust) {
-  const fs::path dir = testing::temp_folder("resolved-tilt");
+// A flight of that rotor commanded open loop to `tilt_deg` of tilt: rotor_loads.csv gives the
+// tilt (0 at step 0, before the first command) and the rotor's force leaning with its axis,
+// (sin t, cos t, 0) in body axes, within `tolerance_deg` (the blades' or the disk's in-plane force).
+void expect_force_leans_with_the_nacelle(const std::string& name, const std::string& rotor_model, int n_steps,
+                                         int substeps, double tilt_deg, double tolerance_deg) {
+  const bool resolved = rotor_model == "resolved";
+  const fs::path dir = testing::temp_folder(name);
   const fs::path aircraft = write_tilting_rotor_aircraft(dir);
-  write_rotor_mesh(aircraft, dir / "rotor.msh");
-  const fs::path scenario = dir / "resolved_tilt.yaml";
-  constexpr int n_steps = 3;
-  std::ofstream(scenario) << scenario_text(aircraft, dir / "rotor.msh", n_steps, 60, "{rpm: 600, tilt_deg: 30}");
+  write_rotor_mesh(aircraft, dir / "rotor.msh", resolved);
+  const fs::path scenario = dir / (name + ".yaml");
+  std::ofstream(scenario) << scenario_text(aircraft, dir / "rotor.msh", n_steps, substeps,
+                                           "{rpm: 600, tilt_deg: " + std::to_string(tilt_deg) + "}", rotor_model);
   const fs::path out = dir / "run";
-  const auto launcher = testing::start_launcher(scenario, out, testing::unique_run_id("resolved-tilt"));
+  const auto launcher = testing::start_launcher(scenario, out, testing::unique_run_id(name));
   ASSERT_EQ(testing::wait_launcher(launcher, 600s), 0) << testing::read_file(launcher.output);
 
   const auto loads = plot::CsvTable::read(out / "rotor_loads.csv");
   ASSERT_EQ(loads.rows(), static_cast<std::size_t>(n_steps));
   for (std::size_t n = 0; n < loads.rows(); ++n) {
-    EXPECT_NEAR(loads.column("L_tilt_deg")[n], n == 0 ? 0.0 : 30.0, 1e-12) << "step " << n;  // step 0: before the first command
-    if (n == 0) continue;
+    const double tilt = n == 0 ? 0.0 : tilt_deg;
+    EXPECT_NEAR(loads.column("L_tilt_deg")[n], tilt, 1e-12) << "step " << n;
+    if (n == 0 && resolved) continue;  // no substep turned yet: no blade load
     const double fx = loads.column("L_fx_body_n")[n], fy = loads.column("L_fy_body_n")[n];
     const double lean = std::atan2(fx, fy) * 180.0 / M_PI;
-    std::cout << "step " << n << ": thrust " << loads.column("L_thrust_n")[n] << " N, body force (" << fx << ", " << fy
-              << ") N, leaning " << lean << " deg\n";
+    std::cout << "step " << n << ": tilt " << tilt << " deg, thrust " << loads.column("L_thrust_n")[n]
+              << " N, body force (" << fx << ", " << fy << ") N, leaning " << lean << " deg\n";
     EXPECT_GT(loads.column("L_thrust_n")[n], 0.0);
-    EXPECT_NEAR(lean, 30.0, 5.0) << "step " << n;
+    EXPECT_NEAR(lean, tilt, tolerance_deg) << "step " << n;
   }
 }
 
-// The same nacelle holding an actuator disk, commanded to 60 degrees: the disk tilts on the
-// body's grid (a conformal mesh, refined where the disk is at zero tilt), and its force leans
-// with its axis, (sin 60, cos 60, 0), up to the in-plane force of the flow it has made.
-TEST(ResolvedFlight, AnActuatorDiskTiltsWithItsNacelle) {
-  const fs::path dir = testing::temp_folder("disk-tilt");
-  const fs::path aircraft = write_tilting_rotor_aircraft(dir);
-  write_rotor_mesh(aircraft, dir / "rotor.msh", false);
-  const fs::path scenario = dir / "disk_tilt.yaml";
-  constexpr int n_steps = 8;
-  std::ofstream(scenario) << scenario_text(aircraft, dir / "rotor.msh", n_steps, 1, "{rpm: 600, tilt_deg: 60}",
-                                           "actuator_disk");
-  const fs::path out = dir / "run";
-  const auto launcher = testing::start_launcher(scenario, out, testing::unique_run_id("disk-tilt"));
-  ASSERT_EQ(testing::wait_launcher(launcher, 300s), 0) << testing::read_file(launcher.output);
+// The resolved rotor in that nacelle, commanded to 30 degrees: the nacelle starts there and
+// carries the rotor's zone and thrust.
+TEST(ResolvedFlight, ATiltedNacelleCarriesTheRotorAndItsThrust) {
+  expect_force_leans_with_the_nacelle("resolved-tilt", "resolved", 3, 60, 30.0, 5.0);
+}
 
-  const auto loads = plot::CsvTable::read(out / "rotor_loads.csv");
-  ASSERT_EQ(loads.rows(), static_cast<std::size_t>(n_steps));
-  for (std::size_t n = 0; n < loads.rows(); ++n) {
-    EXPECT_NEAR(loads.column("L_tilt_deg")[n], n == 0 ? 0.0 : 60.0, 1e-12) << "step " << n;  // step 0: before the first command
-    const double fx = loads.column("L_fx_body_n")[n], fy = loads.column("L_fy_body_n")[n];
-    const double lean = std::atan2(fx, fy) * 180.0 / M_PI;
-    std::cout << "step " << n << ": tilt " << loads.column("L_tilt_deg")[n] << " deg, thrust "
-              << loads.column("L_thrust_n")[n] << " N, body force (" << fx << ", " << fy << ") N, leaning " << lean
-              << " deg\n";
-    EXPECT_GT(loads.column("L_thrust_n")[n], 0.0);
-    EXPECT_NEAR(lean, n == 0 ? 0.0 : 60.0, 0.5) << "step " << n;
-  }
+// The same nacelle holding an actuator disk, commanded to 60 degrees: the disk tilts on the
+// body's grid (a conformal mesh, refined where the disk is at zero tilt).
+TEST(ResolvedFlight, AnActuatorDiskTiltsWithItsNacelle) {
+  expect_force_leans_with_the_nacelle("disk-tilt", "actuator_disk", 8, 1, 60.0, 0.5);
 }
 
 }  // namespace
