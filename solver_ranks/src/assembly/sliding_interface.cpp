@@ -237,9 +237,9 @@ void SlidingInterfaces::update(std::span<const RigidPose> zone_poses, const Grid
     // The piece count changes as the zone turns: per-piece arrays take the pieces' capacity
     // (compute_overlap reserves a bound), so that they do not grow again step after step.
     const std::size_t room = p.overlap.pieces.capacity();
-    for (std::vector<double>* v : {&p.w_inner, &p.w_outer, &p.work.alpha}) v->reserve(room);
-    p.piece_vectors.reserve(4 * room);
+    for (std::vector<double>* v : {&p.w_inner, &p.w_outer}) v->reserve(room);
     p.by_outer.reserve(room);
+    if (conservative_) p.piece_vectors.reserve(4 * room), p.work.alpha.reserve(room);
     weights_inner(p.overlap, p.w_inner);
     weights_outer(p.overlap, p.w_outer, p.work.overlap);
     const std::size_t n_outer = p.out.local.size();

@@ -38,7 +38,8 @@ enum class OverlapSearch : std::uint8_t {
 inline constexpr double negligible_overlap = 1e-14;
 
 // Work arrays of the functions below, kept by a caller that recomputes an overlap every step:
-// once grown, nothing is allocated again.
+// once grown, nothing is allocated again. Each function uses them as its own scratch (none
+// keeps anything in them between calls), so one set serves all of them in turn.
 struct OverlapScratch {
   std::vector<std::uint32_t> marks, candidates;
   std::vector<double> sums;
