@@ -46,6 +46,7 @@ if(NOT FLIGHTSIM_SANITIZE)
   flightsim_add_gtest(test_solver_no_allocation
     SOURCES time/test_no_allocation.cpp
     LIBS flightsim::solver flightsim_solver_test_support)
+  target_compile_definitions(test_solver_no_allocation PRIVATE FLIGHTSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
 
 flightsim_add_gtest(test_solver_galilean

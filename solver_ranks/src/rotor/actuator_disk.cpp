@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <span>
 #include <stdexcept>
 
 namespace flightsim::solver {
@@ -71,7 +72,16 @@ ActuatorDisk::ActuatorDisk(const DiskRotor& rotor, const DiskDiscretisation& d, 
   ring_sums_.assign(5 * static_cast<std::size_t>(n_r_), 0.0);
   station_force_body_.assign(n_st, Vec3{});
   ring_density_.assign(n_r_ + 1, Vec3{});  // the last: the whole disk
+  // What place() needs, sized once, so that a converting nacelle allocates nothing a step.
+  volume_.assign(2 * static_cast<std::size_t>(n_st) + 1, 0.0);
+  ring_.assign(n_r_, 0.0);
+  ring_local_.assign(n_r_, 0.0);
+  set_.resize(n_st);
+  set_volume_.resize(n_st);
+  local_fraction_.resize(n_st);
   place(0.0);
+  // A tilted slab leaves the refined disk zone for coarser cells, so it holds fewer cells.
+  cells_.reserve(2 * cells_.size());
 }
 
 void ActuatorDisk::tilt_to(double tilt) {
@@ -91,8 +101,11 @@ void ActuatorDisk::place(double tilt) {
   const CellIdx n = mesh_->n_owned;
   const auto& c = mesh_->cells;
   const int n_st = n_r_ * n_psi_;
+  // volume_: per station (summed over ranks in place), the count, then this rank's per station.
+  std::fill(volume_.begin(), volume_.end(), 0.0);
+  const std::span<double> global(volume_.data(), n_st + 1);
+  const double* local = volume_.data() + n_st + 1;
   cells_.clear();
-  std::vector<double> volume(2 * n_st + 1, 0.0);  // per station, then its local copy; then the count
   for (CellIdx i = 0; i < n; ++i) {
     const Vec3 dx = Vec3{c.cx[i], c.cy[i], c.cz[i]} - hub_;
     const double ax = dot(dx, axis_);
@@ -104,38 +117,30 @@ void ActuatorDisk::place(double tilt) {
     const int k = std::min(n_r_ - 1, static_cast<int>((rad - r_cut) / dr_));
     const int j = std::min(n_psi_ - 1, static_cast<int>(psi / dpsi_));
     cells_.push_back({i, k * n_psi_ + j, c.volume[i]});
-    volume[k * n_psi_ + j] += c.volume[i];
+    global[k * n_psi_ + j] += c.volume[i];
   }
-  std::copy(volume.begin(), volume.begin() + n_st, volume.begin() + n_st);
-  volume[2 * n_st] = static_cast<double>(cells_.size());
-  if (exchange_) {
-    std::vector<double> global(volume.begin(), volume.begin() + n_st);
-    global.push_back(volume[2 * n_st]);
-    exchange_->sum(global);
-    std::copy(global.begin(), global.begin() + n_st, volume.begin());
-    volume[2 * n_st] = global.back();
-  }
-  global_cells_ = static_cast<std::size_t>(volume[2 * n_st]);
+  std::copy(global.begin(), global.begin() + n_st, volume_.begin() + n_st + 1);
+  global[n_st] = static_cast<double>(cells_.size());
+  if (exchange_) exchange_->sum(global);
+  global_cells_ = static_cast<std::size_t>(global[n_st]);
   if (global_cells_ == 0)
     throw std::runtime_error("rotor '" + rotor_.name + "': no cell centre in its disk slab (thickness " +
                              std::to_string(thickness_) + " L" +
                              (rotor_.tilt ? ", tilt " + std::to_string(tilt * 180.0 / std::numbers::pi) + " deg" : "") +
                              "): the mesh is too coarse there, or set solver.actuator_disk.thickness_m");
   // Rings and the whole disk, global and local, for stations without cells of their own.
-  std::vector<double> ring(n_r_, 0.0), ring_local(n_r_, 0.0);
+  std::fill(ring_.begin(), ring_.end(), 0.0);
+  std::fill(ring_local_.begin(), ring_local_.end(), 0.0);
   double disk = 0.0, disk_local = 0.0;
   for (int s = 0; s < n_st; ++s) {
-    ring[s / n_psi_] += volume[s], ring_local[s / n_psi_] += volume[n_st + s];
-    disk += volume[s], disk_local += volume[n_st + s];
+    ring_[s / n_psi_] += global[s], ring_local_[s / n_psi_] += local[s];
+    disk += global[s], disk_local += local[s];
   }
-  set_.resize(n_st);
-  set_volume_.resize(n_st);
-  local_fraction_.resize(n_st);
   borrowed_ = 0;
   for (int s = 0; s < n_st; ++s) {
     const int k = s / n_psi_;
-    if (volume[s] > 0.0) set_[s] = Set::own, set_volume_[s] = volume[s], local_fraction_[s] = volume[n_st + s] / volume[s];
-    else if (ring[k] > 0.0) set_[s] = Set::ring, set_volume_[s] = ring[k], local_fraction_[s] = ring_local[k] / ring[k];
+    if (global[s] > 0.0) set_[s] = Set::own, set_volume_[s] = global[s], local_fraction_[s] = local[s] / global[s];
+    else if (ring_[k] > 0.0) set_[s] = Set::ring, set_volume_[s] = ring_[k], local_fraction_[s] = ring_local_[k] / ring_[k];
     else set_[s] = Set::disk, set_volume_[s] = disk, local_fraction_[s] = disk_local / disk;
     if (set_[s] != Set::own) ++borrowed_;
   }

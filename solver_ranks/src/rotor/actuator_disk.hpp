@@ -141,6 +141,8 @@ class ActuatorDisk {
   std::vector<double> ring_sums_;        // 5 per ring
   std::vector<Vec3> station_force_body_; // on the rotor
   std::vector<Vec3> ring_density_;       // borrowed stations' force on the air per volume: per ring, then the disk
+  std::vector<double> volume_;           // place(): station volumes over ranks, their count, this rank's
+  std::vector<double> ring_, ring_local_;  // place(): per ring, over ranks and this rank's
 };
 
 }  // namespace flightsim::solver

@@ -25,10 +25,14 @@ struct MomentumSlipstream {
   return s.induced * (1.0 - a / std::sqrt(a * a + s.radius * s.radius));
 }
 
-// Stream-tube radius at a along the axis (1000 R far above, where w vanishes).
-[[nodiscard]] inline double slipstream_tube_radius(const MomentumSlipstream& s, double a) noexcept {
-  const double w = slipstream_speed(s, a);
+// Stream-tube radius where the tube's speed is w (1000 R far above, where w vanishes).
+[[nodiscard]] inline double slipstream_tube_radius_at_speed(const MomentumSlipstream& s, double w) noexcept {
   return w > 1e-6 * s.induced ? s.radius * std::sqrt(s.induced / w) : 1e3 * s.radius;
+}
+
+// Stream-tube radius at a along the axis.
+[[nodiscard]] inline double slipstream_tube_radius(const MomentumSlipstream& s, double a) noexcept {
+  return slipstream_tube_radius_at_speed(s, slipstream_speed(s, a));
 }
 
 // Velocity of the slipstream at x (the axis component only).
@@ -36,7 +40,7 @@ struct MomentumSlipstream {
   const Vec3 d = x - s.hub;
   const double a = dot(d, s.axis), r = norm(d - a * s.axis);
   const double w = slipstream_speed(s, a);
-  const double inside = 0.5 * (1.0 - std::tanh((r - slipstream_tube_radius(s, a)) / (0.05 * s.radius)));
+  const double inside = 0.5 * (1.0 - std::tanh((r - slipstream_tube_radius_at_speed(s, w)) / (0.05 * s.radius)));
   return (-inside * w) * s.axis;
 }
 

@@ -1,8 +1,11 @@
 // SPDX-License-Identifier: MIT
 // The time loop allocates nothing (issue 3, "speed by design"): count operator new calls
 // during advance() and wall_forces() on a moving grid, and (issue 4) during steps of zones
-// turning behind sliding interfaces, with eq. (4) ghosts and with the conservative pieces.
+// turning behind sliding interfaces, with eq. (4) ghosts and with the conservative pieces, and
+// while an actuator disk's nacelle converts.
 #include "mesh/gmsh_reader.hpp"
+#include "rotor/actuator_disk.hpp"
+#include "rotor/polar_file.hpp"
 #include "support/test_meshes.hpp"
 #include "time/flow_solver.hpp"
 #ifdef FLIGHTSIM_HAVE_TWO_ZONE_MESH
@@ -15,6 +18,7 @@
 #include <atomic>
 #include <cstdlib>
 #include <new>
+#include <numbers>
 #include <vector>
 
 namespace {
@@ -62,6 +66,35 @@ TEST(TimeLoop, AdvanceAndForcesAllocateNothing) {
     counting = false;
     EXPECT_EQ(allocations.load(), 0) << "gradient scheme " << static_cast<int>(gradients);
   }
+}
+
+TEST(TimeLoop, AnActuatorDiskInAConvertingNacelleAllocatesNothing) {
+  ft::TempMesh file("noalloc_disk");
+  ft::write_kuhn_tetra_box(file.path(), 2.0, 1.0, 2.0, 12, 6, 12, 0.2, "farfield");
+  const fs::Mesh mesh = fs::load_gmsh_mesh(file.path());
+  const fs::AirfoilPolar polar = fs::read_polar_csv(FLIGHTSIM_SOURCE_DIR "/configs/airfoils/naca0012.csv");
+  constexpr double deg = std::numbers::pi / 180.0;
+  const fs::DiskRotor rotor{.name = "R1", .hub = {1.0, 0.5, 1.0}, .axis = {0.0, 1.0, 0.0}, .spin = 1, .radius = 0.7,
+                            .root_cutout = 0.15, .root_chord = 0.08, .tip_chord = 0.05, .twist = -8 * deg,
+                            .blades = 3, .polar = &polar, .tilt = fs::TiltLine{{1.0, 0.35, 1.0}, {0.0, 0.0, -1.0}}};
+  fs::ActuatorDisk disk(rotor, {}, mesh, nullptr);
+  fs::Field5 q(mesh.n_cells());
+  for (fs::CellIdx i = 0; i < mesh.n_cells(); ++i) fs::scatter(q, i, fs::to_conserved({1.0, 0.0, 0.0, 0.0, 1.0 / 1.4}, {}));
+  std::vector<fs::CellSource> sources;
+  fs::DiskCommand command{.omega = 0.6, .collective = 9 * deg};
+  auto convert = [&] {  // helicopter to aeroplane mode, a new tilt every step
+    for (int n = 0; n <= 18; ++n) {
+      command.tilt = 5 * n * deg;
+      sources.clear();  // as ActuatorDiskSet does each step
+      (void)disk.evaluate(command, q, {}, {}, sources);
+    }
+  };
+  convert();  // the sources vector grows to its largest here
+  allocations = 0;
+  counting = true;
+  convert();
+  counting = false;
+  EXPECT_EQ(allocations.load(), 0);
 }
 
 #ifdef FLIGHTSIM_HAVE_TWO_ZONE_MESH
