@@ -6,6 +6,7 @@
 //   mpirun -np 2 flightsim_spin AIRCRAFT.yaml --out DIR [--preset coarse] [--rotor NAME]
 //          [--revolutions 1] [--steps-per-rev 180] [--output-every 30] [--inner 4] [--conservative]
 //          [--reconstruction limited|unlimited|first_order] [--start still|slipstream]
+//          [--inner-start turned|previous]
 //          [--blade-size-m H] [--interface-size-m H] [--cap-clearance-chords C]  (mesh studies; the
 //          preset's sizes and 0.5 root chords from the blades to the zone's caps otherwise)
 #include "mesh/gmsh_reader.hpp"
@@ -51,7 +52,7 @@ int spin(int argc, char** argv, int rank) {
   int steps_per_rev = 180, output_every = 30, inner = 4;
   bool conservative = false;
   double blade_size_m = 0.0, interface_size_m = 0.0, cap_clearance_chords = 0.5;
-  std::string reconstruction = "limited", start = "still";
+  std::string reconstruction = "limited", start = "still", inner_start = "turned";
   app.add_option("aircraft", aircraft_file, "aircraft file (YAML)")->required();
   app.add_option("--out", out_dir, "output folder (VTU series, loads.csv)")->required();
   app.add_option("--preset", preset, "coarse | medium | fine");
@@ -70,6 +71,9 @@ int spin(int argc, char** argv, int rank) {
       ->check(CLI::PositiveNumber);
   app.add_option("--cap-clearance-chords", cap_clearance_chords, "axial gap from the blades to the zone's caps (root chords)")
       ->check(CLI::PositiveNumber);
+  app.add_option("--inner-start", inner_start,
+                 "each step's inner iterations start from q^n turned with the zones (time/turned_start.hpp) or as it is")
+      ->check(CLI::IsMember({"turned", "previous"}));
   app.add_option("--start", start, "starting flow: still air, or each rotor's momentum-theory slipstream")
       ->check(CLI::IsMember({"still", "slipstream"}));
   try {
@@ -114,7 +118,7 @@ int spin(int argc, char** argv, int rank) {
                                                  : reconstruction == "unlimited" ? fs::Reconstruction::unlimited
                                                                                  : fs::Reconstruction::first_order};
   fs::FlowRun run(fs::load_gmsh_mesh(mesh_path), MPI_COMM_WORLD, scheme,
-                  fs::DualTimeParams{.cfl = 2.5, .max_inner = inner, .tolerance = 1e-2}, fs::BoundaryData{still},
+                  fs::DualTimeParams{.cfl = 2.5, .max_inner = inner, .tolerance = 1e-2, .turned_start = inner_start == "turned"}, fs::BoundaryData{still},
                   {.dir = std::filesystem::path(out_dir) / "flow", .scales = scales});
   fs::FlowSolver& solver = run.solver();
   const fs::Mesh& mesh = run.mesh();

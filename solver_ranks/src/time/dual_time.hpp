@@ -14,6 +14,9 @@ struct DualTimeParams {
                                // converges about twice as fast as 0.5 with CFL 2; 0.5 with CFL 2.5
                                // let the sphere demo's residual grow until it broke down
   bool second_order_time = true;  // BDF2 after the first step (BDF1 on the first)
+  // Start each step's inner iterations from q^n with every turning zone's disturbance of the
+  // free stream turned with the zone (time/turned_start.hpp); false: from q^n as it is.
+  bool turned_start = true;
 };
 
 // Convergence of one physical step's inner iterations (logged by the caller).

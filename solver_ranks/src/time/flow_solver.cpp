@@ -30,6 +30,7 @@ FlowSolver::FlowSolver(const Mesh& mesh, const SchemeParams& scheme, const DualT
       dtau_(mesh.n_cells()),
       forces_(mesh.patches.size()),
       zone_poses_(std::max<std::size_t>(1, mesh.zones.size())),
+      zone_turns_(zone_poses_.size()),
       zone_shares_nodes_(zone_poses_.size(), false) {
   update_lsq_matrices(mesh_, geo_, lsq_);
   for (CellIdx c = 0; c < mesh_.n_cells() && !mesh_.node_zone.empty(); ++c)
@@ -250,7 +251,11 @@ InnerStats FlowSolver::advance_zones(double dt, std::span<const RigidPose> next)
     throw std::invalid_argument("the mesh has sliding interface \"" + uncoupled_interface_ +
                                 "\" but the solver was not given its rotors (set_interfaces); flights on sliding "
                                 "meshes are not supported yet");
+  if (next.size() != 1) check_zone_poses(next);
+  for (std::size_t z = 0; z < zone_turns_.size(); ++z)  // before the poses move on
+    zone_turns_[z] = zone_turn(zone_poses_[z].attitude, next[next.size() == 1 ? 0 : z].attitude);
   assign_zone_poses(next);
+  if (time_.turned_start) turn_disturbances_with_zones(mesh_.cells.zone, mesh_.n_owned, zone_turns_, bc_.freestream, q_);
   const BdfCoefficients bdf = (time_.second_order_time && steps_ > 0) ? bdf2 : bdf1;
   move_zones_to_poses(mesh_, next, dt, bdf, geo_);
   if (interfaces_) interfaces_->update(zone_poses_, geo_);

@@ -18,6 +18,7 @@
 #include "motion/grid_geometry.hpp"
 #include "parallel/exchange.hpp"
 #include "time/dual_time.hpp"
+#include "time/turned_start.hpp"
 
 #include <optional>
 #include <stdexcept>
@@ -146,6 +147,7 @@ class FlowSolver {
   std::vector<CellSource> sources_;
   RigidPose pose_{};
   std::vector<RigidPose> zone_poses_;
+  std::vector<ZoneTurn> zone_turns_;  // over the step being taken (time/turned_start.hpp)
   std::vector<bool> zone_shares_nodes_;
   std::string uncoupled_interface_;  // an interface patch of the mesh, until set_interfaces couples them
   std::optional<SlidingInterfaces> interfaces_;

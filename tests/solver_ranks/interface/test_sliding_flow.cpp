@@ -128,6 +128,71 @@ double uniform_flow_deviation(bool conservative) {
 
 TEST(SlidingFlow, UniformFlowStaysUniformOverAFullRevolution) { EXPECT_LT(uniform_flow_deviation(false), 1e-12); }
 
+// A vortex about the axis of rotor zone A, turning in it (time/turned_start.hpp): the flow is
+// steady and axisymmetric, yet every cell of the zone sees its velocity turn 6 degrees a step.
+// Started from q^n, 3 inner iterations a step close part of that and leave the rest behind, a
+// force against the zone's turn; started with the zone's turn they follow the converged steps.
+namespace {
+
+struct VortexRun {
+  std::vector<fs::Primitive> zone_a;  // zone A's cells after the steps
+  double first_residual = 0.0;        // of the last step
+};
+
+VortexRun turn_zone_a_through_its_vortex(bool turned_start, int max_inner) {
+  const fs::Mesh mesh = fs::build_mesh(raw_two_zones());
+  const fs::Primitive still{1.0, 0.0, 0.0, 0.0, 1.0 / 1.4};
+  const fs::InterfaceAxis a = axes()[0];
+  fs::FlowSolver solver(mesh, fs::SchemeParams{},
+                        {.cfl = 2.0, .max_inner = max_inner, .tolerance = 1e-30, .turned_start = turned_start},
+                        fs::BoundaryData{still});
+  solver.set_interfaces(axes(), false);
+  const double omega = 0.3 / 0.9, dt = 2.0 * std::numbers::pi / omega / 60.0;  // tip Mach 0.3, 6 degrees a step
+  auto zone_poses = [&](double t) {
+    std::vector<fs::RigidPose> p(mesh.zones.size());
+    for (std::size_t k = 0; k < p.size(); ++k)
+      if (mesh.zones[k] == "rotor_" + a.name) p[k] = fs::turned_about({}, a.hub, a.axis, omega * t);
+    return p;
+  };
+  solver.set_zone_poses(zone_poses(0.0));
+  // u_theta = U (r/c) exp((1 - r^2/c^2)/2) about A's axis, in radial balance: p = p_inf - U^2 e^(1 - r^2/c^2) / 2.
+  const double U = 0.1, c = 0.5;
+  solver.set_state([&](double x, double y, double z) {
+    const fs::Vec3 d = fs::Vec3{x, y, z} - a.hub;
+    const fs::Vec3 radial = d - fs::dot(d, a.axis) * a.axis;
+    const double s = fs::dot(radial, radial) / (c * c);
+    const fs::Vec3 u = (U / c * std::exp(0.5 * (1.0 - s))) * fs::cross(a.axis, radial);
+    return fs::Primitive{1.0, u.x, u.y, u.z, still.p - 0.5 * U * U * std::exp(1.0 - s)};
+  });
+  VortexRun run;
+  for (int n = 1; n <= 8; ++n) run.first_residual = solver.advance_zones(dt, zone_poses(n * dt)).residual_first;
+  for (fs::CellIdx i = 0; i < mesh.n_owned; ++i)
+    if (mesh.zones[mesh.cells.zone[i]] == "rotor_" + a.name) run.zone_a.push_back(solver.primitive(i));
+  return run;
+}
+
+double largest_velocity_difference(const VortexRun& x, const VortexRun& y) {
+  double d = 0.0;
+  for (std::size_t i = 0; i < x.zone_a.size(); ++i)
+    d = std::max(d, std::hypot(x.zone_a[i].u - y.zone_a[i].u, x.zone_a[i].v - y.zone_a[i].v, x.zone_a[i].w - y.zone_a[i].w));
+  return d;
+}
+
+}  // namespace
+
+TEST(SlidingFlow, AZoneTurningThroughAnAxisymmetricFlowStartsEachStepTurnedWithIt) {
+  const VortexRun converged = turn_zone_a_through_its_vortex(true, 160);  // where either start ends up
+  const VortexRun turned = turn_zone_a_through_its_vortex(true, 3);
+  const VortexRun previous = turn_zone_a_through_its_vortex(false, 3);
+  const double lag_turned = largest_velocity_difference(turned, converged);
+  const double lag_previous = largest_velocity_difference(previous, converged);
+  std::printf("zone A (%zu cells), 8 steps of 6 degrees, 3 inner iterations a step: from q^n turned %.3e, from q^n "
+              "%.3e off the converged steps (vortex peak 0.1); first residual of the last step %.2e and %.2e\n",
+              converged.zone_a.size(), lag_turned, lag_previous, turned.first_residual, previous.first_residual);
+  EXPECT_LT(lag_turned, 0.006);
+  EXPECT_LT(lag_turned, 0.1 * lag_previous);
+}
+
 // The conservative pieces' area vectors are closed on both sides except for each part's rim
 // mismatch (the two sides' rim polygons differ), which pieces of one part cannot carry: a
 // uniform flow drifts by that, 2e-5 in a revolution (7e-2 without the closing correction).
