@@ -6,7 +6,7 @@
 //   mpirun -np 2 flightsim_spin AIRCRAFT.yaml --out DIR [--preset coarse] [--rotor NAME]
 //          [--revolutions 1] [--steps-per-rev 180] [--output-every 30] [--inner 4] [--conservative]
 //          [--reconstruction limited|unlimited|first_order] [--start still|slipstream]
-//          [--inner-start turned|previous]
+//          [--inner-start turned|previous] [--within-bemt F]
 //          [--blade-size-m H] [--interface-size-m H] [--cap-clearance-chords C]  (mesh studies; the
 //          preset's sizes and 0.5 root chords from the blades to the zone's caps otherwise)
 #include "mesh/gmsh_reader.hpp"
@@ -51,7 +51,7 @@ int spin(int argc, char** argv, int rank) {
   double revolutions = 1.0;
   int steps_per_rev = 180, output_every = 30, inner = 4;
   bool conservative = false;
-  double blade_size_m = 0.0, interface_size_m = 0.0, cap_clearance_chords = 0.5;
+  double blade_size_m = 0.0, interface_size_m = 0.0, cap_clearance_chords = 0.5, within_bemt = 0.0;
   std::string reconstruction = "limited", start = "still", inner_start = "turned";
   app.add_option("aircraft", aircraft_file, "aircraft file (YAML)")->required();
   app.add_option("--out", out_dir, "output folder (VTU series, loads.csv)")->required();
@@ -74,6 +74,9 @@ int spin(int argc, char** argv, int rank) {
   app.add_option("--inner-start", inner_start,
                  "each step's inner iterations start from q^n turned with the zones (time/turned_start.hpp) or as it is")
       ->check(CLI::IsMember({"turned", "previous"}));
+  app.add_option("--within-bemt", within_bemt,
+                 "exit 1 unless the thrust, the mean over the last revolution, is within this fraction of BEMT's")
+      ->check(CLI::PositiveNumber);
   app.add_option("--start", start, "starting flow: still air, or each rotor's momentum-theory slipstream")
       ->check(CLI::IsMember({"still", "slipstream"}));
   try {
@@ -176,11 +179,15 @@ int spin(int argc, char** argv, int rank) {
   run.write_output(0.0);
   const auto t0 = std::chrono::steady_clock::now();
   std::vector<double> sums(2 * rotors.size());
+  double last_rev_thrust = 0.0, last_rev_torque = 0.0;  // summed over the rotors and the last revolution's steps
+  const int last_rev_from = std::max(1, steps - steps_per_rev + 1);
   for (int n = 1; n <= steps; ++n) {
     const fs::InnerStats st = solver.advance_zones(dt, poses(n * dt));
     const auto loads = fs::resolved_rotor_loads(mesh, solver.wall_forces({0.0, 0.0, 0.0}), rotors);
     for (std::size_t k = 0; k < rotors.size(); ++k) sums[2 * k] = loads[k].thrust, sums[2 * k + 1] = loads[k].torque;
     if (solver.exchange()) solver.exchange()->sum(sums);
+    if (n >= last_rev_from)
+      for (std::size_t k = 0; k < rotors.size(); ++k) last_rev_thrust += sums[2 * k], last_rev_torque += sums[2 * k + 1];
     if (rank == 0) {
       csv << n << ',' << n * dt * scales.time_s() << ',' << 360.0 * n / steps_per_rev << ',' << st.iterations << ','
           << (st.residual_first > 0 ? st.residual_last / st.residual_first : 0.0);
@@ -193,15 +200,24 @@ int spin(int argc, char** argv, int rank) {
     if (n % output_every == 0 || n == steps) run.write_output(n * dt);
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double mean_thrust = last_rev_thrust / (steps - last_rev_from + 1) * scales.force_n();
+  const double mean_torque = last_rev_torque / (steps - last_rev_from + 1) * scales.force_n() * scales.length_m;
+  const double bemt = std::accumulate(bemt_thrust.begin(), bemt_thrust.end(), 0.0);
   if (rank == 0) {
     double thrust = 0.0;
     for (std::size_t k = 0; k < rotors.size(); ++k) thrust += sums[2 * k];
-    const double bemt = std::accumulate(bemt_thrust.begin(), bemt_thrust.end(), 0.0);
     std::printf("{\"mesh\": \"%s\", \"cells\": %llu, \"rotors\": %zu, \"ranks\": %d, \"steps\": %d, \"revolutions\": %.3g, "
-                "\"wall_s\": %.1f, \"s_per_step\": %.3f, \"total_thrust_n\": %.2f, \"bemt_thrust_n\": %.2f, "
-                "\"interface_s\": %.2f}\n",
+                "\"wall_s\": %.1f, \"s_per_step\": %.3f, \"total_thrust_n\": %.2f, \"last_revolution_thrust_n\": %.2f, "
+                "\"last_revolution_torque_nm\": %.2f, \"bemt_thrust_n\": %.2f, \"interface_s\": %.2f}\n",
                 req.name.c_str(), static_cast<unsigned long long>(run.global_cells()), rotors.size(), run.ranks(), steps,
-                revolutions, wall, wall / steps, thrust * scales.force_n(), bemt, solver.interfaces()->timing().total_s());
+                revolutions, wall, wall / steps, thrust * scales.force_n(), mean_thrust, mean_torque, bemt,
+                solver.interfaces()->timing().total_s());
+  }
+  if (within_bemt > 0.0 && !(std::abs(mean_thrust - bemt) <= within_bemt * bemt)) {
+    if (rank == 0)
+      std::fprintf(stderr, "flightsim_spin: thrust %.1f N over the last revolution is %+.1f %% off BEMT's %.1f N (allowed %.1f %%)\n",
+                   mean_thrust, 100.0 * (mean_thrust / bemt - 1.0), bemt, 100.0 * within_bemt);
+    return 1;
   }
   return 0;
 }
