@@ -47,16 +47,20 @@ if(TARGET flightsim_meshgen)
   add_dependencies(test_resolved_flight_integration flightsim solver_ranks dynamics_svc control_svc)
 endif()
 
-# Issue 4's hover check through the real tool: one resolved SD-03 rotor (FLU) alone, coarse
-# preset (149 880 cells), 20 revolutions at 60 steps a revolution from the momentum-theory
-# slipstream, 2 ranks (about 5 minutes): the thrust over the last revolution within 15 % of
-# blade-element momentum theory. The medium preset's run is labelled long (about 9 minutes).
+# Issue 4's hover check through the real tool: one resolved SD-03 rotor (FLU) alone, 2 ranks,
+# from the momentum-theory slipstream at 60 steps a revolution: the thrust over the last
+# revolution within 15 % of blade-element momentum theory. Coarse preset (about 149 k cells;
+# Gmsh's meshings of it differ by a few hundred cells from run to run): 8 inner iterations a
+# step, 12 revolutions, settled from the 9th (about 5 minutes). The medium preset, as measured
+# with 4 inner iterations over 20 revolutions, is labelled long (about 8 minutes).
 if(TARGET flightsim_spin)
+  set(hover_args_coarse --inner 8 --revolutions 12)
+  set(hover_args_medium --inner 4 --revolutions 20)
   foreach(preset coarse medium)
     add_test(NAME resolved_hover_${preset}_within_bemt
       COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 2 --oversubscribe $<TARGET_FILE:flightsim_spin>
               ${PROJECT_SOURCE_DIR}/configs/aircraft/sd03_octorotor.yaml --rotor FLU --preset ${preset}
-              --out ${CMAKE_CURRENT_BINARY_DIR}/resolved_hover_${preset} --revolutions 20 --steps-per-rev 60
+              --out ${CMAKE_CURRENT_BINARY_DIR}/resolved_hover_${preset} ${hover_args_${preset}} --steps-per-rev 60
               --output-every 1200 --start slipstream --within-bemt 0.15)
     set_tests_properties(resolved_hover_${preset}_within_bemt PROPERTIES PROCESSORS 2 TIMEOUT 1500
       ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_btl_vader_single_copy_mechanism=none;FLIGHTSIM_MESH_CACHE=${CMAKE_BINARY_DIR}/mesh-cache-hover")
