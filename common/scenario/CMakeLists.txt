@@ -5,6 +5,7 @@ add_library(flightsim_scenario STATIC
   load_scenario.cpp
   scenario_error.cpp
   to_resolved_yaml.cpp
+  detail/apply_overrides.cpp
   detail/edit_distance.cpp
   detail/read_aircraft.cpp
   detail/read_mission.cpp

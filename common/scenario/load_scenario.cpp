@@ -14,6 +14,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "scenario/detail/apply_overrides.hpp"
 #include "scenario/detail/edit_distance.hpp"
 #include "scenario/detail/read_aircraft.hpp"
 #include "scenario/detail/read_mission.hpp"
@@ -140,7 +141,7 @@ void read_scenario(const Field& root, Scenario& s, std::deque<SourceFile>& files
 
 }  // namespace
 
-Scenario load_scenario(const std::filesystem::path& file) {
+Scenario load_scenario(const std::filesystem::path& file, const LoadOptions& options) {
   detail::Diagnostics diagnostics;
   std::deque<SourceFile> files;  // fields point into it: a deque keeps them valid as it grows
   files.push_back(SourceFile{file, &diagnostics});
@@ -149,20 +150,27 @@ Scenario load_scenario(const std::filesystem::path& file) {
   Scenario s;
   s.source_file = file;
   std::string read_error;
-  const auto root = parse_file(source, read_error);
+  auto root = parse_file(source, read_error);
   if (!read_error.empty()) {
     diagnostics.report(Issue{.file = file, .line = 0, .column = 0, .key = "", .expected = "a readable scenario file",
                              .found = read_error, .hint = ""});
   } else if (root) {
-    guarded(source, [&] { read_scenario(detail::root_field(source, *root), s, files, diagnostics); });
+    guarded(source, [&] {
+      std::vector<detail::Override> overrides = detail::tier_overrides(*root, options.tier, source);
+      for (const std::string& set : options.sets) {
+        if (auto o = detail::parse_set(set, diagnostics)) overrides.push_back(std::move(*o));
+      }
+      detail::apply_overrides(*root, overrides, diagnostics);
+      read_scenario(detail::root_field(source, *root), s, files, diagnostics);
+    });
   }
   if (!diagnostics.empty()) throw ScenarioError(diagnostics.sorted());
   return s;
 }
 
-Scenario load_scenario_or_exit(const std::filesystem::path& file) {
+Scenario load_scenario_or_exit(const std::filesystem::path& file, const LoadOptions& options) {
   try {
-    return load_scenario(file);
+    return load_scenario(file, options);
   } catch (const ScenarioError& e) {
     std::cerr << e.what() << '\n'
               << e.issues().size() << (e.issues().size() == 1 ? " error" : " errors") << " in scenario "

@@ -8,13 +8,19 @@ description: "000: captive trim, release, descent at 0.04 x speed of sound"
 aircraft: ../aircraft/v22_tiltrotor.yaml     # aircraft file, relative to this file
 
 time:
-  dt_s: 4.0e-4                               # 397 rpm turns a proprotor by 0.95° per step (not given in 000)
+  dt_s: 0.02                                 # laptop tier: 0.02 s flight steps (dual time); resolved: tiers below
   duration_s: 25.0                           # ~5 s captive, then the descent (000 sees pitch change from t* = 300, 15 s)
 
 solver:
   model: euler                               # the finite-volume Euler solver
-  ranks: 16                                  # MPI ranks
-  rotor_model: resolved                      # blades meshed, forces from surface pressure (as the study)
+  ranks: 2                                   # MPI ranks (laptop tier)
+  rotor_model: actuator_disk                 # laptop tier: blade-element actuator disks (collective and cyclic
+                                             # reach them); resolved blades: --tier resolved
+  euler:
+    mesh_preset: coarse                      # meshed and cached by the launcher
+    max_inner: 4                             # inner iterations per step, at most
+    tolerance: 1e-2                          # inner residual drop that ends a step early
+    output_every: 50                         # VTU of the flow every K steps (flow/flow.pvd)
 
 initial:
   position_m: [0.0, 0.0, 0.0]                # CG position, inertial axes (y up)
@@ -47,3 +53,14 @@ mission:
       kind: descent
       descent_rate_mach: 0.04                  # × 340.29 m/s
       attitude_deg: {roll: 0, yaw: 0, pitch: 0}
+
+# `flightsim run FILE --tier resolved` (or `flightsim study 000 --tier resolved`): the
+# paper's own method, blades meshed behind sliding interfaces; a cluster's work.
+tiers:
+  laptop: {}                                 # the file as written
+  resolved:
+    solver.rotor_model: resolved             # blades meshed, forces from surface pressure (as the study)
+    solver.ranks: 16
+    time.dt_s: 4.0e-4                        # 397 rpm turns a proprotor by 0.95° per step (not given in 000)
+    solver.euler.max_inner: 8
+    solver.euler.output_every: 500

@@ -6,13 +6,18 @@ description: "001: FLU stop"
 aircraft: ../aircraft/sd03_octorotor.yaml    # aircraft file, relative to this file
 
 time:
-  dt_s: 8.0e-5                               # 1930 rpm turns a rotor by 0.93° per step (not given in 001)
-  duration_s: 4.0                            # about 1 s of hover, then the stop
+  dt_s: 0.02                                 # laptop tier: 0.02 s flight steps (dual time; the demo's); resolved: tiers below
+  duration_s: 10.0                           # captive spin-up and trim, hover until stable, then the stop
 
 solver:
   model: euler                               # the finite-volume Euler solver
-  ranks: 16                                  # MPI ranks
-  rotor_model: resolved                      # blades meshed, forces from surface pressure (as the study)
+  ranks: 2                                   # MPI ranks (laptop tier)
+  rotor_model: actuator_disk                 # laptop tier: blade-element actuator disks; resolved blades: --tier resolved
+  euler:
+    mesh_preset: coarse                      # meshed and cached by the launcher
+    max_inner: 4                             # inner iterations per step, at most (the demo's)
+    tolerance: 1e-2                          # inner residual drop that ends a step early
+    output_every: 50                         # VTU of the flow every K steps (flow/flow.pvd)
 
 initial:
   position_m: [0.0, 0.5, 0.0]                # at the target altitude of 0.5 m (001 §3.3)
@@ -34,6 +39,12 @@ control:
 
 mission:
   phases:
+    - name: spin_up                          # held captive while the wake develops; rpm trimmed to the weight
+      kind: captive_trim                     # (the study starts from a developed hover; 001 §3.3)
+      trim_by: rpm
+      spin_up_s: 1.0                         # rotor speeds ramp up from 0 first (soft start)
+      trim_rate_per_s: 3.0                   # relative rpm change per s per relative lift error
+      until: {lift_balanced: {tolerance: 0.03, hold_s: 0.3}}
     - name: hover                            # 001 §3.3: roll, pitch, yaw 0, altitude 0.5 m
       kind: hover
       altitude_m: 0.5
@@ -44,3 +55,14 @@ mission:
       stop_rotors: [FLU]
       altitude_m: 0.5
       attitude_deg: {roll: 0, yaw: 0, pitch: 0}
+
+# `flightsim run FILE --tier resolved` (or `flightsim study 001 --tier resolved`): the
+# papers' own method, blades meshed behind sliding interfaces; a cluster's work.
+tiers:
+  laptop: {}                                 # the file as written
+  resolved:
+    solver.rotor_model: resolved             # blades meshed, forces from surface pressure (as the study)
+    solver.ranks: 16
+    time.dt_s: 8.0e-5                        # 1930 rpm turns a rotor by 0.93° per step (not given in 001)
+    solver.euler.max_inner: 8                # the resolved hover check's setting (solver_ranks/README.md)
+    solver.euler.output_every: 500

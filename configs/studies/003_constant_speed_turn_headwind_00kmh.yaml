@@ -7,13 +7,18 @@ description: "003: constant speed turn, headwind 0 km/h"
 aircraft: ../aircraft/sd03_octorotor.yaml    # aircraft file, relative to this file
 
 time:
-  dt_s: 8.0e-5                               # 1930 rpm turns a rotor by 0.93° per step (not given in 003)
-  duration_s: 20.0                           # forward flight (003 averages forces over 4-8 s) and the turn
+  dt_s: 0.02                                 # laptop tier: 0.02 s flight steps (dual time; the demo's); resolved: tiers below
+  duration_s: 24.0                           # captive spin-up and trim, forward flight (003 averages forces over 4-8 s of it), the turn
 
 solver:
   model: euler                               # the finite-volume Euler solver
-  ranks: 16                                  # MPI ranks
-  rotor_model: resolved                      # blades meshed, forces from surface pressure (as the study)
+  ranks: 2                                   # MPI ranks (laptop tier)
+  rotor_model: actuator_disk                 # laptop tier: blade-element actuator disks; resolved blades: --tier resolved
+  euler:
+    mesh_preset: coarse                      # meshed and cached by the launcher
+    max_inner: 4                             # inner iterations per step, at most (the demo's)
+    tolerance: 1e-2                          # inner residual drop that ends a step early
+    output_every: 50                         # VTU of the flow every K steps (flow/flow.pvd)
 
 initial:
   position_m: [0.0, 10.0, 0.0]               # in the air, clear of the ground (not given in 003)
@@ -31,10 +36,18 @@ control:
     yaw:        {kp: 35000, kd: 28000}
     altitude:   {kp: 7000, kd: 3800, ki: 0}  # rpm/m, rpm/(m/s), rpm/(m s)
     climb_rate: {kp: 1600, kd: 0, ki: 0}     # rpm/(m/s), rpm/(m/s²), rpm/m
-    speed:      {kp: 0.05, kd: 0}            # rad of pitch per m/s of forward-speed error
+    # 003 §4.1: the pitch is held at 15° nose down through the forward flight: a gain that keeps
+    # the pitch target at its limit until the speed is within 2 km/h (0.556 m/s x 0.5 > 0.26 rad)
+    speed:      {kp: 0.5, kd: 0}             # rad of pitch per m/s of forward-speed error
 
 mission:
   phases:
+    - name: spin_up                          # held captive while the wake develops; rpm trimmed to the weight
+      kind: captive_trim                     # (the study starts from a developed hover; 001 §3.3)
+      trim_by: rpm
+      spin_up_s: 1.0                         # rotor speeds ramp up from 0 first (soft start)
+      trim_rate_per_s: 3.0                   # relative rpm change per s per relative lift error
+      until: {lift_balanced: {tolerance: 0.03, hold_s: 0.3}}
     - name: forward                          # 003 §3.1 (2): target speed 60 km/h along +x
       kind: forward
       speed_km_h: 60
@@ -57,3 +70,14 @@ mission:
 wind:
   speed_km_h: 0                             # 003 Table 2
   from_heading_deg: 0                        # a headwind: from ahead (+x), blowing along -x
+
+# `flightsim run FILE --tier resolved` (or `flightsim study 003 --tier resolved`): the
+# papers' own method, blades meshed behind sliding interfaces; a cluster's work.
+tiers:
+  laptop: {}                                 # the file as written
+  resolved:
+    solver.rotor_model: resolved             # blades meshed, forces from surface pressure (as the study)
+    solver.ranks: 16
+    time.dt_s: 8.0e-5                        # 1930 rpm turns a rotor by 0.93° per step (not given in 003)
+    solver.euler.max_inner: 8                # the resolved hover check's setting (solver_ranks/README.md)
+    solver.euler.output_every: 500

@@ -1,9 +1,11 @@
 // SPDX-License-Identifier: MIT
-// flightsim: the one command a user runs (DESIGN §1): `flightsim run`, `flightsim bench`.
+// flightsim: the one command a user runs (DESIGN §1): `flightsim run`, `flightsim study`,
+// `flightsim bench`.
 #include <CLI/CLI.hpp>
 
 #include "bench_command.hpp"
 #include "run_command.hpp"
+#include "study_command.hpp"
 #include "util/process_options.hpp"
 
 int main(int argc, char** argv) {
@@ -22,6 +24,24 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--domain", domain, "DDS domain id (default: the scenario's bus.domain_id)")->check(CLI::Range(0, 232));
   run_cmd->add_flag("--quiet", run.quiet, "no progress line");
   run_cmd->add_flag("--no-record", run.no_record, "do not record the run (default: output.record, on)");
+  run_cmd->add_option("--tier", run.load.tier, "a tier of the scenario's tiers: section (e.g. laptop, resolved)");
+  run_cmd->add_option("--set", run.load.sets, "override a scenario key, validated as the file is: key.path=value "
+                                              "(repeatable; e.g. --set solver.ranks=2 --set time.duration_s=1)");
+  run_cmd->add_flag("--oversubscribe", run.oversubscribe, "allow more solver ranks than this machine has cores");
+
+  StudyOptions study;
+  CLI::App* study_cmd = app.add_subcommand(
+      "study", "fly a reference study's cases one after another and write its report (paper vs flightsim)");
+  study_cmd->add_option("study", study.study, "000 (tiltrotor descent), 001 (octorotor rotor stop), "
+                                              "003 (octorotor forward flight and turns in wind) or all")->required();
+  study_cmd->add_option("--out", study.out_dir, "study folder (default: runs/studies/<study>); must be new or "
+                                                "empty unless --resume");
+  study_cmd->add_option("--cases", study.cases, "only the cases whose name matches this pattern (e.g. '*_30kmh')");
+  study_cmd->add_option("--tier", study.load.tier, "the cases' tier (laptop: actuator disks; resolved: meshed blades)");
+  study_cmd->add_option("--set", study.load.sets, "override a key of every case: key.path=value (repeatable)");
+  study_cmd->add_flag("--resume", study.resume, "keep the cases completed in --out, fly the others, rebuild the report");
+  study_cmd->add_flag("--oversubscribe", study.oversubscribe, "allow more solver ranks than this machine has cores");
+  study_cmd->add_flag("--quiet", study.quiet, "no progress line");
 
   BenchOptions bench;
   CLI::App* bench_cmd = app.add_subcommand("bench", "run a benchmark; prints one JSON object as the last line\n" + bench_listing());
@@ -34,5 +54,6 @@ int main(int argc, char** argv) {
     if (domain >= 0) run.domain_id = domain;
     return run_command(run);
   }
+  if (study_cmd->parsed()) return study_command(study);
   return bench_command(bench);
 }

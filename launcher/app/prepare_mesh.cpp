@@ -9,10 +9,12 @@
 #include <csignal>
 #include <cstdio>
 #include <cstring>
+#include <fstream>
 #include <thread>
 
 #ifdef FLIGHTSIM_HAVE_MESHGEN
 #include <meshgen/geometry_error.hpp>
+#include <meshgen/inspect_mesh.hpp>
 #include <meshgen/mesh_cache.hpp>
 #endif
 
@@ -86,12 +88,42 @@ ChildOutcome run_in_child(const std::function<int()>& work, double limit_s, cons
   return {"the meshing process exited with status " + std::to_string(WEXITSTATUS(status)), 0, pid};
 }
 
+// A user's mesh_file, checked before anything starts: a Gmsh .msh (its first line, so that
+// Gmsh never runs another kind of file as a script) that follows the naming contract.
+void check_mesh_file(const std::filesystem::path& file, const PrepareMeshOptions& options) {
+  const std::string key = "solver.euler.mesh_file " + file.string();
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw MeshPreparationError(key + ": expected a readable Gmsh mesh, found " + std::strerror(errno));
+  std::string first;
+  std::getline(in, first);
+  if (!first.starts_with("$MeshFormat"))
+    throw MeshPreparationError(key + ": expected a Gmsh .msh file (first line $MeshFormat), found '" +
+                               first.substr(0, 40) + "'");
+#ifdef FLIGHTSIM_HAVE_MESHGEN
+  const ChildOutcome child = run_in_child(
+      [&] {
+        const auto inventory = flightsim::meshgen::inspect_mesh(file);
+        std::string issues;
+        for (const auto& issue : inventory.issues) issues += "\n  " + issue;
+        if (!issues.empty()) throw std::runtime_error("the mesh breaks the naming contract (meshgen/naming.hpp):" + issues);
+        return 0;
+      },
+      options.time_limit_s, options.interrupted);
+  if (!child.failure.empty()) throw MeshPreparationError(key + ": " + child.failure);
+#else
+  (void)options;
+#endif
+}
+
 }  // namespace
 
 std::optional<PreparedMesh> prepare_mesh(scenario::Scenario& s, const PrepareMeshOptions& options) {
   if (s.solver.model != scenario::SolverModel::euler) return std::nullopt;
   scenario::EulerConfig& euler = s.solver.euler;
-  if (!euler.mesh_file.empty()) return std::nullopt;
+  if (!euler.mesh_file.empty()) {
+    check_mesh_file(euler.mesh_file, options);
+    return std::nullopt;
+  }
   if (euler.mesh_preset.empty())
     throw MeshPreparationError("solver.euler: model euler needs a mesh: set mesh_file (a Gmsh .msh) or mesh_preset "
                                "(coarse, medium or fine; the launcher meshes the aircraft)");

@@ -38,7 +38,7 @@ struct PrepareMeshOptions {
 };
 
 // Nothing to do (nullopt) unless the model is euler. Euler with mesh_file: that file, untouched
-// (nullopt). Euler with mesh_preset: bladeless zones in the conformal layout when rotor_model is
+// (nullopt), once it is known to be a .msh that follows the naming contract. Euler with mesh_preset: bladeless zones in the conformal layout when rotor_model is
 // actuator_disk, resolved blades (sliding zones) otherwise; then s.solver.euler.mesh_file names
 // the mesh and mesh_preset is cleared (the two exclude each other in a scenario). Euler with
 // neither, or meshing failing: MeshPreparationError.

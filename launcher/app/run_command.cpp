@@ -11,6 +11,7 @@
 #include <fstream>
 #include <iostream>
 #include <regex>
+#include <thread>
 
 #include "bus/reader.hpp"
 #include "prepare_mesh.hpp"
@@ -166,7 +167,7 @@ int run_command(const RunOptions& options) {
   StopSignals stop;  // before any thread exists, so all inherit the blocked mask
   scenario::Scenario s;
   try {
-    s = scenario::load_scenario(options.scenario);
+    s = scenario::load_scenario(options.scenario, options.load);
   } catch (const scenario::ScenarioError& e) {
     std::fprintf(stderr, "%s\n", e.what());
     return 2;
@@ -178,10 +179,24 @@ int run_command(const RunOptions& options) {
     }
     s.solver.ranks = *options.ranks;
   }
+  if (const unsigned cores = std::thread::hardware_concurrency();
+      s.solver.ranks > static_cast<int>(cores) && cores > 0 && !options.oversubscribe) {
+    say("solver.ranks " + std::to_string(s.solver.ranks) + ": expected at most the " + std::to_string(cores) +
+        " cores of this machine, found " + std::to_string(s.solver.ranks) +
+        "; use --ranks N (or --set solver.ranks=N), or --oversubscribe to run more ranks than cores");
+    return 2;
+  }
   if (options.domain_id) s.bus.domain_id = *options.domain_id;
   const std::string run_id = options.run_id.empty() ? util::make_run_id() : options.run_id;
   if (!std::regex_match(run_id, std::regex("[A-Za-z0-9._-]+"))) {
     say("--run-id: expected letters, digits, '.', '_' or '-', found '" + run_id + "'");
+    return 2;
+  }
+  const fs::path out = fs::absolute(options.out_dir.empty() ? fs::path("runs") / run_id : options.out_dir);
+  try {
+    check_run_folder_free(out);  // before meshing, which can take minutes
+  } catch (const std::exception& e) {
+    say(e.what());
     return 2;
   }
   // The flow solver's mesh, before the run folder or any process exists: a mesh_preset becomes
@@ -195,7 +210,6 @@ int run_command(const RunOptions& options) {
     say(e.what());
     return stop.requested() ? 130 : 2;
   }
-  const fs::path out = fs::absolute(options.out_dir.empty() ? fs::path("runs") / run_id : options.out_dir);
   std::vector<ProcessSpec> specs;
   const bool record = s.output.record && !options.no_record;
   std::optional<ProcessSpec> recording;

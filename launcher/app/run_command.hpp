@@ -8,6 +8,8 @@
 #include <optional>
 #include <string>
 
+#include "scenario/load_scenario.hpp"
+
 namespace flightsim::launcher {
 
 struct RunOptions {
@@ -18,6 +20,8 @@ struct RunOptions {
   std::optional<int> domain_id;      // overrides bus.domain_id
   bool quiet = false;                // no progress line
   bool no_record = false;            // no recording.mcap even if output.record is true
+  bool oversubscribe = false;        // allow more solver ranks than this machine has cores
+  scenario::LoadOptions load{};      // --tier, --set
 };
 
 // Exit status: 0 completed, 1 a process failed, 2 bad input, 130 interrupted.

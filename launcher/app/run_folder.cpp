@@ -9,7 +9,7 @@
 namespace flightsim::launcher {
 namespace fs = std::filesystem;
 
-void create_run_folder(const fs::path& dir) {
+void check_run_folder_free(const fs::path& dir) {
   if (fs::exists(dir)) {
     if (!fs::is_directory(dir)) throw std::runtime_error("run folder " + dir.string() + " exists and is not a folder");
     if (!fs::is_empty(dir)) {
@@ -17,6 +17,10 @@ void create_run_folder(const fs::path& dir) {
                                " already holds an earlier run; choose another --out or --run-id");
     }
   }
+}
+
+void create_run_folder(const fs::path& dir) {
+  check_run_folder_free(dir);
   fs::create_directories(dir / "logs");
 }
 

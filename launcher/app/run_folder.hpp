@@ -13,6 +13,8 @@ namespace flightsim::launcher {
 // Creates `dir` (and parents). Refuses (std::runtime_error naming it) when it exists and is
 // not empty, so that nothing of an earlier run is lost.
 void create_run_folder(const std::filesystem::path& dir);
+// The same refusal without creating anything: checked before the slow steps (meshing).
+void check_run_folder_free(const std::filesystem::path& dir);
 
 struct RunSummary {
   std::string scenario;

@@ -12,6 +12,17 @@ foreach(suite loop faults)
   add_dependencies(test_${suite}_integration flightsim solver_fixture dynamics_svc control_svc)
 endforeach()
 
+# `flightsim study` and the launcher's checks before anything starts; every study file's
+# first steps on the real solver (meshes the two aircraft's coarse presets once: minutes).
+flightsim_add_gtest(test_study_integration
+  SOURCES test_study.cpp run_helpers.cpp
+  LIBS flightsim::util
+  LABELS integration)
+target_compile_definitions(test_study_integration PRIVATE
+  FLIGHTSIM_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
+  FLIGHTSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(test_study_integration flightsim solver_ranks dynamics_svc control_svc)
+
 # Benchmarks are not timed tests; these only check that each built one runs and prints
 # the keys DESIGN §6 asks of it (last stdout line, JSON).
 add_test(NAME bench_loop_smoke COMMAND flightsim bench loop --quick)

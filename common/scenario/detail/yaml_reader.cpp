@@ -23,6 +23,22 @@ std::string single_quoted(std::string_view text) { return "'" + std::string(text
 
 }  // namespace
 
+void Diagnostics::report(Issue issue) {
+  const bool in_scenario = !files_.empty() && issue.file == files_.front();
+  for (auto it = overrides_.rbegin(); in_scenario && it != overrides_.rend(); ++it) {
+    const std::string& written = it->path;
+    const bool below = issue.key.size() > written.size() && issue.key.compare(0, written.size(), written) == 0 &&
+                       (issue.key[written.size()] == '.' || issue.key[written.size()] == '[');
+    if (issue.key == written || below) {
+      issue.file = it->origin;
+      issue.line = 0;
+      issue.column = 0;
+      break;
+    }
+  }
+  issues_.push_back(std::move(issue));
+}
+
 std::vector<Issue> Diagnostics::sorted() const {
   std::map<std::filesystem::path, std::size_t> file_order;
   for (const auto& file : files_) file_order.emplace(file, file_order.size());

@@ -25,7 +25,9 @@ namespace flightsim::scenario::detail {
 // All issues of one load, over every file it reads.
 class Diagnostics {
  public:
-  void report(Issue issue) { issues_.push_back(std::move(issue)); }
+  // An issue at or below a path that an override wrote names the override, not a line.
+  void report(Issue issue);
+  void note_override(std::string path, std::string origin) { overrides_.push_back({std::move(path), std::move(origin)}); }
   // Files in the order they are mentioned (the scenario, then its aircraft file).
   void note_file(const std::filesystem::path& file) { files_.push_back(file); }
   [[nodiscard]] bool empty() const noexcept { return issues_.empty(); }
@@ -34,8 +36,13 @@ class Diagnostics {
   [[nodiscard]] std::vector<Issue> sorted() const;
 
  private:
+  struct WrittenPath {
+    std::string path;
+    std::string origin;
+  };
   std::vector<Issue> issues_;
   std::vector<std::filesystem::path> files_;
+  std::vector<WrittenPath> overrides_;
 };
 
 struct SourceFile {

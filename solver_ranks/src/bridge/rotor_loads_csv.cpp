@@ -2,17 +2,19 @@
 #include "bridge/rotor_loads_csv.hpp"
 
 #include <cstdio>
+#include <limits>
 #include <numbers>
 #include <stdexcept>
 
 namespace flightsim::solver {
 
-RotorLoadsCsv::RotorLoadsCsv(const std::filesystem::path& file, const std::vector<std::string>& rotors) : out_(file) {
+RotorLoadsCsv::RotorLoadsCsv(const std::filesystem::path& file, const std::vector<std::string>& rotors, bool with_inflow)
+    : out_(file), with_inflow_(with_inflow) {
   if (!out_) throw std::runtime_error("cannot write " + file.string());
   out_ << "step,time_s";
   for (const std::string& r : rotors)
     out_ << ',' << r << "_angle_deg," << r << "_tilt_deg," << r << "_thrust_n," << r << "_torque_nm," << r << "_fx_body_n," << r
-         << "_fy_body_n," << r << "_fz_body_n";
+         << "_fy_body_n," << r << "_fz_body_n," << r << "_inflow_m_s";
   out_ << '\n';
 }
 
@@ -27,12 +29,13 @@ void RotorLoadsCsv::write(std::int64_t step, double time_s, std::span<const doub
   out_ << step;
   std::snprintf(buf, sizeof buf, ",%.17g", time_s);
   out_ << buf;
-  const double f = scales.force_n(), m = scales.moment_nm();
+  const double f = scales.force_n(), m = scales.moment_nm(), v = scales.speed_to_si(1.0);
   for (std::size_t i = 0; i < loads.size(); ++i) {
     put(i < angle_rad.size() ? angle_rad[i] * 180.0 / std::numbers::pi : 0.0);
     put(i < tilt_rad.size() ? tilt_rad[i] * 180.0 / std::numbers::pi : 0.0);
     put(loads[i].thrust * f), put(loads[i].torque * m);
     put(loads[i].force_body.x * f), put(loads[i].force_body.y * f), put(loads[i].force_body.z * f);
+    put(with_inflow_ ? loads[i].mean_inflow * v : std::numeric_limits<double>::quiet_NaN());
   }
   out_ << '\n' << std::flush;
 }

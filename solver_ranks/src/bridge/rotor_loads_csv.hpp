@@ -3,7 +3,9 @@
 // rotor_loads.csv of a flight on the Euler solver (rank 0): per step and rotor the angle it
 // has turned (integrated from the commanded rpm), its nacelle's tilt (0 without one), thrust, shaft torque and force in body
 // axes, summed over the ranks, in SI with 17 significant digits (the forces topic carries the
-// same loads per rank). Resolved rotors and actuator disks alike.
+// same loads per rank). Resolved rotors and actuator disks alike; an actuator disk also gives
+// the area-mean inflow through it (m/s against the axis; nan for resolved rotors, which do not
+// sample it).
 #include "numerics/nondim.hpp"
 #include "rotor/actuator_disk.hpp"
 
@@ -18,12 +20,13 @@ namespace flightsim::solver {
 
 class RotorLoadsCsv {
  public:
-  RotorLoadsCsv(const std::filesystem::path& file, const std::vector<std::string>& rotors);
+  RotorLoadsCsv(const std::filesystem::path& file, const std::vector<std::string>& rotors, bool with_inflow);
   void write(std::int64_t step, double time_s, std::span<const double> angle_rad, std::span<const double> tilt_rad,
              std::span<const RotorLoad> loads, const ReferenceScales& scales);
 
  private:
   std::ofstream out_;
+  bool with_inflow_;
 };
 
 }  // namespace flightsim::solver

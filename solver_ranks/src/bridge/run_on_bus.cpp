@@ -130,7 +130,7 @@ int run_on_bus(const scenario::Scenario& s, const util::ProcessOptions& opt, int
   std::vector<std::string> rotor_names;
   for (const scenario::RotorSpec& r : s.aircraft.rotors) rotor_names.push_back(r.name);
   if ((resolved || disks) && rank == 0 && !opt.out_dir.empty())
-    loads_csv.emplace(opt.out_dir / "rotor_loads.csv", rotor_names);
+    loads_csv.emplace(opt.out_dir / "rotor_loads.csv", rotor_names, disks.has_value());
   std::vector<double> angles(rotor_names.size()), tilts(rotor_names.size());  // for rotor_loads.csv
   if (e.output_every > 0) run.write_output(t);
   // The viewer's lattice, in body axes (the scenario's field_origin_m, field_spacing_m), and

@@ -9,6 +9,7 @@ flightsim_add_gtest(test_scenario
     test_aircraft_errors.cpp
     test_check_scenario_cli.cpp
     test_mission_errors.cpp
+    test_overrides.cpp
   LIBS flightsim::scenario)
 target_compile_definitions(test_scenario PRIVATE
   FLIGHTSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

@@ -154,7 +154,28 @@ TEST(ScenarioConfigs, TiltrotorIsV22Like) {
   for (const DofMode dof : s.mission.phases[1].dofs) EXPECT_EQ(dof, DofMode::free);
   EXPECT_EQ(s.mission.phases[0].until.kind, PhaseEnd::lift_balanced);
   EXPECT_EQ(s.mission.phases[1].kind, PhaseKind::descent);
-  EXPECT_EQ(s.time.steps, 62500);
+  EXPECT_EQ(s.time.steps, 1250);  // the laptop tier: 25 s at 0.02 s
+  EXPECT_EQ(s.solver.rotor_model, RotorModel::actuator_disk);
+}
+
+TEST(ScenarioConfigs, EveryStudyFileIsTheLaptopTierAndHasAResolvedTier) {
+  int files = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(configs_dir / "studies")) {
+    SCOPED_TRACE(entry.path().string());
+    const Scenario laptop = load_scenario(entry.path());
+    EXPECT_EQ(laptop, load_scenario(entry.path(), {.tier = "laptop"}));
+    EXPECT_EQ(laptop.solver.rotor_model, RotorModel::actuator_disk);
+    EXPECT_EQ(laptop.solver.euler.mesh_preset, "coarse");
+    EXPECT_EQ(laptop.solver.ranks, 2);
+    EXPECT_EQ(laptop.time.dt_s, 0.02);
+    const Scenario resolved = load_scenario(entry.path(), {.tier = "resolved"});
+    EXPECT_EQ(resolved.solver.rotor_model, RotorModel::resolved);
+    EXPECT_EQ(resolved.solver.ranks, 16);
+    EXPECT_LT(resolved.time.dt_s, 1e-3);
+    EXPECT_EQ(resolved.mission, laptop.mission);  // the same flight, flown by another method
+    ++files;
+  }
+  EXPECT_EQ(files, 27);  // 000: 2, 001: 3 stops + 8 captive lift speeds (Fig. 14), 003: 14
 }
 
 TEST(ScenarioConfigs, DescentRatesAreTheStudysFractionsOfTheSpeedOfSound) {
@@ -162,22 +183,29 @@ TEST(ScenarioConfigs, DescentRatesAreTheStudysFractionsOfTheSpeedOfSound) {
   const Scenario fast = load_scenario(configs_dir / "studies" / "000_descent_004.yaml");
   EXPECT_DOUBLE_EQ(slow.mission.phases[1].descent_rate_m_s, 0.02 * 340.29);  // 6.8 m/s, 1340 ft/min
   EXPECT_DOUBLE_EQ(fast.mission.phases[1].descent_rate_m_s, 0.04 * 340.29);
+  EXPECT_EQ(load_scenario(configs_dir / "studies" / "000_descent_004.yaml", {.tier = "resolved"}).time.steps, 62500);
 }
 
 TEST(ScenarioConfigs, RotorStopStudiesDifferWhereThePaperDoes) {
   const Scenario flu = load_scenario(configs_dir / "studies" / "001_flu_stop.yaml");
   const Scenario limited = load_scenario(configs_dir / "studies" / "001_flu_fll_stop_limited.yaml");
   const Scenario unlimited = load_scenario(configs_dir / "studies" / "001_flu_fll_stop_unlimited.yaml");
-  EXPECT_EQ(flu.mission.phases[1].stop_rotors, (std::vector<std::string>{"FLU"}));
-  EXPECT_EQ(limited.mission.phases[1].stop_rotors, (std::vector<std::string>{"FLU", "FLL"}));
-  EXPECT_EQ(unlimited.mission.phases[1].stop_rotors, (std::vector<std::string>{"FLU", "FLL"}));
+  // Captive spin-up and trim, hover until stable, the stop.
+  for (const Scenario* s : {&flu, &limited, &unlimited}) {
+    ASSERT_EQ(s->mission.phases.size(), 3u);
+    EXPECT_EQ(s->mission.phases[0].kind, PhaseKind::captive_trim);
+    EXPECT_EQ(s->mission.phases[1].until.kind, PhaseEnd::stable);
+  }
+  EXPECT_EQ(flu.mission.phases[2].stop_rotors, (std::vector<std::string>{"FLU"}));
+  EXPECT_EQ(limited.mission.phases[2].stop_rotors, (std::vector<std::string>{"FLU", "FLL"}));
+  EXPECT_EQ(unlimited.mission.phases[2].stop_rotors, (std::vector<std::string>{"FLU", "FLL"}));
   EXPECT_TRUE(flu.control.rpm_limited);
   EXPECT_TRUE(limited.control.rpm_limited);
   EXPECT_FALSE(unlimited.control.rpm_limited);
   EXPECT_EQ(limited.control.rpm_max, 4000.0);
   EXPECT_EQ(limited.control.law, ControlLaw::octorotor_pd);
-  EXPECT_EQ(limited.time.steps, 50000);  // 4 s at 8e-5 s
-  EXPECT_EQ(flu.mission.phases[0].altitude_m, 0.5);
+  EXPECT_EQ(limited.time.steps, 500);  // 10 s at 0.02 s (laptop tier)
+  EXPECT_EQ(flu.mission.phases[1].altitude_m, 0.5);
 }
 
 TEST(ScenarioConfigs, TurnStudiesCoverSevenHeadwindsInBothTurnModes) {
@@ -191,9 +219,10 @@ TEST(ScenarioConfigs, TurnStudiesCoverSevenHeadwindsInBothTurnModes) {
       // 003 Table 2: u = -wind km/h.
       EXPECT_NEAR(s.wind.velocity_m_s[0], -wind / 3.6, 1e-12);
       EXPECT_EQ(s.wind.velocity_m_s[1], 0.0);
-      ASSERT_EQ(s.mission.phases.size(), 3u);
-      const MissionPhase& forward = s.mission.phases[0];
-      const MissionPhase& turn = s.mission.phases[1];
+      ASSERT_EQ(s.mission.phases.size(), 4u);  // captive spin-up and trim first
+      EXPECT_EQ(s.mission.phases[0].kind, PhaseKind::captive_trim);
+      const MissionPhase& forward = s.mission.phases[1];
+      const MissionPhase& turn = s.mission.phases[2];
       EXPECT_EQ(forward.kind, PhaseKind::forward);
       EXPECT_NEAR(forward.speed_m_s, 60.0 / 3.6, 1e-12);
       EXPECT_EQ(forward.until.kind, PhaseEnd::speed_reached);

@@ -1,0 +1,119 @@
+"""Study 000: V-22-like tiltrotor, captive trim, release, vertical descent at 0.02 and 0.04 c_inf.
+
+Time is shown as the paper's t* = t c_inf / L, t from the start of the run (the paper's
+t = 0 is the start of the computation, before spin-up and release). Pitch is trajectory.csv
+pitch_deg; the disturbance is measured from the pitch at release (the start of the descent
+phase). Descent rate is -vy (y up).
+"""
+import math
+
+import numpy as np
+
+import paper_values as pv
+from content import ReportTable
+from runs import total_thrust
+from verdicts import fmt, numeric, qualitative
+
+
+def reference_length(case):
+    return float((case.scenario.get("aircraft") or {}).get("reference_length_m", pv.REFERENCE_LENGTH_M))
+
+
+def t_star(case, t):
+    return t * pv.C_INF_M_S / reference_length(case)
+
+
+def release_s(case):
+    """Start of the descent phase, or None when the run never got there."""
+    return case.phase_start_s(case.phase_named(kind="descent") or "descent")
+
+
+def measure(case):
+    m = {"L": reference_length(case), "release": release_s(case), "target": pv.DESCENT_RATE_MACH.get(case.name, math.nan)
+         * pv.C_INF_M_S}
+    for key in ("rate", "onset_t_star", "max_dpitch", "growth", "thrust_mean", "thrust_std"):
+        m[key] = math.nan
+    traj = case.trajectory
+    if traj is None or m["release"] is None:
+        return m
+    t = traj["time_s"]
+    after = t >= m["release"]
+    if after.sum() < 4:
+        return m
+    t_d, rate = t[after], -traj["vy_m_s"][after]
+    settled = t_d >= t_d[0] + (1 - pv.DESCENT_SETTLED_FRACTION) * (t_d[-1] - t_d[0])
+    m["rate"] = float(np.mean(rate[settled]))
+    dpitch = np.abs(traj["pitch_deg"][after] - traj["pitch_deg"][after][0])
+    m["max_dpitch"] = float(np.max(dpitch))
+    onset = np.nonzero(dpitch > pv.PITCH_ONSET_DEG)[0]
+    m["onset_t_star"] = float(t_star(case, t_d[onset[0]])) if len(onset) else math.nan
+    quarter = (t_d - t_d[0]) / max(t_d[-1] - t_d[0], 1e-12)
+    last, third = dpitch[quarter >= 0.75], dpitch[(quarter >= 0.5) & (quarter < 0.75)]
+    m["growth"] = float(np.max(last) - np.max(third)) if len(last) and len(third) else math.nan
+    thrust = total_thrust(case.loads)
+    if thrust is not None:
+        tl = case.loads["time_s"]
+        half = tl >= m["release"] + 0.5 * (tl[-1] - m["release"])
+        if half.any():
+            m["thrust_mean"], m["thrust_std"] = float(np.mean(thrust[half])), float(np.std(thrust[half]))
+    return m
+
+
+def tables(cases, metrics):
+    rows = []
+    for c in cases:
+        m = metrics[c.name]
+        rows.append([c.name, pv.DESCENT_RATE_MACH.get(c.name), m["target"], m["rate"],
+                     t_star(c, m["release"]) if m["release"] is not None else None,
+                     m["onset_t_star"], m["max_dpitch"], m["growth"],
+                     m["thrust_mean"], m["thrust_std"], c.status])
+    return [ReportTable(
+        "descent", "Descent — rate, pitch disturbance and rotor thrust per case",
+        ["case", "descent rate / c∞", "target m/s", "mean −vy, last half of descent m/s", "release t*",
+         "pitch onset t*", "max |Δpitch| deg", "growth G deg", "mean total thrust, last half N",
+         "thrust std, last half N", "status"], rows,
+        f"t* = t·c∞/L (c∞ = {pv.C_INF_M_S} m/s, L from scenario.yaml). Δpitch = pitch − pitch at release. "
+        f"Onset = first t* with |Δpitch| > {pv.PITCH_ONSET_DEG}°. G = max |Δpitch| over the last quarter of "
+        "the descent − max over its third quarter. Thrust = sum of rotor_loads.csv <ROTOR>_thrust_n.")]
+
+
+def rows(cases, metrics):
+    by_name = {c.name: c for c in cases}
+    slow, fast = (by_name.get(n) for n in pv.CASES_000)
+    ms, mf = metrics.get(slow.name, {}), metrics.get(fast.name, {})
+    out = []
+    for case, m in ((slow, ms), (fast, mf)):
+        mach = pv.DESCENT_RATE_MACH[case.name]
+        out.append(numeric(f"descent rate held at {mach} c∞, mean over the last half of the descent [000 §3.2]",
+                           mach * pv.C_INF_M_S, m["rate"], "m/s", [case], "no descent phase"))
+    for case, m in ((slow, ms), (fast, mf)):
+        out.append(numeric(f"pitch disturbance onset t*, {pv.DESCENT_RATE_MACH[case.name]} c∞ [000 §4.1, Fig. 9]",
+                           pv.PITCH_ONSET_T_STAR, m["onset_t_star"], "", [case],
+                           f"|Δpitch| never exceeded {pv.PITCH_ONSET_DEG}°"))
+    known = math.isfinite(ms["max_dpitch"]) and math.isfinite(ms["growth"])
+    out.append(qualitative(
+        "0.02 c∞: stable descent, small disturbance that does not grow [000 §4.1, Fig. 8 left, Fig. 9]",
+        "slight disturbance, no further change", f"max |Δpitch| {fmt(ms['max_dpitch'])}°, G {fmt(ms['growth'])}°"
+        if known else "–", (ms["max_dpitch"] < pv.STABLE_MAX_PITCH_DEG and ms["growth"] <= pv.GROWTH_DEG)
+        if known else None,
+        f"max |Δpitch| < {pv.STABLE_MAX_PITCH_DEG}° over the descent and G ≤ {pv.GROWTH_DEG}°", [slow]))
+    known = math.isfinite(mf["growth"])
+    out.append(qualitative(
+        "0.04 c∞: pitch disturbance grows (vortex ring state) [000 §4.1, Fig. 8 right, Fig. 9]",
+        "pitch gradually increases", f"G {fmt(mf['growth'])}°, max |Δpitch| {fmt(mf['max_dpitch'])}°"
+        if known else "–", mf["growth"] > pv.GROWTH_DEG if known else None,
+        f"G > {pv.GROWTH_DEG}° (still growing at the end of the run)", [fast]))
+    known = math.isfinite(ms["max_dpitch"]) and math.isfinite(mf["max_dpitch"])
+    out.append(qualitative(
+        "orientation more disturbed at the higher descent rate [000 §4.1, §5]", "0.04 more disturbed than 0.02",
+        f"max |Δpitch| {fmt(mf['max_dpitch'])}° vs {fmt(ms['max_dpitch'])}°" if known else "–",
+        mf["max_dpitch"] > ms["max_dpitch"] if known else None,
+        "max |Δpitch| over the descent larger at 0.04 c∞ than at 0.02 c∞", [slow, fast]))
+    known = math.isfinite(ms["thrust_std"]) and math.isfinite(mf["thrust_std"])
+    out.append(qualitative(
+        "vortex ring state disturbs the rotor lift at 0.04 c∞ [000 §4.2, Figs. 11 and 13]",
+        "lift lost and disturbed in VRS", f"thrust std {fmt(mf['thrust_std'])} N vs {fmt(ms['thrust_std'])} N"
+        if known else "–", mf["thrust_std"] > ms["thrust_std"] if known else None,
+        "std of total rotor thrust over the last half of the descent larger at 0.04 c∞ than at 0.02 c∞ "
+        "(the paper shows this by flow pictures only; this is flightsim's measurable stand-in)", [slow, fast]))
+    return out
