@@ -23,21 +23,29 @@ inertia_kg_m2:
 # T = A n², n in rpm: two proprotors hold 21 545 kg at 397 rpm, so
 # A = 21545 · 9.80665 / (2 · 397²) = 0.6702798515630453 N/rpm².
 thrust_coefficient_n_per_rpm2: 0.6702798515630453
-# Q = B n²: momentum theory at hover with a figure of merit of 0.75 (ρ = 1.247 kg/m³,
-# R = 5.8 m): v_i = 20.0 m/s, P = 2.82 MW per rotor, Q = P / Ω = 67.8 kN m at 41.6 rad/s,
-# so B = 67830 / 397² = 0.430 N m/rpm².
-torque_coefficient_nm_per_rpm2: 0.430
-# Blade geometry shared by both proprotors. Blade-element check: C_T = 0.0138, solidity
-# 3 · 0.65 / (π · 5.8) = 0.107, C_T/σ = 0.129 (a heavy hover); tip Mach 0.71.
+# Q = B n²: blade-element momentum theory of the blades below at the hover thrust (W/2 per
+# rotor, ρ = 1.247 kg/m³): 64.4 kN m at 13.6° collective (figure of merit 0.79), so
+# B = 64356 / 397² = 0.408 N m/rpm².
+torque_coefficient_nm_per_rpm2: 0.408
+# Blade geometry shared by both proprotors: 000 gives three blades and 397 rpm only. The
+# real proprotor (solidity 0.105, XN-series sections) hovers at C_T/σ ≈ 0.13; with the NACA
+# 0012 stand-in (c_l,max 1.2 at 12°) a blade of that solidity cannot: blade-element momentum
+# theory gives at most 108.7 kN per rotor with the earlier chord 0.80/0.50 m and -40° twist
+# (W/2 = 105.6 kN, at 22.6° collective with the inboard half stalled), and in computed air
+# the actuator disk made 94 kN at most, so the captive trim drove the collective through
+# stall (torque 56 -> 150 kN m at constant thrust) until the flow broke down. 1.3 times the
+# chord (solidity 0.139) and -30° of linear twist give 142 kN at most (1.34 W/2) and W/2 at
+# 13.6° (C_T = 0.0138, C_T/σ = 0.099; tip Mach 0.71). The root cutout of 0.16 R leaves the
+# resolved tier's hub room for the wider blade root.
 rotor_defaults:
   axis: [0.0, 1.0, 0.0]                 # thrust axis in helicopter mode (nacelles up)
   radius_m: 5.8                         # proprotor radius (11.6 m diameter)
   blades: 3                             # 000 §1
-  root_chord_m: 0.80                    # chord at the root cutout
-  tip_chord_m: 0.50                     # chord at the tip (linear taper)
-  root_cutout: 0.12                     # fraction of the radius without blade
-  twist_deg: -40.0                      # linear stand-in for the proprotor's strong twist
-  collective_deg: 14.9                  # pitch at 0.75 R for C_T = 0.0138: θ = 3 (2 C_T/(σ a) + λ/2), a = 5.73
+  root_chord_m: 1.04                    # chord at the root cutout
+  tip_chord_m: 0.65                     # chord at the tip (linear taper)
+  root_cutout: 0.16                     # fraction of the radius without blade
+  twist_deg: -30.0                      # linear stand-in for the proprotor's strong twist
+  collective_deg: 13.6                  # pitch at 0.75 R for W/2 by blade-element momentum theory
   airfoil: naca0012                     # NACA 4-digit stand-in for the real (XN-series) sections
   hover_rpm: 397                        # 000 §3.1
 # Hubs at the wing tips: 25.78 m over the tips minus one radius on each side. The two

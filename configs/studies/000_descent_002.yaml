@@ -48,7 +48,7 @@ mission:
       kind: captive_trim
       trim_by: collective
       trim_rate_per_s: 2.0                   # relative collective change per s per relative lift error
-      until: {lift_balanced: {tolerance: 0.002, hold_s: 0.2}}
+      until: {lift_balanced: {tolerance: 0.01, hold_s: 0.5}}   # within 1 % for 0.5 s
     - name: descent                          # 000 §3.2 (3): released, constant descent rate
       kind: descent
       descent_rate_mach: 0.02                  # × 340.29 m/s

@@ -7,7 +7,7 @@ aircraft: ../aircraft/sd03_octorotor.yaml    # aircraft file, relative to this f
 
 time:
   dt_s: 0.02                                 # laptop tier: 0.02 s flight steps (dual time; the demo's); resolved: tiers below
-  duration_s: 10.0                           # captive spin-up and trim, hover until stable, then the stop
+  duration_s: 12.0                           # captive spin-up and trim (about 5 s), hover until stable, the stop
 
 solver:
   model: euler                               # the finite-volume Euler solver
@@ -29,7 +29,8 @@ control:
   rpm_limited: true                          # rotor speed kept within [rpm_min, rpm_max]
   octorotor_pd:
     allocation: fixed                        # as 001: M over all eight rotors, stopped or not
-    trim_rpm: 0                              # 0: from T = A n² at the weight (1930 rpm)
+    trim_rpm: 2440                           # start of the captive trim (the demo's): the computed air needs
+                                             # more than T = A n² gives (1930 rpm): coaxial pairs, cabin download
     roll:       {kp: 8000, kd: 2200}         # rpm/rad, rpm/(rad/s)  (the demo's gains, configs/demo.yaml)
     pitch:      {kp: 20000, kd: 3600}
     yaw:        {kp: 35000, kd: 28000}
@@ -49,7 +50,9 @@ mission:
       kind: hover
       altitude_m: 0.5
       attitude_deg: {roll: 0, yaw: 0, pitch: 0}
-      until: {stable: {hold_s: 0.5, attitude_deg: 0.5, rate_deg_s: 1.0, altitude_m: 0.02}}
+      # Stable: attitude and rates settled; the PD altitude loop (no integral, as 001) holds a few cm
+      # under 0.5 m while the released rotors' wake keeps developing, so the altitude band is 0.1 m.
+      until: {stable: {hold_s: 0.5, attitude_deg: 0.5, rate_deg_s: 1.0, altitude_m: 0.1}}
     - name: stop                             # the sudden stop; the other rotors hold on
       kind: hover
       stop_rotors: [FLU, FLL]

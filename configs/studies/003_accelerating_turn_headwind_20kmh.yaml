@@ -30,7 +30,8 @@ control:
   rpm_limited: true                          # rotor speed kept within [rpm_min, rpm_max]
   octorotor_pd:
     allocation: fixed                        # as 001: M over all eight rotors, stopped or not
-    trim_rpm: 0                              # 0: from T = A n² at the weight (1930 rpm)
+    trim_rpm: 2440                           # start of the captive trim (the demo's): the computed air needs
+                                             # more than T = A n² gives (1930 rpm): coaxial pairs, cabin download
     roll:       {kp: 8000, kd: 2200}         # rpm/rad, rpm/(rad/s)  (the demo's gains, configs/demo.yaml)
     pitch:      {kp: 20000, kd: 3600}
     yaw:        {kp: 35000, kd: 28000}

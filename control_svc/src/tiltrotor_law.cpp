@@ -37,12 +37,14 @@ LawOutput TiltrotorLaw::step(const VehicleState& s, const Setpoint& sp, const Ti
   double e_alt = not_applicable, e_climb = not_applicable;
   double collective = 0.0, roll = 0.0, pitch = 0.0, yaw = 0.0;
   if (!sp.captive) {
+    // The collective's room about the trim: its integral must not wind up at a blade limit.
+    const double lo = cfg.collective_min_rad - trim.collective_rad, hi = cfg.collective_max_rad - trim.collective_rad;
     if (sp.vertical == VerticalMode::altitude) {
       e_alt = sp.altitude_m - s.position_m.y();
-      collective = altitude_.step(e_alt, s.velocity_m_s.y(), dt_s);
+      collective = altitude_.step_within(e_alt, s.velocity_m_s.y(), dt_s, lo, hi);
     } else {
       e_climb = sp.climb_rate_m_s - s.velocity_m_s.y();
-      collective = descent_.step(e_climb, s.acceleration_m_s2.y(), dt_s);
+      collective = descent_.step_within(e_climb, s.acceleration_m_s2.y(), dt_s, lo, hi);
     }
     roll = roll_.step(e_roll, w.x(), dt_s);
     pitch = pitch_.step(e_pitch, w.z(), dt_s);

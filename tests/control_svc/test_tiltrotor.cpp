@@ -10,6 +10,7 @@
 
 #include "closed_loop_sim.hpp"
 #include "control_test_files.hpp"
+#include "pd_loop.hpp"
 
 namespace flightsim::control {
 namespace {
@@ -97,6 +98,25 @@ TEST(Tiltrotor, CaptiveTrimByCollectiveThenDescentAtTwoHundredthsOfTheSpeedOfSou
             << max_attitude / deg << " deg\n";
   EXPECT_LT(worst_late, 0.01 * target);
   EXPECT_LT(max_attitude, 1e-9);  // a symmetric model: nothing to disturb the attitude
+}
+
+// Released into a descent, the collective sits at its lower limit until the aircraft nears
+// the commanded rate (000 §4.2): an integral summed meanwhile would hold the collective down
+// past the target (measured on the V-22 in computed air: 25 m/s for a 13.6 m/s command).
+TEST(PdLoop, TheIntegralHoldsWhileTheClampedOutputIsPushedFurtherOut) {
+  const scenario::PdGains gains{.kp = 1.0, .kd = 0.0, .ki = 1.0};
+  PdLoop plain(gains), guarded(gains);
+  for (int k = 0; k < 100; ++k) {  // 1 s at an error of -2: the output -2 lies below lo = -1
+    (void)plain.step(-2.0, 0.0, 0.01);
+    (void)guarded.step_within(-2.0, 0.0, 0.01, -1.0, 1.0);
+  }
+  EXPECT_NEAR(plain.step(0.0, 0.0, 0.01), -2.0, 1e-12);  // ∫e dt = -2 stays in the output
+  EXPECT_EQ(guarded.step_within(0.0, 0.0, 0.01, -1.0, 1.0), 0.0);
+  // Within the limits, or pushed back from one, it integrates as the plain loop does.
+  PdLoop inside(gains);
+  for (int k = 0; k < 100; ++k) (void)inside.step_within(0.25, 0.0, 0.01, -1.0, 1.0);  // at most 0.5
+  EXPECT_NEAR(inside.step_within(0.0, 0.0, 0.01, -1.0, 1.0), 0.25, 1e-12);
+  EXPECT_NEAR(guarded.step_within(0.5, 0.0, 1.0, -1.0, 1.0), 0.5 + 0.5, 1e-12);
 }
 
 }  // namespace

@@ -204,7 +204,7 @@ TEST(ScenarioConfigs, RotorStopStudiesDifferWhereThePaperDoes) {
   EXPECT_FALSE(unlimited.control.rpm_limited);
   EXPECT_EQ(limited.control.rpm_max, 4000.0);
   EXPECT_EQ(limited.control.law, ControlLaw::octorotor_pd);
-  EXPECT_EQ(limited.time.steps, 500);  // 10 s at 0.02 s (laptop tier)
+  EXPECT_EQ(limited.time.steps, 600);  // 12 s at 0.02 s (laptop tier)
   EXPECT_EQ(flu.mission.phases[1].altitude_m, 0.5);
 }
 
