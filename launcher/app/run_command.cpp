@@ -163,6 +163,14 @@ void say(const std::string& text) { std::fprintf(stderr, "flightsim: %s\n", text
 
 }  // namespace
 
+std::string rank_count_issue(int ranks, bool oversubscribe) {
+  const unsigned cores = std::thread::hardware_concurrency();
+  if (oversubscribe || cores == 0 || ranks <= static_cast<int>(cores)) return {};
+  return "solver.ranks " + std::to_string(ranks) + ": expected at most the " + std::to_string(cores) +
+         " cores of this machine, found " + std::to_string(ranks) +
+         "; use --ranks N (or --set solver.ranks=N), or --oversubscribe to run more ranks than cores";
+}
+
 int run_command(const RunOptions& options) {
   StopSignals stop;  // before any thread exists, so all inherit the blocked mask
   scenario::Scenario s;
@@ -179,11 +187,8 @@ int run_command(const RunOptions& options) {
     }
     s.solver.ranks = *options.ranks;
   }
-  if (const unsigned cores = std::thread::hardware_concurrency();
-      s.solver.ranks > static_cast<int>(cores) && cores > 0 && !options.oversubscribe) {
-    say("solver.ranks " + std::to_string(s.solver.ranks) + ": expected at most the " + std::to_string(cores) +
-        " cores of this machine, found " + std::to_string(s.solver.ranks) +
-        "; use --ranks N (or --set solver.ranks=N), or --oversubscribe to run more ranks than cores");
+  if (const std::string issue = rank_count_issue(s.solver.ranks, options.oversubscribe); !issue.empty()) {
+    say(issue);
     return 2;
   }
   if (options.domain_id) s.bus.domain_id = *options.domain_id;

@@ -24,6 +24,10 @@ struct RunOptions {
   scenario::LoadOptions load{};      // --tier, --set
 };
 
+// Why `ranks` solver ranks cannot run here (more than this machine's cores, unless
+// oversubscribed), or an empty string.
+[[nodiscard]] std::string rank_count_issue(int ranks, bool oversubscribe);
+
 // Exit status: 0 completed, 1 a process failed, 2 bad input, 130 interrupted.
 int run_command(const RunOptions& options);
 

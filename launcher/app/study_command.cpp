@@ -9,11 +9,11 @@
 #include <ctime>
 #include <fstream>
 #include <iostream>
-#include <thread>
 
 #include "bus/reader.hpp"
 #include "json_writer.hpp"
 #include "process_group.hpp"
+#include "run_command.hpp"
 #include "program_lookup.hpp"
 #include "run_folder.hpp"
 #include "stop_signals.hpp"
@@ -91,7 +91,6 @@ std::optional<std::vector<PlannedStudy>> plan(const StudyOptions& options) {
   const fs::path base = fs::absolute(options.out_dir.empty() ? fs::path("runs") / "studies" : options.out_dir);
   std::vector<PlannedStudy> out;
   bool ok = true;
-  const unsigned cores = std::thread::hardware_concurrency();
   for (const std::string& id : ids) {
     PlannedStudy study{id, options.study == "all" || options.out_dir.empty() ? base / id : base, {}};
     std::vector<StudyCase> cases;
@@ -104,9 +103,8 @@ std::optional<std::vector<PlannedStudy>> plan(const StudyOptions& options) {
     for (const StudyCase& c : cases) {
       try {
         const scenario::Scenario s = scenario::load_scenario(c.file, options.load);
-        if (s.solver.ranks > static_cast<int>(cores) && cores > 0 && !options.oversubscribe) {
-          say(c.file.string() + ": solver.ranks " + std::to_string(s.solver.ranks) + ": expected at most the " +
-              std::to_string(cores) + " cores of this machine; --set solver.ranks=N, or --oversubscribe");
+        if (const std::string issue = rank_count_issue(s.solver.ranks, options.oversubscribe); !issue.empty()) {
+          say(c.file.string() + ": " + issue);
           ok = false;
         }
         study.cases.push_back(
@@ -151,8 +149,10 @@ int study_command(const StudyOptions& options) {
   int total = 0;
   for (PlannedStudy& study : studies) {
     for (PlannedCase& p : study.cases) {
-      p.outcome = case_outcome(study.folder / p.c.name);  // without --resume the folder is new
+      const CaseRecord earlier = read_case(study.folder / p.c.name);  // without --resume the folder is new
+      p.outcome = earlier.outcome;
       p.status = p.outcome == "completed" ? "completed" : "not_run";
+      if (p.status == "completed") p.wall_s = earlier.wall_s;
       if (p.status != "completed") sim_left += p.sim_s;
       ++total;
     }
@@ -210,7 +210,7 @@ int study_command(const StudyOptions& options) {
       wall_done += p.wall_s;
       sim_done += p.sim_s;
       sim_left -= p.sim_s;
-      p.outcome = case_outcome(case_dir);
+      p.outcome = read_case(case_dir).outcome;
       if (p.outcome == "not_run" || p.outcome == "incomplete") {
         p.outcome = "failed: " + (exited ? describe(*exited).substr(0, describe(*exited).find('\n')) : "no exit status");
       }

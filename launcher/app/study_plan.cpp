@@ -45,18 +45,21 @@ std::vector<StudyCase> study_cases(const fs::path& studies_dir, const std::strin
   return chosen;
 }
 
-std::string case_outcome(const fs::path& case_dir) {
-  if (!fs::exists(case_dir)) return "not_run";
+CaseRecord read_case(const fs::path& case_dir) {
+  if (!fs::exists(case_dir)) return {"not_run"};
   std::ifstream in(case_dir / "summary.json");
-  if (!in) return "incomplete";
+  if (!in) return {"incomplete"};
   std::stringstream text;
   text << in.rdbuf();
-  // summary.json is the launcher's own flat JSON (json_writer.hpp): "outcome": "<text>".
+  // summary.json is the launcher's own flat JSON (json_writer.hpp): "outcome": "<text>", "wall_s": x.
   static const std::regex outcome(R"re("outcome":\s*"((?:[^"\\]|\\.)*)")re");
+  static const std::regex wall(R"re("wall_s":\s*([0-9.eE+-]+))re");
   std::smatch m;
   const std::string body = text.str();
-  if (!std::regex_search(body, m, outcome)) return "incomplete";
-  return m[1].str();
+  if (!std::regex_search(body, m, outcome)) return {"incomplete"};
+  CaseRecord record{m[1].str()};
+  if (std::regex_search(body, m, wall)) record.wall_s = std::stod(m[1].str());
+  return record;
 }
 
 std::optional<double> study_eta_s(double wall_s_done, double sim_s_done, double sim_s_left) {

@@ -25,9 +25,13 @@ struct StudyCase {
 [[nodiscard]] std::vector<StudyCase> study_cases(const std::filesystem::path& studies_dir, const std::string& study,
                                                  const std::string& glob);
 
-// "completed" when `case_dir/summary.json` says so; otherwise "failed: ..." as written there,
-// "incomplete" (a folder without a summary: the run was cut off) or "not_run" (no folder).
-[[nodiscard]] std::string case_outcome(const std::filesystem::path& case_dir);
+struct CaseRecord {
+  // "completed" when `case_dir/summary.json` says so; otherwise "failed: ..." as written there,
+  // "incomplete" (a folder without a summary: the run was cut off) or "not_run" (no folder).
+  std::string outcome;
+  double wall_s = 0.0;  // as summary.json has it (0 without one)
+};
+[[nodiscard]] CaseRecord read_case(const std::filesystem::path& case_dir);
 
 // Wall seconds left, from the wall time per simulated second of the cases flown so far;
 // nullopt before any case has finished.

@@ -64,17 +64,33 @@ def measure_stop(case):
     return m
 
 
+def open_loop_speeds(case):
+    """{rotor: rpm} an open-loop case commands (its control writes no control.csv)."""
+    law = (case.scenario.get("control") or {})
+    if law.get("law") != "open_loop":
+        return {}
+    rotors = [r.get("name") for r in (case.scenario.get("aircraft") or {}).get("rotors") or []]
+    loop = law.get("open_loop") or {}
+    speeds = {r: float(loop.get("rpm", 0.0)) for r in rotors}
+    speeds.update({r: float(v) for r, v in (loop.get("rpm_per_rotor") or {}).items()})
+    return speeds
+
+
 def measure_captive(case):
     """(rotor, mean rpm, mean thrust) of the spinning rotor over the last half of the run."""
     m = {"rotor": None, "rpm": math.nan, "thrust": math.nan}
     c, loads = case.control, case.loads
     rpm = rpm_columns(c)
-    if not rpm:
+    if rpm:
+        tc = c["time_s"]
+        half = tc >= tc[0] + 0.5 * (tc[-1] - tc[0])
+        rotor = max(rpm, key=lambda r: abs(np.mean(c[rpm[r]][half])))
+        m["rotor"], m["rpm"] = rotor, float(np.mean(c[rpm[rotor]][half]))
+    elif speeds := open_loop_speeds(case):
+        rotor = max(speeds, key=lambda r: abs(speeds[r]))
+        m["rotor"], m["rpm"] = rotor, speeds[rotor]
+    else:
         return m
-    tc = c["time_s"]
-    half = tc >= tc[0] + 0.5 * (tc[-1] - tc[0])
-    rotor = max(rpm, key=lambda r: abs(np.mean(c[rpm[r]][half])))
-    m["rotor"], m["rpm"] = rotor, float(np.mean(c[rpm[rotor]][half]))
     col = f"{rotor}_thrust_n"
     if loads is not None and col in loads:
         tl = loads["time_s"]

@@ -23,3 +23,9 @@ endif()
 flightsim_add_gtest(test_launcher_progress
   SOURCES test_progress_line.cpp
   LIBS flightsim_launcher_app)
+
+# `flightsim study`'s plan over the committed study files (no processes).
+flightsim_add_gtest(test_launcher_study_plan
+  SOURCES test_study_plan.cpp
+  LIBS flightsim_launcher_app)
+target_compile_definitions(test_launcher_study_plan PRIVATE FLIGHTSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
