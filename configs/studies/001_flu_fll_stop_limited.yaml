@@ -31,10 +31,14 @@ control:
     allocation: fixed                        # as 001: M over all eight rotors, stopped or not
     trim_rpm: 2440                           # start of the captive trim (the demo's): the computed air needs
                                              # more than T = A n² gives (1930 rpm): coaxial pairs, cabin download
-    roll:       {kp: 8000, kd: 2200}         # rpm/rad, rpm/(rad/s)  (the demo's gains, configs/demo.yaml)
-    pitch:      {kp: 20000, kd: 3600}
+    # 001 gives no gains. A coaxial pair stopping rolls and pitches the aircraft at 5.7 rad/s²
+    # (980 N lost 1.2 m off both axes): with the demo's loops (ω ≈ 4 rad/s) the FLU-FLL stop
+    # without limits reached 20° of roll before the diagonal pair could reverse, and crashed
+    # (measured). Attitude ω ≈ 8 rad/s and altitude ω ≈ 6 rad/s (4x kp, 2x kd), same ζ:
+    roll:       {kp: 32000, kd: 4400}        # rpm/rad, rpm/(rad/s)
+    pitch:      {kp: 80000, kd: 7200}
     yaw:        {kp: 35000, kd: 28000}
-    altitude:   {kp: 7000, kd: 3800, ki: 0}  # rpm/m, rpm/(m/s), rpm/(m s)
+    altitude:   {kp: 28000, kd: 7600, ki: 0} # rpm/m, rpm/(m/s), rpm/(m s)
     climb_rate: {kp: 1600, kd: 0, ki: 0}     # rpm/(m/s), rpm/(m/s²), rpm/m
     speed:      {kp: 0.05, kd: 0}            # rad of pitch per m/s of forward-speed error
 

@@ -149,7 +149,11 @@ struct TurnResult {
 
 TurnResult fly_turn(const std::string& file) {
   scenario::Scenario s = testing::config(file);
-  s.time.dt_s = 0.002;  // the study's 8e-5 s is for the flow solver; the loop is the same
+  // On the thrust model T = A n², at 2 ms steps: without the captive spin-up, which computed
+  // air needs and this model does not (its trim is T = A n² at the weight).
+  s.mission.phases.erase(s.mission.phases.begin());
+  s.control.octorotor_pd.trim_rpm = 0.0;
+  s.time.dt_s = 0.002;
   s.time.steps = 10000;
   TurnResult r;
   const auto samples = testing::fly(s);

@@ -51,26 +51,33 @@ void print(const char* label, const StopResult& r) {
   std::cout << '\n';
 }
 
-// The study's FLU-stop case (001 §4.1) on the thrust model T = A n², at the fixture demo's
-// former step of 2 ms (the study's 8e-5 s is for the flow solver; the loop is the same).
-scenario::Scenario flu_stop_case() {
-  scenario::Scenario s = testing::config("studies/001_flu_stop.yaml");
+// A study's stop case (001) on the thrust model T = A n², at the fixture demo's former step of
+// 2 ms: without the captive spin-up, which computed air needs and this model does not (its
+// trim is T = A n² at the weight, 1930 rpm).
+scenario::Scenario stop_case(const std::string& file, std::int64_t steps) {
+  scenario::Scenario s = testing::config(file);
+  s.mission.phases.erase(s.mission.phases.begin());
+  s.control.octorotor_pd.trim_rpm = 0.0;
   s.time.dt_s = 0.002;
-  s.time.steps = 2500;
+  s.time.steps = steps;
   return s;
 }
 
-TEST(RotorStop, FluStopWithTheStudysFixedMixingTiltsAboutFourDegreesInPitch) {
+scenario::Scenario flu_stop_case() { return stop_case("studies/001_flu_stop.yaml", 2500); }
+
+TEST(RotorStop, FluStopWithTheStudysFixedMixingKeepsTheAttitudeWithASmallTilt) {
   // 001 §4.1 / Fig. 8: after the stop the attitude is kept with a 4° pitch tilt, a larger
   // roll ("due to the control gain") and some yaw; FLL, FRL and RLL speed up, RRL slows.
+  // The study file's loops (ω ≈ 8 rad/s, placed for the pair stop) leave about 1° of pitch
+  // and 2.4° of roll on this model (the demo's, ω ≈ 4 rad/s, left 3.9° and 5°).
   const StopResult r = fly_stop(flu_stop_case());
   print("001 FLU stop (fixed allocation)", r);
   EXPECT_NEAR(r.stop_time_s, 0.5, 1e-9);  // stable from the start, held for 0.5 s
   EXPECT_LT(r.max_abs_deg[1], 5.0);
-  EXPECT_GT(r.max_abs_deg[1], 3.0);
-  EXPECT_NEAR(r.final_deg[1], -3.9, 0.3);  // nose down toward the lost front-left thrust
+  EXPECT_GT(r.max_abs_deg[1], 0.5);
+  EXPECT_NEAR(r.final_deg[1], -0.96, 0.1);  // nose down toward the lost front-left thrust
   EXPECT_LT(r.max_abs_deg[0], 12.0);
-  EXPECT_LT(r.final_deg[0], -5.0);         // port side down
+  EXPECT_NEAR(r.final_deg[0], -2.4, 0.2);   // port side down
   EXPECT_LT(r.max_abs_deg[2], 5.0);
   EXPECT_GT(r.min_altitude_m, 0.2);
   const auto& n = r.final_rpm;  // FLU FLL FRU FRL RLU RLL RRU RRL
@@ -96,19 +103,24 @@ TEST(RotorStop, FailureAwareAllocationHoldsAttitudeAndAltitudeExactlyAgainstTheT
 
 TEST(RotorStop, PairStopWithLimitsCrashesAndWithoutLimitsFailureAwareRecovers) {
   // 001 §4.2: FLU-FLL stop with 0..4000 rpm: the aircraft cannot hold on and crashes.
-  scenario::Scenario s = testing::config("studies/001_flu_fll_stop_limited.yaml");
-  s.time.dt_s = 0.002;
-  s.time.steps = 2000;
+  scenario::Scenario s = stop_case("studies/001_flu_fll_stop_limited.yaml", 2000);
   const StopResult limited = fly_stop(s);
   print("FLU-FLL limited", limited);
   EXPECT_LT(limited.min_altitude_m, -10.0);
   EXPECT_GT(limited.max_abs_deg[0], 90.0);  // tumbles
-  // Without limits and with the study's fixed mixing this model also loses the attitude
-  // (001 §4.3 recovers; its real aerodynamics and gains are not ours): stated, not hidden.
+  // 001 §4.3: without limits the study's fixed mixing recovers, the diagonal pair unloading
+  // (its speed passes through zero; in computed air RRL reverses to -1300 rpm): about 20° of
+  // roll at most, 14° left by the PD loops, 0.27 m of height lost. (With the demo's slower
+  // loops this model, and the computed air, lost the attitude.)
   s.control.rpm_limited = false;
   const StopResult fixed_unlimited = fly_stop(s);
   print("FLU-FLL unlimited, fixed mixing", fixed_unlimited);
-  EXPECT_GT(fixed_unlimited.max_abs_deg[0], 45.0);
+  EXPECT_LT(fixed_unlimited.max_abs_deg[0], 25.0);
+  EXPECT_LT(std::abs(fixed_unlimited.final_deg[0]), 16.0);
+  EXPECT_LT(fixed_unlimited.max_abs_deg[1], 10.0);
+  EXPECT_GT(fixed_unlimited.min_altitude_m, 0.2);
+  EXPECT_LT(std::abs(fixed_unlimited.final_rpm[6]), 100.0);  // RRU, RRL unloaded
+  EXPECT_LT(std::abs(fixed_unlimited.final_rpm[7]), 100.0);
   // Failure-aware without limits: the diagonal pair RRU-RRL unloads to zero thrust and the
   // other four carry the weight at 1930·√2 rpm.
   s.control.octorotor_pd.allocation = scenario::Allocation::failure_aware;

@@ -81,7 +81,8 @@ TEST(Tiltrotor, CaptiveTrimByCollectiveThenDescentAtTwoHundredthsOfTheSpeedOfSou
   const double collective0 = s.aircraft.rotors[0].collective_rad;
   std::cout << "captive trim: released at " << samples[release].time_s << " s, collective "
             << samples[release - 1].control.rotors[0].collective_rad / deg << " deg (design " << collective0 / deg << ")\n";
-  EXPECT_NEAR(samples[release - 1].control.rotors[0].collective_rad, collective0 / 0.9, 0.002 * collective0);
+  // Balanced within the study's 1 % (thrust ∝ collective here): 1 % of the collective.
+  EXPECT_NEAR(samples[release - 1].control.rotors[0].collective_rad, collective0 / 0.9, 0.01 * collective0 / 0.9);
   for (std::size_t n = 0; n < release; ++n) ASSERT_EQ(samples[n].state.position_m.y(), 0.0) << n;
 
   const double target = 0.02 * 340.29;
