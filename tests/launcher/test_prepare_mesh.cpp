@@ -12,6 +12,7 @@
 
 #include <chrono>
 #include <cstdlib>
+#include <fstream>
 #include <vector>
 
 namespace fl = flightsim::launcher;
@@ -47,12 +48,32 @@ class PrepareMesh : public ::testing::Test {
 TEST_F(PrepareMesh, OnlyEulerWithoutAMeshFileNeedsMeshing) {
   sc::Scenario fixture;
   EXPECT_FALSE(fl::prepare_mesh(fixture, {.cache_dir = cache_}).has_value());
+  EXPECT_FALSE(std::filesystem::exists(cache_));  // nothing meshed
+}
+
+// A user's mesh_file is checked, not meshed: missing, or not a Gmsh .msh (Gmsh would run
+// any other text as a script), it is refused naming the key and the file.
+TEST_F(PrepareMesh, AMeshFileThatIsMissingOrNoGmshMeshIsRefusedNamingIt) {
   sc::Scenario given = front_pair_euler_scenario();
   given.solver.euler.mesh_preset.clear();
-  given.solver.euler.mesh_file = "/somewhere/own.msh";
-  EXPECT_FALSE(fl::prepare_mesh(given, {.cache_dir = cache_}).has_value());
-  EXPECT_EQ(given.solver.euler.mesh_file, "/somewhere/own.msh");
-  EXPECT_FALSE(std::filesystem::exists(cache_));  // nothing meshed
+  auto refusal = [&](const std::filesystem::path& file) -> std::string {
+    given.solver.euler.mesh_file = file;
+    try {
+      (void)fl::prepare_mesh(given, {.cache_dir = cache_});
+    } catch (const fl::MeshPreparationError& e) {
+      return e.what();
+    }
+    return "accepted";
+  };
+  EXPECT_EQ(refusal("/somewhere/own.msh"),
+            "solver.euler.mesh_file /somewhere/own.msh: expected a readable Gmsh mesh, found No such file or directory");
+  const auto text = std::filesystem::temp_directory_path() / ("flightsim_not_a_mesh_" + std::to_string(::getpid()));
+  std::ofstream(text) << "Point(1) = {0, 0, 0};\n";
+  EXPECT_EQ(refusal(text), "solver.euler.mesh_file " + text.string() +
+                               ": expected a Gmsh .msh file (first line $MeshFormat), found 'Point(1) = {0, 0, 0};'");
+  std::filesystem::remove(text);
+  EXPECT_EQ(given.solver.euler.mesh_file, text);  // the scenario untouched
+  EXPECT_FALSE(std::filesystem::exists(cache_));
 }
 
 TEST_F(PrepareMesh, EulerWithNeitherKeyIsAnErrorNamingBoth) {
