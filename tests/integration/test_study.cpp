@@ -27,8 +27,15 @@ struct Outcome {
   double seconds = 0.0;
 };
 
+// A new, empty folder of this test process.
+fs::path made_folder(const std::string& name) {
+  const fs::path dir = testing::temp_folder(name);
+  fs::create_directories(dir);
+  return dir;
+}
+
 Outcome run(const std::string& args) {
-  const fs::path log = testing::temp_folder("study_cli") / "out.txt";
+  const fs::path log = made_folder("study_cli") / "out.txt";
   const auto start = std::chrono::steady_clock::now();
   const int raw = std::system((bin + "/flightsim " + args + " >" + log.string() + " 2>&1").c_str());
   return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, read_file(log),
@@ -45,7 +52,7 @@ TEST(StudyCommand, APatternThatMatchesNothingListsTheCases) {
   const fs::path out = testing::temp_folder("study_nomatch") / "s";
   const auto r = run("study 001 --cases '*_nothing' --out " + out.string());
   EXPECT_EQ(r.status, 2);
-  EXPECT_NE(r.output.find("matches no case of study 001; its cases:\n  001_flu_fll_stop_limited"), std::string::npos)
+  EXPECT_NE(r.output.find("matches no case of study 001; its cases:\n  001_captive_rotor_lift_m1000rpm"), std::string::npos)
       << r.output;
   EXPECT_FALSE(fs::exists(out));
 }
@@ -66,7 +73,7 @@ TEST(StudyCommand, ABadSetIsRefusedBeforeAnythingRunsNamingTheKey) {
 }
 
 TEST(StudyCommand, AnExistingStudyFolderIsNeverOverwrittenWithoutResume) {
-  const fs::path out = testing::temp_folder("study_used");
+  const fs::path out = made_folder("study_used");
   { std::ofstream(out / "precious.txt") << "keep me"; }
   const auto r = run("study 001 --out " + out.string());
   EXPECT_EQ(r.status, 2);
@@ -88,7 +95,7 @@ TEST(RunChecks, MoreRanksThanCoresAreRefusedUnlessOversubscribed) {
 TEST(RunChecks, AMeshFileThatIsNoGmshMeshIsRefusedBeforeAnythingStarts) {
   const fs::path out = testing::temp_folder("badmesh") / "r";
   const auto r = run("run " + (studies / "001_flu_stop.yaml").string() +
-                     " --set solver.euler.mesh_preset=null --set solver.euler.mesh_file=/etc/passwd --out " +
+                     " --set solver.euler.mesh_preset= --set solver.euler.mesh_file=/etc/passwd --out " +
                      out.string());
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.output.find("solver.euler.mesh_file /etc/passwd: expected a Gmsh .msh file (first line $MeshFormat), "
@@ -99,7 +106,7 @@ TEST(RunChecks, AMeshFileThatIsNoGmshMeshIsRefusedBeforeAnythingStarts) {
 }
 
 TEST(RunChecks, AUsedRunFolderIsRefusedBeforeMeshing) {
-  const fs::path out = testing::temp_folder("used_out");
+  const fs::path out = made_folder("used_out");
   { std::ofstream(out / "precious.txt") << "keep me"; }
   // A preset that is not cached would take minutes to mesh: the refusal must come first.
   const auto r = run("run " + (studies / "001_flu_stop.yaml").string() + " --set solver.euler.mesh_preset=fine --out " +

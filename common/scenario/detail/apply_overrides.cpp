@@ -79,6 +79,11 @@ bool apply_one(YAML::Node& root, const Override& o, Diagnostics& diagnostics) {
       if (created.empty()) created = path;
       if (!last) node[part] = YAML::Node(YAML::NodeType::Map);
     }
+    if (last && o.value.empty()) {  // `key=` removes the key: the file's value no longer applies
+      if (node.IsMap()) node.remove(part);
+      if (created.empty()) created = path;
+      break;
+    }
     if (last) {
       node[part] = parse_value(o.value);
       if (created.empty()) created = path;

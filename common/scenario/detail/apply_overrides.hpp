@@ -16,7 +16,7 @@ namespace flightsim::scenario::detail {
 
 struct Override {
   std::string key;    // dotted path; a sequence element by its index: mission.phases.1.altitude_m
-  std::string value;  // YAML text: 2, true, [0, 1, 0], {kp: 1, kd: 0}, name
+  std::string value;  // YAML text: 2, true, [0, 1, 0], {kp: 1, kd: 0}, name; empty: remove the key
   std::string origin; // for issues: "--set solver.ranks=4" or "tier resolved: solver.ranks"
 };
 

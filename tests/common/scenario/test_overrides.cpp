@@ -44,6 +44,15 @@ TEST_F(Overrides, SetReplacesAValueAndCreatesMissingSections) {
   EXPECT_EQ(s.wind.velocity_m_s, (Vec3{1.0, 0.0, 0.0}));
 }
 
+TEST_F(Overrides, AnEmptyValueRemovesTheKey) {
+  // The file's `time.steps: 10` gone, duration_s may take its place (the two exclude each other).
+  const Scenario s = load_scenario(file, {.sets = {"time.steps=", "time.duration_s=0.006"}});
+  EXPECT_EQ(s.time.steps, 3);
+  const auto found = issues({.sets = {"time.steps="}});  // neither left
+  ASSERT_EQ(found.size(), 1u);
+  EXPECT_EQ(found[0].key, "time");
+}
+
 TEST_F(Overrides, TierAppliesItsKeysAndTheLaterSetWins) {
   EXPECT_EQ(load_scenario(file).solver.ranks, 2);
   EXPECT_EQ(load_scenario(file, {.tier = "laptop"}), load_scenario(file));
