@@ -125,11 +125,16 @@ flightsim_add_gtest(test_solver_momentum_slipstream
   SOURCES rotor/test_momentum_slipstream.cpp
   LIBS flightsim::solver_numerics)
 
-# The vortex-ring descent table (15 min on one core: the longest test of the suite).
+# The vortex-ring state (three descent ratios, about 15 min on one core: the longest test of
+# the suite); the whole table, with Vd = v_h, is labelled long.
 flightsim_add_gtest(test_solver_rotor_descent
   SOURCES rotor/test_vortex_ring.cpp
   LIBS flightsim_solver_rotor_cases
   LABELS verification)
+flightsim_add_gtest(test_solver_rotor_descent_long
+  SOURCES rotor/test_vortex_ring_long.cpp
+  LIBS flightsim_solver_rotor_cases
+  LABELS verification long)
 
 # The viewer's lattice sampled from the flow (issue 8).
 flightsim_solver_mpi_test(test_solver_lattice_sampler SOURCES sampling/test_lattice_sampler.cpp RANKS 1 2 3)
