@@ -41,16 +41,40 @@ if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/meshgen/CMakeLists.txt")
   add_subdirectory(meshgen)
 endif()
 
-# The rank's DDS adapter and the solver_ranks process (launched through mpirun by flightsim).
-add_library(flightsim_solver_bridge STATIC src/bridge/solver_bus.cpp src/bridge/run_on_bus.cpp src/bridge/rotor_setup.cpp
-  src/bridge/resolved_flight.cpp src/bridge/rotor_loads_csv.cpp)
+# The flight: the step protocol written once (src/flight/flight_driver) over a port and a model;
+# the Euler solver's model with its rotor models. No DDS here.
+add_library(flightsim_solver_flight STATIC
+  src/flight/flight_driver.cpp
+  src/flight/flow_flight.cpp
+  src/flight/flow_flight_setup.cpp
+  src/flight/part_loads.cpp
+  src/flight/rotor_commands.cpp
+  src/flight/rotor_loads_csv.cpp
+  src/flight/rotor_model_registry.cpp
+  src/flight/rotor_models/actuator_disks.cpp
+  src/flight/rotor_models/resolved_rotors.cpp)
+add_library(flightsim::solver_flight ALIAS flightsim_solver_flight)
 # The project's airfoil tables, the last place a polar is looked for.
-target_compile_definitions(flightsim_solver_bridge PRIVATE FLIGHTSIM_AIRFOIL_DIR="${PROJECT_SOURCE_DIR}/configs/airfoils")
-target_link_libraries(flightsim_solver_bridge PUBLIC flightsim::solver flightsim::bus flightsim::scenario flightsim::util flightsim::service Eigen3::Eigen
-                      PRIVATE flightsim::warnings)
+target_compile_definitions(flightsim_solver_flight PRIVATE FLIGHTSIM_AIRFOIL_DIR="${PROJECT_SOURCE_DIR}/configs/airfoils")
+target_link_libraries(flightsim_solver_flight PUBLIC flightsim::solver flightsim::scenario spdlog::spdlog PRIVATE flightsim::warnings)
+
+# The rank's DDS adapter (conversions between samples and the flight's types) and the
+# solver_ranks process (launched through mpirun by flightsim).
+add_library(flightsim_solver_bridge STATIC src/bridge/solver_bus.cpp src/bridge/run_on_bus.cpp)
+target_link_libraries(flightsim_solver_bridge PUBLIC flightsim::solver_flight flightsim::bus flightsim::scenario flightsim::util
+                      flightsim::service Eigen3::Eigen PRIVATE flightsim::warnings)
 add_executable(solver_ranks app/main.cpp)
 target_link_libraries(solver_ranks PRIVATE flightsim_solver_bridge flightsim::scenario flightsim::util flightsim::service MPI::MPI_CXX
                       flightsim::warnings)
+
+# The known loads the solver fixture publishes (tests check flights against them), and the
+# fixture: the flow solver's stand-in on the bus, real MPI ranks (`solver.model: fixture`).
+add_library(flightsim_fixture_load STATIC src/fixture/fixture_load.cpp)
+target_include_directories(flightsim_fixture_load PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(flightsim_fixture_load PUBLIC flightsim::scenario Eigen3::Eigen PRIVATE flightsim::warnings)
+add_executable(solver_fixture app/solver_fixture_main.cpp src/fixture/known_loads_flight.cpp)
+target_link_libraries(solver_fixture PRIVATE flightsim_solver_bridge flightsim_fixture_load flightsim::service MPI::MPI_CXX
+                      Eigen3::Eigen flightsim::warnings)
 
 # flightsim_spin: resolved rotors turning in still air on MPI ranks, no bus (issue 4).
 if(TARGET flightsim::meshgen)

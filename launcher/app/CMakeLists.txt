@@ -20,7 +20,7 @@ add_executable(flightsim main.cpp)
 target_link_libraries(flightsim PRIVATE flightsim_launcher_app flightsim::warnings)
 
 # Building `flightsim` builds every process it starts. Some are defined in folders configured
-# after this one (tests/fixtures), so the dependencies are added at the end of the top level.
+# after this one (viewer_svc, recorder), so the dependencies are added at the end of the top level.
 function(flightsim_launcher_depends_on_processes)
   foreach(process dynamics_svc control_svc solver_fixture solver_ranks viewer_svc recorder)
     if(TARGET ${process})

@@ -4,7 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "control_test_files.hpp"
-#include "fixture_load.hpp"
+#include "fixture/fixture_load.hpp"
 #include "rotor_force_model.hpp"
 
 namespace flightsim::control {

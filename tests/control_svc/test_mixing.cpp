@@ -5,7 +5,7 @@
 #include <Eigen/Dense>
 
 #include "control_test_files.hpp"
-#include "fixture_load.hpp"
+#include "fixture/fixture_load.hpp"
 #include "mixing.hpp"
 
 namespace flightsim::control {

@@ -13,11 +13,12 @@
 namespace flightsim::solver {
 
 namespace {
-msg::Vec3 to_msg(const Vec3& v, double scale) {
+msg::Vec3 to_msg(const Vec3& v) {
   msg::Vec3 m;
-  m.x(scale * v.x), m.y(scale * v.y), m.z(scale * v.z);
+  m.x(v.x), m.y(v.y), m.z(v.z);
   return m;
 }
+Vec3 from_msg(const msg::Vec3& v) { return {v.x(), v.y(), v.z()}; }
 }  // namespace
 
 SolverBus::SolverBus(const scenario::Scenario& s, int domain_id, const std::string& run_id, int rank, int ranks)
@@ -30,11 +31,13 @@ SolverBus::SolverBus(const scenario::Scenario& s, int domain_id, const std::stri
       commands_(participant_, {"control_svc"}, [](const msg::RotorCmd&) { return 0u; }),
       timeouts_(bus::step_timeouts(s.bus.startup_timeout_s, s.bus.peer_timeout_s)) {
   // Announced with the others at start-up, so that readers (the viewer, the recorder) have
-  // matched before the first slice, not while the lock-step topics are flowing.
-  if (s.output.field_every > 0) field_.emplace(participant_);
+  // matched before the first slice, not while the lock-step topics are flowing. The fixture
+  // has no flow to sample.
+  if (s.output.field_every > 0 && s.solver.model != scenario::SolverModel::fixture) field_.emplace(participant_);
 }
 
-void SolverBus::publish_run_info(const scenario::Scenario& s, const std::string& run_id, std::size_t surface_triangles) {
+void SolverBus::publish_run_info(const scenario::Scenario& s, const std::string& run_id, std::size_t surface_triangles,
+                                 const std::string& rotor_model) {
   msg::RunInfo info;
   info.run_id(run_id);
   info.scenario_name(s.name);
@@ -55,7 +58,7 @@ void SolverBus::publish_run_info(const scenario::Scenario& s, const std::string&
     ri.spin(r.spin);
     ri.radius_m(r.radius_m);
     ri.blades(r.blades);
-    ri.model(s.solver.rotor_model == scenario::RotorModel::actuator_disk ? "actuator_disk" : "resolved");
+    ri.model(rotor_model);
     info.rotors().push_back(ri);
   }
   info.surface_triangles(static_cast<std::uint32_t>(surface_triangles));
@@ -76,34 +79,19 @@ void SolverBus::publish_surface(const WallSurface& surface, double length_m) {
 
 void SolverBus::wait_for_run_readers(const scenario::Scenario& s) { service::wait_for_run_readers(forces_, s); }
 
-void SolverBus::publish_forces(std::int64_t step, double time_s, const Mesh& mesh, std::span<const PatchForce> forces,
-                               const ReferenceScales& scales, const scenario::Aircraft& aircraft,
-                               std::span<const RotorLoad> rotor_loads, const RigidPose& pose,
-                               std::span<const int> patch_rotor) {
+void SolverBus::publish_forces(std::int64_t step, double time_s, std::span<const PartLoad> parts) {
   msg::Forces f;
   f.step(step);
   f.time_s(time_s);
   f.rank(rank_);
   f.rank_count(ranks_);
-  for (std::size_t k = 0; k < mesh.patches.size(); ++k) {
-    if (mesh.patches[k].kind != BoundaryKind::wall || (k < patch_rotor.size() && patch_rotor[k] >= 0)) continue;
+  for (const PartLoad& p : parts) {
     msg::PartLoad part;
-    part.part(mesh.patches[k].name);
-    part.force_inertial_n(to_msg(forces[k].force_inertial, scales.force_n()));
-    part.moment_inertial_nm(to_msg(forces[k].moment_inertial, scales.moment_nm()));
-    part.force_body_n(to_msg(forces[k].force_body, scales.force_n()));
-    part.moment_body_nm(to_msg(forces[k].moment_body, scales.moment_nm()));
-    f.parts().push_back(part);
-  }
-  const Rotation rot = rotation_of(pose.attitude);
-  for (std::size_t i = 0; i < rotor_loads.size() && i < aircraft.rotors.size(); ++i) {
-    const RotorLoad& r = rotor_loads[i];
-    msg::PartLoad part;
-    part.part(aircraft.rotors[i].name);
-    part.force_inertial_n(to_msg(apply(rot, r.force_body), scales.force_n()));
-    part.moment_inertial_nm(to_msg(apply(rot, r.moment_body), scales.moment_nm()));
-    part.force_body_n(to_msg(r.force_body, scales.force_n()));
-    part.moment_body_nm(to_msg(r.moment_body, scales.moment_nm()));
+    part.part(p.part);
+    part.force_inertial_n(to_msg(p.force_inertial_n));
+    part.moment_inertial_nm(to_msg(p.moment_inertial_nm));
+    part.force_body_n(to_msg(p.force_body_n));
+    part.moment_body_nm(to_msg(p.moment_body_nm));
     f.parts().push_back(part);
   }
   forces_.write(f);
@@ -163,10 +151,27 @@ void SolverBus::beat(const std::string& state, std::int64_t step, const std::str
 }
 void SolverBus::flush() { forces_.wait_for_acknowledgments(std::chrono::milliseconds(2000)); }
 
-RigidPose pose_of(const msg::State& s, const ReferenceScales& scales) {
-  const double l = scales.length_to_nondim(1.0);
-  return {{l * s.position_m().x(), l * s.position_m().y(), l * s.position_m().z()},
-          {s.attitude().w(), s.attitude().x(), s.attitude().y(), s.attitude().z()}};
+BodyState body_state_of(const msg::State& s) {
+  return {.step = s.step(), .time_s = s.time_s(), .position_m = from_msg(s.position_m()),
+          .attitude = {s.attitude().w(), s.attitude().x(), s.attitude().y(), s.attitude().z()},
+          .velocity_m_s = from_msg(s.velocity_m_s()), .rates_rad_s = from_msg(s.body_rates_rad_s())};
+}
+
+std::vector<RotorCommand> rotor_commands_of(const msg::RotorCmd& cmd, const scenario::Aircraft& aircraft) {
+  std::vector<RotorCommand> out;
+  for (const scenario::RotorSpec& r : aircraft.rotors) {
+    out.push_back({.rpm = r.hover_rpm, .collective_rad = r.collective_rad});
+    for (const msg::RotorCommand& c : cmd.rotors())
+      if (c.rotor() == r.name)
+        out.back() = {.rpm = c.rpm(), .collective_rad = c.collective_rad(), .cyclic_lateral_rad = c.cyclic_lateral_rad(),
+                      .cyclic_longitudinal_rad = c.cyclic_longitudinal_rad(), .tilt_rad = c.tilt_rad(),
+                      .stopped = c.stopped()};
+  }
+  return out;
+}
+
+std::string rotor_model_name(const scenario::Scenario& s) {
+  return s.solver.rotor_model == scenario::RotorModel::actuator_disk ? "actuator_disk" : "resolved";
 }
 
 }  // namespace flightsim::solver

@@ -4,22 +4,20 @@
 // non-dimensional poses and patch forces (ReferenceScales); no numerics.
 #pragma once
 
-#include "assembly/wall_forces.hpp"
+#include "flight/flight_types.hpp"
 #include "bus/heartbeat.hpp"
 #include "bus/step_collector.hpp"
 #include "bus/step_timeouts.hpp"
 #include "bus/writer.hpp"
-#include "mesh/mesh.hpp"
 #include "mesh/wall_surface.hpp"
-#include "motion/rigid_pose.hpp"
 #include "numerics/nondim.hpp"
-#include "rotor/actuator_disk.hpp"
 #include "sampling/lattice_sampler.hpp"
 #include "scenario/scenario.hpp"
 
 #include <optional>
 #include <span>
 #include <string>
+#include <vector>
 
 namespace flightsim::solver {
 
@@ -27,16 +25,13 @@ class SolverBus {
  public:
   SolverBus(const scenario::Scenario& s, int domain_id, const std::string& run_id, int rank, int ranks);
 
-  // Rank 0 only: the run-wide, once-only data; run_info announces the surface's triangles.
-  void publish_run_info(const scenario::Scenario& s, const std::string& run_id, std::size_t surface_triangles);
+  // Rank 0 only: the run-wide, once-only data; run_info announces the surface's triangles and
+  // names the rotor model ("actuator_disk", "resolved", "fixture").
+  void publish_run_info(const scenario::Scenario& s, const std::string& run_id, std::size_t surface_triangles,
+                        const std::string& rotor_model);
   void publish_surface(const WallSurface& surface, double length_m);
-  // Wall patches by name, then each rotor's load (part = rotor name) if rotors are modelled.
-  // A patch with patch_rotor[k] >= 0 is a resolved rotor's wall: its load is in that rotor's
-  // part, not sent on its own.
-  void publish_forces(std::int64_t step, double time_s, const Mesh& mesh, std::span<const PatchForce> forces,
-                      const ReferenceScales& scales, const scenario::Aircraft& aircraft,
-                      std::span<const RotorLoad> rotor_loads, const RigidPose& pose,
-                      std::span<const int> patch_rotor = {});
+  // This rank's share of each part's load (flight/part_loads.hpp: wall patches, then rotors).
+  void publish_forces(std::int64_t step, double time_s, std::span<const PartLoad> parts);
   // This rank's slab of a sampled lattice ("volume" or "plane_<k>", one of lattice_count sent
   // per step), 16-bit quantised per quantity (speeds in m/s, p and the Q-criterion in solver
   // units, as the viewer's iso values are given).
@@ -63,7 +58,12 @@ class SolverBus {
   bus::StepTimeouts timeouts_;
 };
 
-// Pose of the body (the mesh's frame, origin at the CG) from a state, in solver units.
-[[nodiscard]] RigidPose pose_of(const msg::State& s, const ReferenceScales& scales);
+// A state sample as the flight driver's BodyState (SI, unchanged).
+[[nodiscard]] BodyState body_state_of(const msg::State& s);
+// One command per aircraft rotor, matched by name; a rotor the sample does not name keeps its
+// hover rpm and collective.
+[[nodiscard]] std::vector<RotorCommand> rotor_commands_of(const msg::RotorCmd& cmd, const scenario::Aircraft& aircraft);
+// The default rotor model name of run_info for a scenario's solver.rotor_model.
+[[nodiscard]] std::string rotor_model_name(const scenario::Scenario& s);
 
 }  // namespace flightsim::solver

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-#include "bridge/rotor_loads_csv.hpp"
+#include "flight/rotor_loads_csv.hpp"
 
 #include <cstdio>
 #include <limits>

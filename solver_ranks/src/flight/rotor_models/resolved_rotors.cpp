@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: MIT
-#include "bridge/resolved_flight.hpp"
+#include "flight/rotor_models/resolved_rotors.hpp"
 
 #include "assembly/sliding_interface.hpp"
+#include "scenario/scenario.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -12,24 +13,11 @@ namespace flightsim::solver {
 namespace {
 
 Vec3 vec(const scenario::Vec3& v, double scale = 1.0) { return {scale * v[0], scale * v[1], scale * v[2]}; }
+Vec3 unit(const Vec3& v) { return (1.0 / norm(v)) * v; }
 
-std::vector<ResolvedRotor> resolved_rotors(const scenario::Aircraft& ac, double l) {
+std::vector<ResolvedRotor> resolved_rotors(std::span<const RotorTurn> turns) {
   std::vector<ResolvedRotor> out;
-  for (const scenario::RotorSpec& r : ac.rotors) {
-    const Vec3 axis = vec(r.axis);
-    out.push_back({r.name, vec(r.hub_m, l), (1.0 / norm(axis)) * axis, r.spin >= 0 ? 1 : -1});
-  }
-  return out;
-}
-
-// Each rotor's turn and, for a tilting one, its nacelle's tilt line (solver units).
-std::vector<RotorTurn> turns_of(const scenario::Aircraft& ac, std::span<const ResolvedRotor> rotors, double l) {
-  std::vector<RotorTurn> out;
-  for (std::size_t i = 0; i < rotors.size(); ++i) {
-    const ResolvedRotor& r = rotors[i];
-    out.push_back({r.name, r.hub, r.axis, r.spin, 0.0});
-    if (const auto& t = ac.rotors[i].tilt) out.back().tilt = TiltLine{vec(t->pivot_m, l), (1.0 / norm(vec(t->axis))) * vec(t->axis)};
-  }
+  for (const RotorTurn& r : turns) out.push_back({r.name, r.hub, r.axis, r.spin >= 0 ? 1 : -1});
   return out;
 }
 
@@ -44,25 +32,35 @@ int resolved_substeps(const scenario::Scenario& s) {
   return std::max(1, static_cast<int>(std::ceil(turn_deg / c.turn_per_substep_deg)));
 }
 
-ResolvedFlight::ResolvedFlight(const scenario::Scenario& s, const ReferenceScales& scales, FlowRun& run,
-                               const RigidPose& body)
+ResolvedRotorSetup resolved_rotor_setup(const scenario::Scenario& s, const ReferenceScales& scales) {
+  const double l = scales.length_to_nondim(1.0);
+  ResolvedRotorSetup setup{.substeps = resolved_substeps(s), .conservative = s.solver.resolved.conservative};
+  for (const scenario::RotorSpec& r : s.aircraft.rotors) {
+    setup.rotors.push_back({r.name, vec(r.hub_m, l), unit(vec(r.axis)), r.spin >= 0 ? 1 : -1, 0.0});
+    if (r.tilt) setup.rotors.back().tilt = TiltLine{vec(r.tilt->pivot_m, l), unit(vec(r.tilt->axis))};
+  }
+  return setup;
+}
+
+ResolvedRotors::ResolvedRotors(ResolvedRotorSetup setup, FlowRun& run, const RigidPose& body)
     : run_(run),
-      rotors_(resolved_rotors(s.aircraft, scales.length_to_nondim(1.0))),
-      turns_(turns_of(s.aircraft, rotors_, scales.length_to_nondim(1.0))),
-      spinning_(run.mesh(), turns_),
-      substeps_(resolved_substeps(s)) {
+      setup_(std::move(setup)),
+      rotors_(resolved_rotors(setup_.rotors)),
+      spinning_(run.mesh(), setup_.rotors),
+      omega_(setup_.rotors.size(), 0.0),
+      tilt_(setup_.rotors.size(), 0.0) {
   // The solver's pose (the body axes of the wall loads) is its first zone's.
   const std::string& first = run.mesh().zones.front();
   if (first.starts_with("rotor_") || first.starts_with("tilt_"))
     throw MeshError("resolved rotors: the mesh's first volume group is \"" + first +
                     "\"; it must be the body's zone (the one that does not turn)");
   std::vector<InterfaceAxis> axes;
-  for (const RotorTurn& r : turns_) {
+  for (const RotorTurn& r : setup_.rotors) {
     axes.push_back({r.name, r.hub, r.axis});
     if (r.tilt) axes.push_back({"tilt_" + r.name, r.tilt->pivot, r.tilt->axis});
   }
   FlowSolver& solver = run.solver();
-  solver.set_interfaces(axes, s.solver.resolved.conservative);
+  solver.set_interfaces(axes, setup_.conservative);
   solver.set_zone_poses(spinning_.poses(body));
   const Mesh& mesh = run.mesh();
   patch_rotor_.assign(mesh.patches.size(), -1);
@@ -77,27 +75,45 @@ ResolvedFlight::ResolvedFlight(const scenario::Scenario& s, const ReferenceScale
   mean_.resize(mesh.patches.size());
 }
 
-void ResolvedFlight::place_nacelles(std::span<const double> tilt, const RigidPose& body) {
-  spinning_.set_tilt(tilt);
-  run_.solver().set_zone_poses(spinning_.poses(body));
+std::string ResolvedRotors::describe() const {
+  return "resolved rotors: " + std::to_string(rotors_.size()) + " behind sliding interfaces (" +
+         (setup_.conservative ? "conservative fluxes" : "eq. (4) ghost states") + "), " +
+         std::to_string(setup_.substeps) + " solver substeps per flight step";
 }
 
-InnerStats ResolvedFlight::advance(double dt, const RigidPose& from, const RigidPose& to, double t,
-                                   std::span<const double> omega, std::span<const double> tilt,
-                                   const std::function<void(int, int)>& progress) {
-  const double h = dt / substeps_, w = 1.0 / substeps_;
+RotorModelLoads ResolvedRotors::loads(const BodyMotion& /*motion*/) {
+  if (!have_mean_) {  // before the first step: those of the current state
+    const std::span<const PatchForce> f = run_.solver().wall_forces(run_.solver().pose().translation);
+    std::copy(f.begin(), f.end(), mean_.begin());
+  }
+  return {mean_, rotor_loads()};
+}
+
+void ResolvedRotors::command(std::span<const DiskCommand> commands, const BodyMotion& motion, bool first) {
+  for (std::size_t i = 0; i < omega_.size() && i < commands.size(); ++i)
+    omega_[i] = commands[i].stopped ? 0.0 : commands[i].omega, tilt_[i] = commands[i].tilt;
+  if (first) {  // start where the first command holds the nacelles, without motion
+    spinning_.set_tilt(tilt_);
+    run_.solver().set_zone_poses(spinning_.poses(motion.pose));
+  }
+}
+
+InnerStats ResolvedRotors::advance(double dt, const RigidPose& from, const RigidPose& to, double t_from,
+                                   double /*t_to*/, const StepProgress& progress) {
+  const int m = setup_.substeps;
+  const double h = dt / m, w = 1.0 / m;
   std::fill(mean_.begin(), mean_.end(), PatchForce{});
   std::vector<double> tilt_from(spinning_.size()), tilt_now(spinning_.size());
   for (std::size_t i = 0; i < tilt_from.size(); ++i) tilt_from[i] = spinning_.tilt(i);
   InnerStats total;
-  for (int k = 1; k <= substeps_; ++k) {
-    spinning_.turn(omega, h);
+  for (int k = 1; k <= m; ++k) {
+    spinning_.turn(omega_, h);
     // The nacelles move at a constant rate over the step, to the commanded tilt at its end.
-    for (std::size_t i = 0; i < tilt_now.size() && i < tilt.size(); ++i)
-      tilt_now[i] = tilt_from[i] + (tilt[i] - tilt_from[i]) * k / substeps_;
+    for (std::size_t i = 0; i < tilt_now.size() && i < tilt_.size(); ++i)
+      tilt_now[i] = tilt_from[i] + (tilt_[i] - tilt_from[i]) * k / m;
     spinning_.set_tilt(tilt_now);
-    const RigidPose body = interpolated(from, to, static_cast<double>(k) / substeps_);
-    const InnerStats st = run_.advance_zones(h, spinning_.poses(body), t + k * h);
+    const RigidPose body = interpolated(from, to, static_cast<double>(k) / m);
+    const InnerStats st = run_.advance_zones(h, spinning_.poses(body), t_from + k * h);
     total.iterations += st.iterations;
     total.first_order_faces += st.first_order_faces;
     if (k == 1) total.residual_first = st.residual_first;
@@ -107,21 +123,18 @@ InnerStats ResolvedFlight::advance(double dt, const RigidPose& from, const Rigid
       mean_[p].force_inertial += w * f[p].force_inertial, mean_[p].moment_inertial += w * f[p].moment_inertial;
       mean_[p].force_body += w * f[p].force_body, mean_[p].moment_body += w * f[p].moment_body;
     }
-    if (progress) progress(k, substeps_);
+    if (progress) progress(k, m);
   }
   have_mean_ = true;
   return total;
 }
 
-std::span<const PatchForce> ResolvedFlight::patch_forces() {
-  if (have_mean_) return mean_;
-  const std::span<const PatchForce> f = run_.solver().wall_forces(run_.solver().pose().translation);
-  std::copy(f.begin(), f.end(), mean_.begin());
-  return mean_;
+void ResolvedRotors::rotor_angles(std::span<double> angle, std::span<double> tilt) const {
+  for (std::size_t i = 0; i < angle.size() && i < spinning_.size(); ++i)
+    angle[i] = spinning_.angle(i), tilt[i] = spinning_.tilt(i);
 }
 
-std::vector<RotorLoad> ResolvedFlight::rotor_loads() const {
-  // Thrust along each rotor's axis as its nacelle holds it now.
+std::vector<RotorLoad> ResolvedRotors::rotor_loads() const {
   std::vector<ResolvedRotor> now(rotors_);
   for (std::size_t i = 0; i < now.size(); ++i) std::tie(now[i].hub, now[i].axis) = spinning_.hub_and_axis(i);
   return resolved_rotor_loads(run_.mesh(), mean_, now);

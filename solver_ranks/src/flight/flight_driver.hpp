@@ -1,0 +1,24 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+// The step protocol, written once (DESIGN §2): wait state(0); per step n publish the loads of
+// q^n, wait the command of n and state(n + 1), advance. The solver ranks on the bus, the
+// fixture and the captive spin tool are this loop over different ports and models.
+#include "flight/flight_model.hpp"
+#include "flight/step_port.hpp"
+
+#include <cstdint>
+
+namespace flightsim::solver {
+
+struct FlightDriverOptions {
+  std::int64_t steps = 0;
+  // Also the loads of the last state (a captive run reads them; on the bus nobody waits for them).
+  bool loads_after_last_step = false;
+  bool log_steps = false;  // one line per step (rank 0)
+};
+
+// Returns the process exit code: 0, or 3 after a StepFailure (reported as "failed" on the port).
+// Port errors (timeouts, protocol) propagate.
+int fly(StepPort& port, FlightModel& model, const FlightDriverOptions& options);
+
+}  // namespace flightsim::solver
