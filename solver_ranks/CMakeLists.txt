@@ -79,7 +79,7 @@ target_link_libraries(solver_fixture PRIVATE flightsim_solver_bridge flightsim_f
 # flightsim_spin: resolved rotors turning in still air on MPI ranks, no bus (issue 4).
 if(TARGET flightsim::meshgen)
   add_executable(flightsim_spin app/rotor_spin_main.cpp)
-  target_link_libraries(flightsim_spin PRIVATE flightsim::solver flightsim::meshgen CLI11::CLI11 MPI::MPI_CXX flightsim::warnings)
+  target_link_libraries(flightsim_spin PRIVATE flightsim::solver_flight flightsim::meshgen CLI11::CLI11 MPI::MPI_CXX flightsim::warnings)
   target_compile_definitions(flightsim_spin PRIVATE FLIGHTSIM_AIRFOIL_DIR="${PROJECT_SOURCE_DIR}/configs/airfoils")
 endif()
 

@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: MIT
 // flightsim_spin: an aircraft's (or one rotor's) resolved rotors turning at their hover rpm in
 // still air, captive, on MPI ranks; no bus (issue 4's demonstration of sliding meshes with
-// resolved blades). Meshes through meshgen's cache on rank 0, writes the VTU series and a CSV
+// resolved blades): the flight driver (src/flight) over a captive port, with the resolved
+// rotor model. Meshes through meshgen's cache on rank 0, writes the VTU series and a CSV
 // of each rotor's thrust and torque every step, and prints a summary line as JSON.
 //   mpirun -np 2 flightsim_spin AIRCRAFT.yaml --out DIR [--preset coarse] [--rotor NAME]
 //          [--revolutions 1] [--steps-per-rev 180] [--output-every 30] [--inner 4] [--conservative]
@@ -9,12 +10,14 @@
 //          [--inner-start turned|previous] [--within-bemt F]
 //          [--blade-size-m H] [--interface-size-m H] [--cap-clearance-chords C]  (mesh studies; the
 //          preset's sizes and 0.5 root chords from the blades to the zone's caps otherwise)
+#include "flight/captive_port.hpp"
+#include "flight/flight_driver.hpp"
+#include "flight/flow_flight.hpp"
+#include "flight/rotor_models/resolved_rotors.hpp"
 #include "mesh/gmsh_reader.hpp"
-#include "motion/turning_zones.hpp"
 #include "rotor/hover_bemt.hpp"
 #include "rotor/momentum_slipstream.hpp"
 #include "rotor/polar_file.hpp"
-#include "rotor/resolved_rotor_loads.hpp"
 #include "run/flow_run.hpp"
 
 #include <meshgen/aircraft_file.hpp>
@@ -106,7 +109,7 @@ int spin(int argc, char** argv, int rank) {
                             .root_chord = spec.root_chord_m, .tip_chord = spec.tip_chord_m,
                             .collective = spec.collective_rad, .twist = spec.twist_rad, .polar = &polar};
     bemt_thrust.push_back(
-        fs::hover_bemt(hr, fs::ReferenceScales{}.rho_kg_m3, spec.hover_rpm * 2.0 * std::numbers::pi / 60.0).thrust);
+        fs::hover_bemt(hr, fs::ReferenceScales{}.rho_kg_m3, fs::rpm_to_rad_s(spec.hover_rpm)).thrust);
   }
   std::string mesh_path;
   if (rank == 0) {
@@ -123,25 +126,21 @@ int spin(int argc, char** argv, int rank) {
   fs::FlowRun run(fs::load_gmsh_mesh(mesh_path), MPI_COMM_WORLD, scheme,
                   fs::DualTimeParams{.cfl = 2.5, .max_inner = inner, .tolerance = 1e-2, .turned_start = inner_start == "turned"}, fs::BoundaryData{still},
                   {.dir = std::filesystem::path(out_dir) / "flow", .scales = scales});
-  fs::FlowSolver& solver = run.solver();
-  const fs::Mesh& mesh = run.mesh();
 
-  std::vector<fs::InterfaceAxis> axes;
-  std::vector<fs::ResolvedRotor> rotors;
-  std::vector<fs::RotorTurn> turns;
+  // The rotors of the request, turning at their hover rpm: the flight driver's resolved rotor
+  // model, one solver step per flight step, through a captive port.
+  fs::ResolvedRotorSetup rotor_setup{.substeps = 1, .conservative = conservative};
+  std::vector<fs::RotorCommand> commands;
+  std::vector<std::string> names;
+  double omega_max = 0.0;  // rad/s
   for (const auto& z : req.rotors) {
     const fs::Vec3 hub{z.hub_m[0], z.hub_m[1], z.hub_m[2]}, axis{z.axis[0], z.axis[1], z.axis[2]};
-    axes.push_back({z.name, hub, axis});
-    rotors.push_back({z.name, hub, axis, z.spin});
-    turns.push_back({z.name, hub, axis, z.spin, z.hover_rpm});
+    rotor_setup.rotors.push_back({z.name, hub, (1.0 / fs::norm(axis)) * axis, z.spin >= 0 ? 1 : -1});
+    commands.push_back({.rpm = z.hover_rpm});
+    names.push_back(z.name);
+    omega_max = std::max(omega_max, std::abs(fs::rpm_to_rad_s(z.hover_rpm)));
   }
-  const auto zones = fs::turning_zones(mesh, turns, scales.time_s());
-  double omega_max = 0.0;
-  for (const auto& z : zones) omega_max = std::max(omega_max, std::abs(z.omega));
   if (!(omega_max > 0.0)) throw std::invalid_argument("no rotor has a hover rpm in " + aircraft_file);
-  auto poses = [&](double t) { return fs::zone_poses_at(mesh.zones.size(), zones, t); };
-  solver.set_interfaces(axes, conservative);
-  solver.set_zone_poses(poses(0.0));
   // The starting flow: still air, or each rotor's momentum-theory slipstream for the thrust
   // T = A n^2 of the aircraft file (BEMT's where it has none), so that no starting vortex has to
   // leave first.
@@ -157,61 +156,67 @@ int spin(int argc, char** argv, int rank) {
                              .radius = z.blade.radius_m,
                              .induced = scales.speed_to_nondim(std::sqrt(T / (2.0 * scales.rho_kg_m3 * A)))});
     }
-  solver.set_state([&](double x, double y, double z) {
+  const double dt_s = 2.0 * std::numbers::pi / omega_max / steps_per_rev;
+  const int steps = static_cast<int>(std::lround(revolutions * steps_per_rev));
+  fs::FlowFlightSetup setup{.scales = scales, .dt = scales.time_to_nondim(dt_s)};
+  setup.initial_flow = [&](double x, double y, double z) {
     fs::Primitive q = still;
     for (const fs::MomentumSlipstream& s : slipstreams) {
       const fs::Vec3 v = fs::slipstream_velocity(s, {x, y, z});
       q.u += v.x, q.v += v.y, q.w += v.z;
     }
     return q;
-  });
-  const double dt = 2.0 * std::numbers::pi / omega_max / steps_per_rev;
-  const int steps = static_cast<int>(std::lround(revolutions * steps_per_rev));
+  };
+  setup.make_rotors = [&](fs::FlowRun& r, const fs::RigidPose& body) {
+    return std::make_unique<fs::ResolvedRotors>(rotor_setup, r, body);
+  };
+  setup.rotor_names = names;
+  setup.output_every = output_every;
+  setup.output_also_at = steps;
+  fs::FlowFlight flight(run, std::move(setup));
 
   std::ofstream csv;
   if (rank == 0) {
     std::filesystem::create_directories(out_dir);
     csv.open(std::filesystem::path(out_dir) / "loads.csv");
     csv << "step,time_s,turn_deg,inner_iterations,residual_drop";
-    for (const auto& r : rotors) csv << ',' << r.name << "_thrust_n," << r.name << "_torque_nm";
+    for (const std::string& r : names) csv << ',' << r << "_thrust_n," << r << "_torque_nm";
     csv << '\n';
   }
-  run.write_output(0.0);
   const auto t0 = std::chrono::steady_clock::now();
-  std::vector<double> sums(2 * rotors.size());
   double last_rev_thrust = 0.0, last_rev_torque = 0.0;  // summed over the rotors and the last revolution's steps
   const int last_rev_from = std::max(1, steps - steps_per_rev + 1);
-  for (int n = 1; n <= steps; ++n) {
-    const fs::InnerStats st = solver.advance_zones(dt, poses(n * dt));
-    const auto loads = fs::resolved_rotor_loads(mesh, solver.wall_forces({0.0, 0.0, 0.0}), rotors);
-    for (std::size_t k = 0; k < rotors.size(); ++k) sums[2 * k] = loads[k].thrust, sums[2 * k + 1] = loads[k].torque;
-    if (solver.exchange()) solver.exchange()->sum(sums);
+  double thrust = 0.0;  // of the last step, all rotors
+  const auto record = [&](std::int64_t n, double time_s, std::span<const fs::PartLoad>) {
+    if (n == 0) return;  // the starting flow
+    const std::vector<fs::RotorLoad>& loads = flight.whole_rotor_loads();
+    thrust = 0.0;
+    for (const fs::RotorLoad& l : loads) thrust += l.thrust;
     if (n >= last_rev_from)
-      for (std::size_t k = 0; k < rotors.size(); ++k) last_rev_thrust += sums[2 * k], last_rev_torque += sums[2 * k + 1];
-    if (rank == 0) {
-      csv << n << ',' << n * dt * scales.time_s() << ',' << 360.0 * n / steps_per_rev << ',' << st.iterations << ','
-          << (st.residual_first > 0 ? st.residual_last / st.residual_first : 0.0);
-      for (std::size_t k = 0; k < rotors.size(); ++k)
-        csv << ',' << sums[2 * k] * scales.force_n() << ',' << sums[2 * k + 1] * scales.force_n() * scales.length_m;
-      csv << '\n' << std::flush;
-      std::fprintf(stderr, "step %d/%d  turn %.0f deg  thrust of %s %.2f N\n", n, steps, 360.0 * n / steps_per_rev,
-                   rotors.front().name.c_str(), sums[0] * scales.force_n());
-    }
-    if (n % output_every == 0 || n == steps) run.write_output(n * dt);
-  }
+      for (const fs::RotorLoad& l : loads) last_rev_thrust += l.thrust, last_rev_torque += l.torque;
+    if (rank != 0) return;
+    const fs::StepReport& st = flight.last_step();
+    csv << n << ',' << time_s << ',' << 360.0 * static_cast<double>(n) / steps_per_rev << ',' << st.inner_iterations << ','
+        << (st.residual_first > 0 ? st.residual_last / st.residual_first : 0.0);
+    for (const fs::RotorLoad& l : loads) csv << ',' << l.thrust * scales.force_n() << ',' << l.torque * scales.moment_nm();
+    csv << '\n' << std::flush;
+    std::fprintf(stderr, "step %lld/%d  turn %.0f deg  thrust of %s %.2f N\n", static_cast<long long>(n), steps,
+                 360.0 * static_cast<double>(n) / steps_per_rev, names.front().c_str(),
+                 loads.front().thrust * scales.force_n());
+  };
+  fs::CaptivePort port(dt_s, commands, record);
+  if (const int rc = fs::fly(port, flight, {.steps = steps, .loads_after_last_step = true}); rc != 0) return rc;
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const double mean_thrust = last_rev_thrust / (steps - last_rev_from + 1) * scales.force_n();
   const double mean_torque = last_rev_torque / (steps - last_rev_from + 1) * scales.force_n() * scales.length_m;
   const double bemt = std::accumulate(bemt_thrust.begin(), bemt_thrust.end(), 0.0);
   if (rank == 0) {
-    double thrust = 0.0;
-    for (std::size_t k = 0; k < rotors.size(); ++k) thrust += sums[2 * k];
     std::printf("{\"mesh\": \"%s\", \"cells\": %llu, \"rotors\": %zu, \"ranks\": %d, \"steps\": %d, \"revolutions\": %.3g, "
                 "\"wall_s\": %.1f, \"s_per_step\": %.3f, \"total_thrust_n\": %.2f, \"last_revolution_thrust_n\": %.2f, "
                 "\"last_revolution_torque_nm\": %.2f, \"bemt_thrust_n\": %.2f, \"interface_s\": %.2f}\n",
-                req.name.c_str(), static_cast<unsigned long long>(run.global_cells()), rotors.size(), run.ranks(), steps,
+                req.name.c_str(), static_cast<unsigned long long>(run.global_cells()), names.size(), run.ranks(), steps,
                 revolutions, wall, wall / steps, thrust * scales.force_n(), mean_thrust, mean_torque, bemt,
-                solver.interfaces()->timing().total_s());
+                run.solver().interfaces()->timing().total_s());
   }
   if (within_bemt > 0.0 && !(std::abs(mean_thrust - bemt) <= within_bemt * bemt)) {
     if (rank == 0)

@@ -126,7 +126,8 @@ StepReport FlowFlight::advance(const BodyState& /*now*/, const BodyState& next, 
   add(timing_.solver_s, clock);
   timing_.inner_iterations += st.iterations;
   ++timing_.steps;
-  return {st.iterations, st.residual_first, st.residual_last};
+  last_step_ = {st.iterations, st.residual_first, st.residual_last};
+  return last_step_;
 }
 
 void FlowFlight::stepped(const BodyState& now) {

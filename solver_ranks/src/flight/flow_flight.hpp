@@ -63,6 +63,8 @@ class FlowFlight final : public FlightModel {
   // Each rotor's whole load (summed over the ranks) from the last loads(), solver units.
   [[nodiscard]] const std::vector<RotorLoad>& whole_rotor_loads() const noexcept { return whole_; }
   [[nodiscard]] const RotorModel& rotors() const { return *rotors_; }
+  // The last advance's inner iterations and residuals.
+  [[nodiscard]] const StepReport& last_step() const noexcept { return last_step_; }
 
  private:
   // Where a rank's step time goes (DESIGN §6: the flight benchmark reports the split).
@@ -83,6 +85,7 @@ class FlowFlight final : public FlightModel {
   std::optional<LatticeSampler> sampler_;
   std::deque<LatticeSampler> plane_samplers_;
   Timing timing_;
+  StepReport last_step_;
 };
 
 }  // namespace flightsim::solver
