@@ -178,3 +178,8 @@ if(TARGET flightsim::meshgen)
     SOURCES rotor/test_resolved_loads.cpp
     LIBS flightsim::solver flightsim::meshgen flightsim_solver_test_support)
 endif()
+
+# The flight driver and its seams (issue 20): no MPI, no DDS.
+flightsim_add_gtest(test_solver_flight_driver
+  SOURCES flight/test_flight_driver.cpp
+  LIBS flightsim::solver_flight)

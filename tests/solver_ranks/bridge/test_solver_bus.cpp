@@ -20,3 +20,24 @@ TEST(SolverBus, StatePositionIsScaledByTheReferenceLengthAndAttitudeKept) {
   // Forces come back as F_si = F * rho c^2 L^2: 1.247 * 340.29^2 * 16 N per unit.
   EXPECT_NEAR(fs::ReferenceScales{.length_m = 4.0}.force_n(), 1.247 * 340.29 * 340.29 * 16.0, 1e-6);
 }
+
+TEST(SolverBus, RotorCommandsAreMatchedByNameAndAnUnnamedRotorKeepsItsHoverCommand) {
+  flightsim::scenario::Aircraft aircraft;
+  aircraft.rotors.resize(2);
+  aircraft.rotors[0].name = "L", aircraft.rotors[0].hover_rpm = 1000.0, aircraft.rotors[0].collective_rad = 0.1;
+  aircraft.rotors[1].name = "R", aircraft.rotors[1].hover_rpm = -1200.0, aircraft.rotors[1].collective_rad = 0.2;
+  flightsim::msg::RotorCmd cmd;
+  flightsim::msg::RotorCommand c;
+  c.rotor("R"), c.rpm(900.0), c.collective_rad(0.3), c.cyclic_lateral_rad(0.01), c.tilt_rad(1.2), c.stopped(true);
+  cmd.rotors().push_back(c);
+  const std::vector<fs::RotorCommand> out = fs::rotor_commands_of(cmd, aircraft);
+  ASSERT_EQ(out.size(), 2u);
+  EXPECT_EQ(out[0].rpm, 1000.0);
+  EXPECT_EQ(out[0].collective_rad, 0.1);
+  EXPECT_FALSE(out[0].stopped);
+  EXPECT_EQ(out[1].rpm, 900.0);
+  EXPECT_EQ(out[1].collective_rad, 0.3);
+  EXPECT_EQ(out[1].cyclic_lateral_rad, 0.01);
+  EXPECT_EQ(out[1].tilt_rad, 1.2);
+  EXPECT_TRUE(out[1].stopped);
+}

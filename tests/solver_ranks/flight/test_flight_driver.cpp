@@ -1,0 +1,148 @@
+// SPDX-License-Identifier: MIT
+// The flight driver (issue 20): the step protocol's order of calls over a recording port and
+// model, a failed step, the captive run's last loads; the flow's loads as named parts.
+#include "flight/captive_port.hpp"
+#include "flight/flight_driver.hpp"
+#include "flight/part_loads.hpp"
+#include "flight/rotor_commands.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+namespace fs = flightsim::solver;
+
+namespace {
+
+using Log = std::vector<std::string>;
+
+class RecordingPort final : public fs::StepPort {
+ public:
+  explicit RecordingPort(Log& log) : log_(log) {}
+  fs::BodyState wait_state(std::int64_t n) override {
+    log_.push_back("state " + std::to_string(n));
+    return {.step = n, .time_s = 0.5 * static_cast<double>(n)};
+  }
+  std::vector<fs::RotorCommand> wait_commands(std::int64_t n) override {
+    log_.push_back("commands " + std::to_string(n));
+    return {{.rpm = 100.0 * static_cast<double>(n)}};
+  }
+  void publish_loads(std::int64_t n, double, std::span<const fs::PartLoad> parts) override {
+    log_.push_back("publish " + std::to_string(n) + " " + parts.front().part);
+  }
+  void beat(std::string_view state, std::int64_t n, std::string_view detail) override {
+    if (state == "computing") return;
+    std::string line = "beat ";
+    line.append(state).append(" ").append(std::to_string(n));
+    if (!detail.empty()) line.append(" ").append(detail);
+    log_.push_back(line);
+  }
+  void finish() override { log_.push_back("port finish"); }
+
+ private:
+  Log& log_;
+};
+
+class RecordingModel final : public fs::FlightModel {
+ public:
+  RecordingModel(Log& log, std::int64_t fail_at = -1) : log_(log), fail_at_(fail_at) {}
+  void start(const fs::BodyState& s) override { log_.push_back("start " + std::to_string(s.step)); }
+  std::vector<fs::PartLoad> loads(const fs::BodyState& s) override {
+    log_.push_back("loads " + std::to_string(s.step));
+    std::string part = "p";
+    part += std::to_string(s.step);
+    return {{.part = part}};
+  }
+  void observe(const fs::BodyState& s) override { log_.push_back("observe " + std::to_string(s.step)); }
+  void command(const fs::BodyState& s, std::span<const fs::RotorCommand> c) override {
+    log_.push_back("command " + std::to_string(s.step) + " rpm " + std::to_string(static_cast<int>(c.front().rpm)));
+  }
+  fs::StepReport advance(const fs::BodyState& now, const fs::BodyState& next, const fs::StepProgress& progress) override {
+    log_.push_back("advance " + std::to_string(now.step) + "->" + std::to_string(next.step));
+    if (progress) progress(1, 1);
+    if (next.step == fail_at_) throw fs::StepFailure("negative pressure in cell 7");
+    return {};
+  }
+  void stepped(const fs::BodyState& s) override { log_.push_back("stepped " + std::to_string(s.step)); }
+  void finish(double) override { log_.push_back("model finish"); }
+
+ private:
+  Log& log_;
+  std::int64_t fail_at_;
+};
+
+}  // namespace
+
+TEST(FlightDriver, EachStepPublishesTheLoadsOfItsStateThenWaitsItsCommandAndTheNextState) {
+  Log log;
+  RecordingPort port(log);
+  RecordingModel model(log);
+  ASSERT_EQ(fs::fly(port, model, {.steps = 2}), 0);
+  const Log expected = {"beat waiting -1 for state of step 0", "state 0", "start 0",
+                        "beat running 0", "loads 0", "publish 0 p0", "observe 0", "commands 0", "command 0 rpm 0",
+                        "state 1", "advance 0->1", "stepped 1",
+                        "beat running 1", "loads 1", "publish 1 p1", "observe 1", "commands 1", "command 1 rpm 100",
+                        "state 2", "advance 1->2", "stepped 2",
+                        "beat done 2", "port finish", "model finish"};
+  EXPECT_EQ(log, expected);
+}
+
+TEST(FlightDriver, AFailedStepIsReportedOnThePortAndExitsThree) {
+  Log log;
+  RecordingPort port(log);
+  RecordingModel model(log, 2);
+  EXPECT_EQ(fs::fly(port, model, {.steps = 5}), 3);
+  ASSERT_GE(log.size(), 2u);
+  EXPECT_EQ(log.back(), "beat failed 1 negative pressure in cell 7");
+  EXPECT_EQ(log[log.size() - 2], "advance 1->2");
+}
+
+TEST(FlightDriver, ACaptiveRunAlsoGetsTheLoadsOfItsLastState) {
+  Log log;
+  std::vector<std::int64_t> published;
+  fs::CaptivePort port(0.25, {{.rpm = 3000.0}}, [&](std::int64_t n, double t, std::span<const fs::PartLoad>) {
+    published.push_back(n);
+    EXPECT_DOUBLE_EQ(t, 0.25 * static_cast<double>(n));
+  });
+  RecordingModel model(log);
+  ASSERT_EQ(fs::fly(port, model, {.steps = 3, .loads_after_last_step = true}), 0);
+  EXPECT_EQ(published, (std::vector<std::int64_t>{0, 1, 2, 3}));
+  EXPECT_EQ(log[3], "command 0 rpm 3000");
+}
+
+TEST(RotorCommands, RpmBecomesSolverRadiansPerTimeUnitOnce) {
+  const fs::ReferenceScales scales{.length_m = 2.0};
+  const std::vector<fs::RotorCommand> si = {{.rpm = 600.0, .collective_rad = 0.2, .tilt_rad = -0.5, .stopped = true}};
+  const std::vector<fs::DiskCommand> c = fs::disk_commands(si, scales);
+  ASSERT_EQ(c.size(), 1u);
+  EXPECT_NEAR(c[0].omega, 20.0 * M_PI * scales.time_s(), 1e-15);  // 600 rpm = 20 pi rad/s
+  EXPECT_EQ(c[0].collective, 0.2);
+  EXPECT_EQ(c[0].tilt, -0.5);
+  EXPECT_TRUE(c[0].stopped);
+}
+
+TEST(PartLoads, ARotorsWallsAreInItsPartAndItsInertialLoadIsTurnedByTheAttitude) {
+  fs::Mesh mesh;
+  mesh.patches = {{"wall_body", fs::BoundaryKind::wall, 0, 0}, {"farfield", fs::BoundaryKind::farfield, 0, 0},
+                  {"wall_FLU_blade1", fs::BoundaryKind::wall, 0, 0}};
+  std::vector<fs::PatchForce> walls(3);
+  walls[0].force_body = {1.0, 0.0, 0.0};
+  walls[0].force_inertial = {0.0, 1.0, 0.0};
+  const std::vector<int> patch_rotor = {-1, -1, 0};
+  const std::vector<std::string> names = {"FLU"};
+  std::vector<fs::RotorLoad> rotors(1);
+  rotors[0].force_body = {0.0, 0.0, 2.0};
+  const double s = std::sqrt(0.5);
+  const fs::RigidPose pose{{}, {s, s, 0.0, 0.0}};  // 90 degrees about x: body z is inertial -y
+  const fs::ReferenceScales scales{.length_m = 1.0};
+  const auto parts = fs::part_loads(mesh, walls, patch_rotor, names, rotors, pose, scales);
+  ASSERT_EQ(parts.size(), 2u);
+  EXPECT_EQ(parts[0].part, "wall_body");
+  EXPECT_DOUBLE_EQ(parts[0].force_body_n.x, scales.force_n());
+  EXPECT_DOUBLE_EQ(parts[0].force_inertial_n.y, scales.force_n());
+  EXPECT_EQ(parts[1].part, "FLU");
+  EXPECT_NEAR(parts[1].force_inertial_n.y, -2.0 * scales.force_n(), 1e-9 * scales.force_n());
+  EXPECT_NEAR(parts[1].force_inertial_n.z, 0.0, 1e-9 * scales.force_n());
+}
