@@ -6,6 +6,16 @@ add_library(flightsim::solver_numerics ALIAS flightsim_solver_numerics)
 target_include_directories(flightsim_solver_numerics INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_compile_features(flightsim_solver_numerics INTERFACE cxx_std_20)
 
+# The layering of src/ (cmake/check_layers.cmake), checked before the solver builds: an include
+# running back up a layer fails the build.
+file(GLOB_RECURSE flightsim_solver_layer_sources CONFIGURE_DEPENDS src/*.hpp src/*.cpp)
+add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/layers.stamp
+  COMMAND ${CMAKE_COMMAND} -DSRC=${CMAKE_CURRENT_SOURCE_DIR}/src -DSTAMP=${CMAKE_CURRENT_BINARY_DIR}/layers.stamp
+          -P ${PROJECT_SOURCE_DIR}/cmake/check_layers.cmake
+  DEPENDS ${flightsim_solver_layer_sources} ${PROJECT_SOURCE_DIR}/cmake/check_layers.cmake
+  COMMENT "Checking the solver's layering (cmake/check_layers.cmake)" VERBATIM)
+add_custom_target(flightsim_solver_layers ALL DEPENDS ${CMAKE_CURRENT_BINARY_DIR}/layers.stamp)
+
 add_library(flightsim_solver STATIC
   src/mesh/gmsh_reader.cpp
   src/mesh/mesh_builder.cpp
@@ -33,6 +43,7 @@ add_library(flightsim_solver STATIC
   src/interface/interface_side.cpp
   src/interface/interface_overlap.cpp)
 add_library(flightsim::solver ALIAS flightsim_solver)
+add_dependencies(flightsim_solver flightsim_solver_layers)
 target_include_directories(flightsim_solver PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(flightsim_solver PUBLIC flightsim::solver_numerics MPI::MPI_CXX PRIVATE Gmsh::gmsh METIS::metis flightsim::warnings)
 

@@ -183,3 +183,13 @@ endif()
 flightsim_add_gtest(test_solver_flight_driver
   SOURCES flight/test_flight_driver.cpp
   LIBS flightsim::solver_flight)
+
+# The layering check (cmake/check_layers.cmake) refuses an include up a layer, naming it; the
+# real tree passes it on every build.
+add_test(NAME solver_layers_refuse_an_upward_include
+  COMMAND ${CMAKE_COMMAND} -DSRC=${CMAKE_CURRENT_SOURCE_DIR}/layers/upward -P ${PROJECT_SOURCE_DIR}/cmake/check_layers.cmake)
+set_tests_properties(solver_layers_refuse_an_upward_include PROPERTIES LABELS unit WILL_FAIL FALSE
+  PASS_REGULAR_EXPRESSION "mesh/cell_shapes.hpp: #include \"time/flow_solver.hpp\": mesh \\(layer 1\\) may not include time \\(layer 4\\)")
+add_test(NAME solver_layers_hold_in_the_tree
+  COMMAND ${CMAKE_COMMAND} -DSRC=${PROJECT_SOURCE_DIR}/solver_ranks/src -P ${PROJECT_SOURCE_DIR}/cmake/check_layers.cmake)
+set_tests_properties(solver_layers_hold_in_the_tree PROPERTIES LABELS unit)

@@ -6,7 +6,7 @@
 // cell-to-face list, so bounds and factors stay in registers (a face loop scattering them to
 // per-cell arrays took half of a limited second-order residual).
 #include "assembly/boundary_conditions.hpp"
-#include "assembly/fields.hpp"
+#include "mesh/fields.hpp"
 #include "assembly/least_squares.hpp"
 #include "motion/grid_geometry.hpp"
 

@@ -5,7 +5,7 @@
 //   grad_i = M_i^{-1} sum_j w_ij (phi_j - phi_i) d_ij,  M_i = sum_j w_ij d_ij d_ij^T,  w = 1/|d|^2.
 // Exact for linear fields on any mesh, which Green-Gauss with averaged face values is not.
 #include "assembly/boundary_conditions.hpp"
-#include "assembly/fields.hpp"
+#include "mesh/fields.hpp"
 #include "motion/grid_geometry.hpp"
 
 #include <array>

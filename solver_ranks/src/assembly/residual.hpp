@@ -3,7 +3,7 @@
 // Spatial residual R(q) = sum_f F_f (flux out of each cell through its faces, ALE form) and the
 // Green-Gauss gradients it reconstructs from. Drivers only: gather, call kernels, scatter.
 #include "assembly/boundary_conditions.hpp"
-#include "assembly/fields.hpp"
+#include "mesh/fields.hpp"
 #include "motion/grid_geometry.hpp"
 #include "numerics/roe_flux.hpp"
 

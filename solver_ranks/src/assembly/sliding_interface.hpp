@@ -23,7 +23,7 @@
 // reduction for all interfaces), and a piece whose two faces live on two ranks is computed
 // on both, from the same numbers, each adding its own cell's share.
 #include "assembly/boundary_conditions.hpp"
-#include "assembly/fields.hpp"
+#include "mesh/fields.hpp"
 #include "assembly/residual.hpp"
 #include "interface/interface_overlap.hpp"
 #include "motion/grid_geometry.hpp"

@@ -3,7 +3,7 @@
 // Collective set-up of a partitioned run: every rank holds the same global mesh (read by each
 // rank from the same file); rank 0 partitions it with METIS and broadcasts the parts, then each
 // rank keeps its local mesh and an MpiExchange for its halo.
-#include "assembly/fields.hpp"
+#include "mesh/fields.hpp"
 #include "mesh/partition.hpp"
 #include "parallel/mpi_exchange.hpp"
 

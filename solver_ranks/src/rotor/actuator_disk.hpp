@@ -16,7 +16,7 @@
 // and finds its cells again whenever the tilt changes. Solver units throughout (lengths / L,
 // speeds / c_inf).
 #include "assembly/cell_sources.hpp"
-#include "assembly/fields.hpp"
+#include "mesh/fields.hpp"
 #include "mesh/mesh.hpp"
 #include "motion/rigid_pose.hpp"
 #include "motion/turning_zones.hpp"

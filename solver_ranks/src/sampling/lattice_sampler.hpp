@@ -8,7 +8,7 @@
 // whole lattice summed over ranks and publishes its slab of z-planes (slab()). Values: speed
 // and u, v, w of the air in the inertial frame, u v w in body axes, p, and the Q-criterion
 // from the cell's velocity gradient, all in solver units.
-#include "assembly/fields.hpp"
+#include "mesh/fields.hpp"
 #include "mesh/mesh.hpp"
 #include "motion/rigid_pose.hpp"
 #include "numerics/eos.hpp"

@@ -12,7 +12,7 @@
 // Starting each step from q^n with each turning zone's disturbance of the free stream turned
 // with the zone removes that lag where it is exact and leaves a uniform stream (any wind) as it
 // is, bit for bit. The converged step does not depend on where it started.
-#include "assembly/fields.hpp"
+#include "mesh/fields.hpp"
 #include "mesh/mesh.hpp"
 #include "motion/rigid_pose.hpp"
 #include "numerics/eos.hpp"
