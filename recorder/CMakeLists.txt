@@ -1,6 +1,5 @@
 # SPDX-License-Identifier: MIT
-# recorder: MCAP library (src/, no DDS), DDS adapter (node/) and the `recorder` command (app/).
-add_subdirectory(src)
+# recorder: DDS adapter (node/) and the `recorder` command (app/); the MCAP library is common/mcap.
 foreach(dir node app)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt")
     add_subdirectory(${dir})

@@ -47,10 +47,7 @@ add_dependencies(flightsim_solver flightsim_solver_layers)
 target_include_directories(flightsim_solver PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(flightsim_solver PUBLIC flightsim::solver_numerics MPI::MPI_CXX PRIVATE Gmsh::gmsh METIS::metis flightsim::warnings)
 
-# Parametric aircraft and rotor geometry meshed with Gmsh (issue 4), a library of its own.
-if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/meshgen/CMakeLists.txt")
-  add_subdirectory(meshgen)
-endif()
+# Parametric aircraft and rotor geometry meshed with Gmsh (issue 4) is common/meshgen.
 
 # The flight: the step protocol written once (src/flight/flight_driver) over a port and a model;
 # the Euler solver's model with its rotor models. No DDS here.

@@ -5,7 +5,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "euler_angles.hpp"
+#include "frames/euler_angles.hpp"
 
 namespace flightsim::control {
 namespace {
@@ -43,7 +43,7 @@ void ControlCsv::write(const VehicleState& s, const ControlOutput& c, const std:
   for (int k = 0; k < 3; ++k) line += ',' + number(load ? load->moment_body_nm[k] : not_applicable);
   for (int k = 0; k < 3; ++k) line += ',' + number(s.position_m[k]);
   for (int k = 0; k < 3; ++k) line += ',' + number(s.velocity_m_s[k]);
-  const dynamics::EulerAngles e = dynamics::euler_angles(s.attitude);
+  const frames::EulerAngles e = frames::euler_angles(s.attitude);
   constexpr double deg = 180.0 / 3.14159265358979323846;
   for (const double a : {e.roll_rad, e.pitch_rad, e.yaw_rad}) line += ',' + number(a * deg);
   out_ << line << '\n';

@@ -8,7 +8,7 @@ namespace flightsim::control {
 
 FlightAngles flight_angles(const VehicleState& s) {
   FlightAngles f;
-  f.euler = dynamics::euler_angles(s.attitude);
+  f.euler = frames::euler_angles(s.attitude);
   // The yaw angle alone fixes the heading (R_y(ψ) x̂ = (cos ψ, 0, −sin ψ)), also when pitched.
   f.heading = Eigen::Vector3d(std::cos(f.euler.yaw_rad), 0.0, -std::sin(f.euler.yaw_rad));
   f.forward_speed_m_s = s.velocity_m_s.dot(f.heading);

@@ -14,7 +14,7 @@
 #include "bus/writer.hpp"
 #include "service/recording_gate.hpp"
 #include "dof_constraints.hpp"
-#include "euler_angles.hpp"
+#include "frames/euler_angles.hpp"
 #include "rigid_body_6dof.hpp"
 #include "wrench_sum.hpp"
 
@@ -34,7 +34,7 @@ BodyState initial_state(const scenario::InitialState& init) {
   BodyState s;
   s.position_m = {init.position_m[0], init.position_m[1], init.position_m[2]};
   s.velocity_m_s = {init.velocity_m_s[0], init.velocity_m_s[1], init.velocity_m_s[2]};
-  s.attitude = from_euler_angles({init.roll_rad, init.pitch_rad, init.yaw_rad});
+  s.attitude = frames::from_euler_angles({init.roll_rad, init.pitch_rad, init.yaw_rad});
   s.body_rates_rad_s = {init.body_rates_rad_s[0], init.body_rates_rad_s[1], init.body_rates_rad_s[2]};
   s.acceleration_m_s2.setZero();
   s.angular_acceleration_rad_s2.setZero();
@@ -88,7 +88,7 @@ class TrajectoryFile {
             "roll_deg,pitch_deg,yaw_deg\n";
   }
   void write(const BodyState& s) {
-    const EulerAngles e = euler_angles(s.attitude);
+    const frames::EulerAngles e = frames::euler_angles(s.attitude);
     constexpr double deg = 180.0 / 3.14159265358979323846;
     char line[640];
     std::snprintf(line, sizeof line,

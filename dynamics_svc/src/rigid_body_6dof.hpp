@@ -33,7 +33,7 @@
 
 #include "body_state.hpp"
 #include "dof_constraints.hpp"
-#include "euler_angles.hpp"
+#include "frames/euler_angles.hpp"
 #include "wrench_sum.hpp"
 
 namespace flightsim::dynamics {

@@ -174,7 +174,7 @@ std::optional<PreparedMesh> prepare_mesh(scenario::Scenario& s, const PrepareMes
   }
 #else
   (void)options;
-  throw MeshPreparationError("solver.euler.mesh_preset: this build has no mesh generator (solver_ranks/meshgen); "
+  throw MeshPreparationError("solver.euler.mesh_preset: this build has no mesh generator (common/meshgen); "
                              "set mesh_file to mesh aircraft " + aircraft_file + " yourself");
 #endif
 }

@@ -17,7 +17,7 @@ namespace flightsim::control::testing {
 struct Sample {
   double time_s;
   dynamics::BodyState state;
-  dynamics::EulerAngles euler;
+  frames::EulerAngles euler;
   ControlOutput control;
 };
 
@@ -40,7 +40,7 @@ inline std::vector<Sample> fly(const scenario::Scenario& s, const SimOptions& op
   dynamics::BodyState st;
   st.position_m = {s.initial.position_m[0], s.initial.position_m[1], s.initial.position_m[2]};
   st.velocity_m_s = {s.initial.velocity_m_s[0], s.initial.velocity_m_s[1], s.initial.velocity_m_s[2]};
-  st.attitude = dynamics::from_euler_angles({s.initial.roll_rad, s.initial.pitch_rad, s.initial.yaw_rad});
+  st.attitude = frames::from_euler_angles({s.initial.roll_rad, s.initial.pitch_rad, s.initial.yaw_rad});
   std::vector<RotorSetpoint> previous;
   for (const auto& r : s.aircraft.rotors) {
     RotorSetpoint sp;
@@ -63,7 +63,7 @@ inline std::vector<Sample> fly(const scenario::Scenario& s, const SimOptions& op
     v.acceleration_m_s2 = st.acceleration_m_s2;
     v.aero_force_inertial_n = st.attitude * load.force_body_n;
     ControlOutput c = controller.step(v);
-    Sample sample{st.time_s, st, dynamics::euler_angles(st.attitude), c};
+    Sample sample{st.time_s, st, frames::euler_angles(st.attitude), c};
     if (each) each(sample);
     out.push_back(std::move(sample));
     if (n == s.time.steps) break;

@@ -12,6 +12,7 @@
 #include "rigid_body_6dof.hpp"
 
 namespace fd = flightsim::dynamics;
+namespace ff = flightsim::frames;
 
 namespace {
 
@@ -25,7 +26,7 @@ fd::MassProperties top() {
 fd::BodyState spinning() {
   fd::BodyState s;
   s.body_rates_rad_s = {0.8, 1.3, -0.6};  // off every principal axis
-  s.attitude = fd::from_euler_angles({.roll_rad = 0.1, .pitch_rad = 0.2, .yaw_rad = 0.3});
+  s.attitude = ff::from_euler_angles({.roll_rad = 0.1, .pitch_rad = 0.2, .yaw_rad = 0.3});
   return s;
 }
 

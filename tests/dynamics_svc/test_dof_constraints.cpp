@@ -8,6 +8,7 @@
 #include "rigid_body_6dof.hpp"
 
 namespace fd = flightsim::dynamics;
+namespace ff = flightsim::frames;
 using fd::DofMode;
 
 namespace {
@@ -26,7 +27,7 @@ fd::Wrench busy_wrench() {
 fd::BodyState moving_state() {
   fd::BodyState s;
   s.position_m = {1.0, 2.0, 3.0};
-  s.attitude = fd::from_euler_angles({.roll_rad = 0.2, .pitch_rad = -0.1, .yaw_rad = 0.5});
+  s.attitude = ff::from_euler_angles({.roll_rad = 0.2, .pitch_rad = -0.1, .yaw_rad = 0.5});
   return s;
 }
 
@@ -113,7 +114,7 @@ TEST(DofConstraints, PrescribedRatesAreExactAndPositionsIntegrateThem) {
   // z is free: constant aerodynamic force 2.5 N on 12 kg.
   EXPECT_NEAR(s.position_m.z(), 0.5 * (2.5 / 12.0) * t * t, 1e-12);
   // Yaw about the body y axis, which stays the inertial y axis: ψ = 0.3 (t − dt/2).
-  const fd::EulerAngles e = fd::euler_angles(s.attitude);
+  const ff::EulerAngles e = ff::euler_angles(s.attitude);
   EXPECT_NEAR(e.yaw_rad, 0.3 * (t - 0.5 * dt), 1e-12);
   EXPECT_EQ(s.attitude.x(), 0.0);
   EXPECT_EQ(s.attitude.z(), 0.0);

@@ -12,7 +12,7 @@
 
 #include <Eigen/Geometry>
 
-namespace flightsim::dynamics {
+namespace flightsim::frames {
 
 struct EulerAngles {
   double roll_rad = 0.0;
@@ -24,4 +24,4 @@ struct EulerAngles {
 [[nodiscard]] EulerAngles euler_angles(const Eigen::Quaterniond& q);
 [[nodiscard]] Eigen::Quaterniond from_euler_angles(const EulerAngles& angles);
 
-}  // namespace flightsim::dynamics
+}  // namespace flightsim::frames

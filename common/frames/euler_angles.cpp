@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: MIT
-#include "euler_angles.hpp"
+#include "frames/euler_angles.hpp"
 
 #include <cmath>
 
-namespace flightsim::dynamics {
+namespace flightsim::frames {
 namespace {
 
 // Below this |cos θ| the roll and yaw formulas lose all accuracy (error ~ ε / |cos θ|)
@@ -36,4 +36,4 @@ Eigen::Quaterniond from_euler_angles(const EulerAngles& a) {
                             Eigen::AngleAxisd(a.roll_rad, Eigen::Vector3d::UnitX()));
 }
 
-}  // namespace flightsim::dynamics
+}  // namespace flightsim::frames
