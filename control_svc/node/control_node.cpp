@@ -20,7 +20,6 @@ namespace flightsim::control {
 namespace {
 using std::chrono::milliseconds;
 
-constexpr const char* dof_names[6] = {"x", "y", "z", "roll", "yaw", "pitch"};
 
 msg::RotorCommand to_msg(const RotorSetpoint& sp) {
   msg::RotorCommand rc;
@@ -64,9 +63,11 @@ msg::RotorCmd closed_loop_msg(std::int64_t step, double time_s, const ControlOut
   for (const auto& v : out.errors) t.errors().push_back(named(v.name, v.value));
   for (const auto& v : out.manipulated) t.manipulated().push_back(named(v.name, v.value));
   for (std::size_t k = 0; k < 6; ++k) {
-    const std::string name = std::string("dof.") + dof_names[k];
-    t.manipulated().push_back(named(name, static_cast<double>(out.dofs[k])));
-    t.manipulated().push_back(named(name + ".rate", out.prescribed[k]));
+    msg::DofCommand& d = cmd.dofs()[k];
+    d.mode(out.dofs[k] == scenario::DofMode::fixed        ? msg::DOF_FIXED
+           : out.dofs[k] == scenario::DofMode::prescribed ? msg::DOF_PRESCRIBED
+                                                           : msg::DOF_FREE);
+    d.rate(out.prescribed[k]);
   }
   return cmd;
 }

@@ -3,9 +3,9 @@
 // Closed-loop laws also read forces(n) of every rank (measured lift for the captive trim,
 // and the load column of control.csv): the ranks publish forces(n) before they wait for
 // rotor_cmd(n), so this adds no cycle. rotor_cmd(n) carries the mission's DOF modes for
-// the step n → n+1 in its telemetry (manipulated "dof.<x|y|z|roll|yaw|pitch>": 0 free,
-// 1 fixed, 2 prescribed, and "dof.<...>.rate"); dynamics_svc applies them when the scenario
-// has a mission. Phase changes and rotor stops go out as events.
+// the step n → n+1 (its typed `dofs`: free, fixed or prescribed at a rate, for x, y, z, roll,
+// yaw, pitch); dynamics_svc applies them when the scenario has a mission. Phase changes and
+// rotor stops go out as events.
 #pragma once
 
 #include <filesystem>

@@ -47,20 +47,13 @@ DofConstraints constraints(const scenario::DynamicsConfig& d) {
   return c;
 }
 
-// The mission's DOF modes for step n → n+1, from rotor_cmd(n)'s telemetry (control_node.hpp:
-// "dof.<name>" 0 free, 1 fixed, 2 prescribed; "dof.<name>.rate"). Absent names stay free.
+// The mission's DOF modes for step n → n+1, from rotor_cmd(n) (x, y, z, roll, yaw, pitch).
 DofConstraints mission_constraints(const msg::RotorCmd& cmd) {
-  constexpr const char* names[6] = {"x", "y", "z", "roll", "yaw", "pitch"};
   DofConstraints c;
-  for (const auto& v : cmd.telemetry().manipulated()) {
-    for (std::size_t k = 0; k < 6; ++k) {
-      const std::string name = std::string("dof.") + names[k];
-      if (v.name() == name) {
-        c.mode[k] = v.value() == 1.0 ? DofMode::fixed : v.value() == 2.0 ? DofMode::prescribed : DofMode::free;
-      } else if (v.name() == name + ".rate") {
-        c.prescribed_rate[k] = v.value();
-      }
-    }
+  for (std::size_t k = 0; k < 6; ++k) {
+    const msg::DofCommand& d = cmd.dofs()[k];
+    c.mode[k] = d.mode() == msg::DOF_FIXED ? DofMode::fixed : d.mode() == msg::DOF_PRESCRIBED ? DofMode::prescribed : DofMode::free;
+    c.prescribed_rate[k] = d.rate();
   }
   return c;
 }
