@@ -11,14 +11,13 @@ add_library(flightsim_meshgen STATIC
   src/meshgen/mesh_request.cpp
   src/meshgen/model_tools.cpp
   src/meshgen/naca4.cpp
-  src/meshgen/naming.cpp
   src/meshgen/occ_body.cpp
   src/meshgen/occ_rotor.cpp
   src/meshgen/rotor_geometry.cpp)
 add_library(flightsim::meshgen ALIAS flightsim_meshgen)
 target_include_directories(flightsim_meshgen PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_compile_features(flightsim_meshgen PUBLIC cxx_std_20)
-target_link_libraries(flightsim_meshgen PUBLIC flightsim::scenario PRIVATE Gmsh::gmsh flightsim::warnings)
+target_link_libraries(flightsim_meshgen PUBLIC flightsim::scenario flightsim::mesh_naming PRIVATE Gmsh::gmsh flightsim::warnings)
 
 # flightsim_mesh AIRCRAFT.yaml --preset coarse --out FILE.msh [--blades|--no-blades]
 add_executable(flightsim_mesh app/flightsim_mesh_main.cpp)

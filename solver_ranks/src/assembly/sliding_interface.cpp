@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "assembly/sliding_interface.hpp"
 
+#include "mesh_naming/naming.hpp"
+
 #include "mesh/raw_mesh.hpp"
 #include "numerics/muscl.hpp"
 #include "numerics/roe_flux.hpp"
@@ -16,18 +18,15 @@ namespace flightsim::solver {
 
 namespace {
 
-constexpr std::string_view prefix = "interface_";
 constexpr std::uint32_t not_here = 0xffffffffu;  // as SlidingInterfaces::not_here
 
-// "interface_<R>_inner" -> (R, true); "interface_<R>_outer" -> (R, false).
+// "interface_<R>_inner" -> (R, true); "interface_<R>_outer" -> (R, false) (mesh_naming).
 bool split_name(const std::string& patch, std::string& rotor, bool& inner) {
-  for (const auto& [suffix, is_inner] : {std::pair{std::string_view("_inner"), true}, {std::string_view("_outer"), false}})
-    if (patch.size() > prefix.size() + suffix.size() && patch.starts_with(prefix) && patch.ends_with(suffix)) {
-      rotor = patch.substr(prefix.size(), patch.size() - prefix.size() - suffix.size());
-      inner = is_inner;
-      return true;
-    }
-  return false;
+  const mesh_naming::GroupName g = mesh_naming::parse_surface_group(patch);
+  if (g.role != mesh_naming::GroupRole::interface_inner && g.role != mesh_naming::GroupRole::interface_outer) return false;
+  rotor = g.rotor;
+  inner = g.role == mesh_naming::GroupRole::interface_inner;
+  return true;
 }
 
 // The zone of a patch's cells over all ranks; throws if it has no face or several zones.

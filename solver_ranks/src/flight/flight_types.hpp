@@ -5,10 +5,10 @@
 // of named parts. The port converts samples to and from these; the models convert them to
 // solver units. No DDS and no numerics here.
 #include "motion/rigid_pose.hpp"
+#include "numerics/units.hpp"
 #include "numerics/vec3.hpp"
 
 #include <cstdint>
-#include <numbers>
 #include <string>
 
 namespace flightsim::solver {
@@ -40,6 +40,5 @@ struct PartLoad {
   Vec3 force_body_n{}, moment_body_nm{}, force_inertial_n{}, moment_inertial_nm{};
 };
 
-inline constexpr double rpm_to_rad_s(double rpm) noexcept { return rpm * 2.0 * std::numbers::pi / 60.0; }
 
 }  // namespace flightsim::solver

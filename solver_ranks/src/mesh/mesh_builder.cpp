@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "mesh/mesh_builder.hpp"
 
+#include "mesh_naming/naming.hpp"
+
 #include "mesh/polygon_geometry.hpp"
 #include "mesh/rcm.hpp"
 
@@ -136,9 +138,10 @@ std::vector<ZoneIdx> node_zones(const Mesh& mesh) {
 }
 
 bool boundary_kind_from_name(const std::string& name, BoundaryKind& kind) {
-  if (name.rfind("wall", 0) == 0) return kind = BoundaryKind::wall, true;
-  if (name.rfind("farfield", 0) == 0) return kind = BoundaryKind::farfield, true;
-  if (name.rfind("interface", 0) == 0) return kind = BoundaryKind::interface, true;
+  namespace names = mesh_naming;
+  if (name.starts_with(names::wall_prefix)) return kind = BoundaryKind::wall, true;
+  if (name.starts_with(names::farfield_name)) return kind = BoundaryKind::farfield, true;
+  if (name.starts_with(names::interface_prefix)) return kind = BoundaryKind::interface, true;
   return false;
 }
 

@@ -84,7 +84,7 @@ class SpinningRotors {
   };
   static ZoneIdx tilt_zone_of(const Mesh& mesh, const std::string& rotor) {
     for (std::size_t k = 0; k < mesh.zones.size(); ++k)
-      if (mesh.zones[k] == "tilt_" + rotor) return static_cast<ZoneIdx>(k);
+      if (mesh.zones[k] == mesh_naming::tilt_zone_name(rotor)) return static_cast<ZoneIdx>(k);
     throw MeshError("tilting rotor \"" + rotor + "\": no zone tilt_" + rotor + " in the mesh (its nacelle)");
   }
   std::vector<RigidPose> poses_;  // one per mesh zone

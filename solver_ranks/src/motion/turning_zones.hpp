@@ -4,6 +4,8 @@
 // rotor (Mesh::zones "rotor_<R>") and the zones' poses at time t, each the body's pose composed
 // with the rotor's turn (motion/rigid_pose.hpp turned_about).
 #include "mesh/mesh.hpp"
+#include "mesh_naming/naming.hpp"
+#include "numerics/units.hpp"
 #include "motion/rigid_pose.hpp"
 
 #include <optional>
@@ -39,8 +41,8 @@ struct TurningZone {
   std::vector<TurningZone> out;
   for (const RotorTurn& r : rotors)
     for (std::size_t k = 0; k < mesh.zones.size(); ++k)
-      if (mesh.zones[k] == "rotor_" + r.name)
-        out.push_back({static_cast<ZoneIdx>(k), r.hub, r.axis, r.spin * r.rpm * 2.0 * 3.14159265358979323846 / 60.0 * time_unit_s});
+      if (mesh.zones[k] == mesh_naming::rotor_zone_name(r.name))
+        out.push_back({static_cast<ZoneIdx>(k), r.hub, r.axis, r.spin * rpm_to_rad_s(r.rpm) * time_unit_s});
   return out;
 }
 

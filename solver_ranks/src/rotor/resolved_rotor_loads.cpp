@@ -2,13 +2,11 @@
 #include "rotor/resolved_rotor_loads.hpp"
 
 #include "mesh/raw_mesh.hpp"
+#include "mesh_naming/naming.hpp"
 
 namespace flightsim::solver {
 
-bool is_rotor_wall(const std::string& patch, const std::string& rotor) {
-  const std::string prefix = "wall_" + rotor;
-  return patch.starts_with(prefix) && (patch.size() == prefix.size() || patch[prefix.size()] == '_');
-}
+bool is_rotor_wall(const std::string& patch, const std::string& rotor) { return mesh_naming::is_rotor_wall(patch, rotor); }
 
 std::vector<RotorLoad> resolved_rotor_loads(const Mesh& mesh, std::span<const PatchForce> forces,
                                             std::span<const ResolvedRotor> rotors) {

@@ -2,6 +2,7 @@
 #include "flight/rotor_models/resolved_rotors.hpp"
 
 #include "assembly/sliding_interface.hpp"
+#include "mesh_naming/naming.hpp"
 #include "scenario/scenario.hpp"
 
 #include <algorithm>
@@ -51,13 +52,13 @@ ResolvedRotors::ResolvedRotors(ResolvedRotorSetup setup, FlowRun& run, const Rig
       tilt_(setup_.rotors.size(), 0.0) {
   // The solver's pose (the body axes of the wall loads) is its first zone's.
   const std::string& first = run.mesh().zones.front();
-  if (first.starts_with("rotor_") || first.starts_with("tilt_"))
+  if (mesh_naming::rotor_of_zone(first) || mesh_naming::tilting_rotor_of_zone(first))
     throw MeshError("resolved rotors: the mesh's first volume group is \"" + first +
                     "\"; it must be the body's zone (the one that does not turn)");
   std::vector<InterfaceAxis> axes;
   for (const RotorTurn& r : setup_.rotors) {
     axes.push_back({r.name, r.hub, r.axis});
-    if (r.tilt) axes.push_back({"tilt_" + r.name, r.tilt->pivot, r.tilt->axis});
+    if (r.tilt) axes.push_back({mesh_naming::tilt_zone_name(r.name), r.tilt->pivot, r.tilt->axis});
   }
   FlowSolver& solver = run.solver();
   solver.set_interfaces(axes, setup_.conservative);
