@@ -19,11 +19,13 @@ set(layer_flight 7)
 set(layer_bridge 8)
 set(layer_fixture 8)
 # Project libraries outside the solver, per folder ("flightsim/msg/..." are the IDL types;
-# mesh_naming is the header-only naming contract meshgen writes).
+# mesh_naming is the header-only naming contract meshgen writes, solver_params the parameter
+# structs the scenario holds).
 set(outside_mesh mesh_naming)
 set(outside_motion mesh_naming)
 set(outside_assembly mesh_naming)
 set(outside_rotor mesh_naming)
+set(outside_time solver_params)
 set(outside_flight scenario mesh_naming)
 set(outside_fixture scenario)
 set(outside_bridge scenario bus service util flightsim)

@@ -15,8 +15,8 @@ namespace flightsim::scenario {
 
 // What a user may change on the command line without editing the file.
 struct LoadOptions {
-  std::string tier;               // a tier of the file's `tiers:` section; empty: the file as written
-  std::vector<std::string> sets;  // `key.path=value`, applied after the tier, validated as the file is
+  std::string tier{};             // a tier of the file's `tiers:` section; empty: the file as written
+  std::vector<std::string> sets{};  // `key.path=value`, applied after the tier, validated as the file is
 };
 
 // Reads `file` and the aircraft file its `aircraft:` key names (relative to `file`), or an

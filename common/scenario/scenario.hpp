@@ -5,6 +5,7 @@
 // Every struct compares memberwise (operator==), so a round trip can be checked whole.
 #pragma once
 
+#include "solver_params/dual_time_params.hpp"
 #include <array>
 #include <cstdint>
 #include <filesystem>
@@ -105,9 +106,9 @@ struct EulerConfig {
                                     // a relative path is taken from the scenario file's folder
   Reconstruction reconstruction = Reconstruction::limited;
   Gradients gradients = Gradients::least_squares;
-  double cfl = 2.5;                 // pseudo-time CFL of the inner iterations
-  int max_inner = 20;               // inner iterations per physical step, at most
-  double tolerance = 1e-3;          // inner residual drop that ends a step
+  // cfl, max_inner and tolerance of the inner iterations (the solver's struct and defaults;
+  // the file may set those three).
+  solver::DualTimeParams dual_time{};
   int output_every = 0;             // VTU/PVTU every K steps (0: none)
   int checkpoint_every = 0;         // checkpoint every K steps (0: none)
   // Instead of mesh_file: coarse | medium | fine. The launcher meshes the aircraft with that

@@ -212,9 +212,9 @@ std::string to_resolved_yaml(const Scenario& s) {
   text(out, "mesh_file", s.solver.euler.mesh_file.string());
   enumeration(out, "reconstruction", s.solver.euler.reconstruction);
   enumeration(out, "gradients", s.solver.euler.gradients);
-  number(out, "cfl", s.solver.euler.cfl);
-  out << YAML::Key << "max_inner" << YAML::Value << s.solver.euler.max_inner;
-  number(out, "tolerance", s.solver.euler.tolerance);
+  number(out, "cfl", s.solver.euler.dual_time.cfl);
+  out << YAML::Key << "max_inner" << YAML::Value << s.solver.euler.dual_time.max_inner;
+  number(out, "tolerance", s.solver.euler.dual_time.tolerance);
   out << YAML::Key << "output_every" << YAML::Value << s.solver.euler.output_every;
   out << YAML::Key << "checkpoint_every" << YAML::Value << s.solver.euler.checkpoint_every;
   if (!s.solver.euler.mesh_preset.empty()) text(out, "mesh_preset", s.solver.euler.mesh_preset);

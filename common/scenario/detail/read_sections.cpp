@@ -90,9 +90,9 @@ void read_solver(const Field& field, SolverConfig& solver) {
       if (p.is_relative() && f->source) p = std::filesystem::absolute(f->source->path).parent_path() / p;
       solver.euler.mesh_file = p.lexically_normal();
     }
-    (void)euler.number("cfl", solver.euler.cfl, Range::positive());
-    (void)euler.integer("max_inner", solver.euler.max_inner, 1, 100000);
-    (void)euler.number("tolerance", solver.euler.tolerance, Range::positive());
+    (void)euler.number("cfl", solver.euler.dual_time.cfl, Range::positive());
+    (void)euler.integer("max_inner", solver.euler.dual_time.max_inner, 1, 100000);
+    (void)euler.number("tolerance", solver.euler.dual_time.tolerance, Range::positive());
     (void)euler.integer("output_every", solver.euler.output_every, 0, 1 << 30);
     (void)euler.integer("checkpoint_every", solver.euler.checkpoint_every, 0, 1 << 30);
     if (euler.text("mesh_preset", solver.euler.mesh_preset) && solver.euler.mesh_preset != "coarse" &&

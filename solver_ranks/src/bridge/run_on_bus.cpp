@@ -34,7 +34,7 @@ int run_on_bus(const scenario::Scenario& s, const util::ProcessOptions& opt, int
   // The viewer's aircraft: rank 0 reads the whole mesh like every rank, before it is partitioned.
   const WallSurface surface = rank == 0 ? wall_surface(mesh) : WallSurface{};
   FlowRun run(std::move(mesh), MPI_COMM_WORLD, scheme_of(e),
-              DualTimeParams{.cfl = e.cfl, .max_inner = e.max_inner, .tolerance = e.tolerance},
+              e.dual_time,
               BoundaryData{{1.0, scales.speed_to_nondim(s.wind.velocity_m_s[0]),
                             scales.speed_to_nondim(s.wind.velocity_m_s[1]),
                             scales.speed_to_nondim(s.wind.velocity_m_s[2]), scales.p_inf()}},

@@ -37,7 +37,7 @@ TEST_F(Overrides, SetReplacesAValueAndCreatesMissingSections) {
   const Scenario s = load_scenario(file, {.sets = {"solver.ranks=4", "solver.euler.max_inner=7", "time.steps=3",
                                                    "mission.phases.1.altitude_m=2.5", "wind.velocity_m_s=[1, 0, 0]"}});
   EXPECT_EQ(s.solver.ranks, 4);
-  EXPECT_EQ(s.solver.euler.max_inner, 7);
+  EXPECT_EQ(s.solver.euler.dual_time.max_inner, 7);
   EXPECT_EQ(s.time.steps, 3);
   EXPECT_EQ(s.mission.phases[1].altitude_m, 2.5);
   EXPECT_EQ(s.mission.phases[0].altitude_m, 1.0);
