@@ -36,12 +36,12 @@ void add_viewer_options(CLI::App& app, ViewerConfig& c, ViewerOptionText& t) {
   app.add_option("--camera", t.camera, "chase, side or top")->capture_default_str()->check(CLI::IsMember({"chase", "side", "top"}));
   app.add_option("--camera-distance", c.camera_distance_m, "camera distance in m (0: 3 x reference length)")->capture_default_str();
   app.add_option("--iso", t.iso,
-                 "isosurface quantity=value[,colour_by[,min,max[,opacity]]], repeatable; replaces the defaults "
-                 "q_criterion=0.01,speed,0,50 and speed=25,p,0.6,0.8,0.35");
+                 "isosurface quantity=value[,colour_by[,min,max[,opacity]]], repeatable; replaces the scenario's "
+                 "(viewer.iso_surfaces)");
   app.add_option("--plane", t.plane, "contour and vector plane normal: x, y, z or none")->capture_default_str()->check(CLI::IsMember({"x", "y", "z", "none"}));
   app.add_option("--plane-offset", c.plane.offset_m, "plane position along its normal, body axes, m")->capture_default_str();
   app.add_option("--plane-quantity", c.plane.quantity, "quantity on the plane")->capture_default_str();
-  app.add_option("--plane-range", t.plane_range, "colour range min,max of the plane (default 0,50)");
+  app.add_option("--plane-range", t.plane_range, "colour range min,max of the plane (default: the scenario's)");
   app.add_option("--vector-stride", c.plane.vector_stride, "a velocity vector every n lattice points (0: none)")->capture_default_str();
   app.add_option("--chart-window", c.chart_window_s, "strip chart window, s")->capture_default_str();
   app.add_flag("!--no-hud", c.hud, "no HUD text and strip charts");
@@ -53,8 +53,8 @@ void add_viewer_options(CLI::App& app, ViewerConfig& c, ViewerOptionText& t) {
 }
 
 void finish_viewer_options(const ViewerOptionText& t, ViewerConfig& c, EglPlatform& platform) {
-  c.camera = t.camera == "side" ? CameraMode::side : t.camera == "top" ? CameraMode::top : CameraMode::chase;
-  c.plane.normal = t.plane == "x" ? PlaneAxis::x : t.plane == "y" ? PlaneAxis::y : t.plane == "none" ? PlaneAxis::none : PlaneAxis::z;
+  c.camera = camera_mode(t.camera);
+  c.plane.normal = plane_axis(t.plane);
   platform = t.egl == "surfaceless" ? EglPlatform::surfaceless : t.egl == "device" ? EglPlatform::device : EglPlatform::automatic;
   if (!t.plane_range.empty()) {
     const auto parts = split(t.plane_range, ',');
@@ -85,26 +85,10 @@ void apply_scenario_viewer(const scenario::ViewerSettings& v, const CLI::App& ap
   if (unset("--fps")) c.fps = v.fps;
   if (unset("--codec")) c.codec = v.codec;
   if (unset("--every")) c.render_every = v.render_every;
-  if (unset("--camera"))
-    c.camera = v.camera == "side" ? CameraMode::side : v.camera == "top" ? CameraMode::top : CameraMode::chase;
+  if (unset("--camera")) c.camera = camera_mode(v.camera);
   if (unset("--camera-distance")) c.camera_distance_m = v.camera_distance_m;
-  if (unset("--iso")) {
-    c.iso_layers.clear();
-    for (const scenario::ViewerIsoSurface& s : v.iso_surfaces) {
-      IsoLayerConfig layer;
-      layer.quantity = s.quantity;
-      layer.value = static_cast<float>(s.value);
-      layer.colour_by = s.colour_by;
-      layer.colour_range = {static_cast<float>(s.colour_range[0]), static_cast<float>(s.colour_range[1])};
-      layer.opacity = static_cast<float>(s.opacity);
-      c.iso_layers.push_back(layer);
-    }
-  }
-  if (unset("--plane"))
-    c.plane.normal = v.plane.normal == "x"    ? PlaneAxis::x
-                     : v.plane.normal == "y"  ? PlaneAxis::y
-                     : v.plane.normal == "none" ? PlaneAxis::none
-                                                : PlaneAxis::z;
+  if (unset("--iso")) c.iso_layers = iso_layers(v.iso_surfaces);
+  if (unset("--plane")) c.plane.normal = plane_axis(v.plane.normal);
   if (unset("--plane-offset")) c.plane.offset_m = static_cast<float>(v.plane.offset_m);
   if (unset("--plane-quantity")) c.plane.quantity = v.plane.quantity;
   if (unset("--plane-range"))

@@ -16,8 +16,8 @@ namespace flightsim::viewer {
 
 struct ViewerOptionText {
   std::vector<std::string> iso;       // quantity=value[,colour_by[,min,max[,opacity]]]
-  std::string camera = "chase";
-  std::string plane = "z";
+  std::string camera = default_settings().camera;
+  std::string plane = default_settings().plane.normal;
   std::string plane_range;            // min,max
   std::string egl = "auto";
 };

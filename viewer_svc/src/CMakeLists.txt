@@ -9,4 +9,5 @@ add_library(flightsim_viewer_core STATIC
   marching_cubes_table.cpp)
 add_library(flightsim::viewer_core ALIAS flightsim_viewer_core)
 target_include_directories(flightsim_viewer_core PUBLIC "${PROJECT_SOURCE_DIR}")
-target_link_libraries(flightsim_viewer_core PRIVATE flightsim::warnings)
+# The picture's settings and defaults are the scenario's (viewer_config.hpp).
+target_link_libraries(flightsim_viewer_core PUBLIC flightsim::scenario PRIVATE flightsim::warnings)
