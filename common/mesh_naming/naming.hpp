@@ -7,6 +7,10 @@
 //                        rotor_<R>            the zone of rotor <R>, turning about the rotor's axis
 //                        tilt_<R>             optional: rotor <R>'s nacelle, turning about its tilt
 //                                             axis and holding rotor_<R> (zone tree body -> tilt -> spin)
+//                        pitch_<R>_<k>        optional: blade k of rotor <R> (k = 0..N-1, at azimuth
+//                                             2 pi k / N of blade_axes.hpp) in a cylinder about its
+//                                             pitch axis, turning by the blade's pitch inside rotor_<R>
+//                                             (zone tree body -> tilt -> spin -> pitch)
 //   2-D groups (faces)   farfield*            far-field boundary (in `body`)
 //                        wall_body*           aircraft surface (in `body`)
 //                        wall_<R>*            blades and hub of rotor <R> (in `rotor_<R>`)
@@ -14,6 +18,9 @@
 //                        interface_<R>_outer  parent zone side of the same surface (in `body`, or in
 //                                             `tilt_<R>` when the rotor tilts)
 //                        interface_tilt_<R>_inner / _outer  the tilt zone's interface (in `tilt_<R>` / `body`)
+//                        interface_pitch_<R>_<k>_inner / _outer  a pitch zone's interface (in
+//                                             `pitch_<R>_<k>` / `rotor_<R>`); that blade's walls are
+//                                             wall_<R>_blade<k> (in `pitch_<R>_<k>`)
 // <R> is the rotor's name from the aircraft file (FLU, left, ...). The two interface groups of
 // a rotor cover the same surface of revolution (cylinder side and both caps) but are meshed
 // independently: no node is shared between zones. Every boundary face of a zone is in exactly
@@ -47,6 +54,14 @@ inline std::string joined(std::string_view a, std::string_view b, std::string_vi
 [[nodiscard]] inline std::string rotor_zone_name(std::string_view rotor) { return detail::joined("rotor_", rotor); }
 // tilt_<R>, also its interfaces' infix (interface_tilt_<R>_inner).
 [[nodiscard]] inline std::string tilt_zone_name(std::string_view rotor) { return detail::joined("tilt_", rotor); }
+// pitch_<R>_<k>, also its interfaces' infix (interface_pitch_<R>_<k>_inner).
+[[nodiscard]] inline std::string pitch_zone_name(std::string_view rotor, int blade) {
+  return detail::joined("pitch_", rotor, detail::joined("_", std::to_string(blade)));
+}
+// The walls of blade k in its pitch zone (a rotor wall: is_rotor_wall holds).
+[[nodiscard]] inline std::string pitched_blade_wall_name(std::string_view rotor, int blade) {
+  return detail::joined("wall_", rotor, detail::joined("_blade", std::to_string(blade)));
+}
 [[nodiscard]] inline std::string rotor_wall_name(std::string_view rotor) { return detail::joined("wall_", rotor); }
 [[nodiscard]] inline std::string interface_inner_name(std::string_view rotor) {
   return detail::joined("interface_", rotor, "_inner");
@@ -91,6 +106,24 @@ struct GroupName {
 [[nodiscard]] inline std::optional<std::string> tilting_rotor_of_zone(std::string_view name) {
   if (detail::starts(name, "tilt_") && name.size() > 5) return std::string(name.substr(5));
   return std::nullopt;
+}
+
+// The rotor and blade of a pitch zone's 3-D group ("pitch_<R>_<k>" -> {R, k}), nullopt otherwise.
+struct PitchedBlade {
+  std::string rotor;
+  int blade = 0;
+};
+[[nodiscard]] inline std::optional<PitchedBlade> pitched_blade_of_zone(std::string_view name) {
+  if (!detail::starts(name, "pitch_")) return std::nullopt;
+  const std::string_view rest = name.substr(6);
+  const std::size_t cut = rest.rfind('_');
+  if (cut == std::string_view::npos || cut == 0 || cut + 1 == rest.size()) return std::nullopt;
+  int k = 0;
+  for (const char c : rest.substr(cut + 1)) {
+    if (c < '0' || c > '9' || k > 9999) return std::nullopt;
+    k = 10 * k + (c - '0');
+  }
+  return PitchedBlade{std::string(rest.substr(0, cut)), k};
 }
 
 }  // namespace flightsim::mesh_naming

@@ -138,6 +138,10 @@ struct ResolvedRotorConfig {
   double turn_per_substep_deg = 5.0;
   int substeps = 0;                 // per flight step; 0: from turn_per_substep_deg
   bool conservative = false;        // fluxes per overlap piece instead of eq. (4) ghost states
+  // Each blade in a pitch zone that turns by the command's collective and cyclic every substep
+  // (meshed by the launcher with mesh_preset; a mesh_file must then hold pitch_<R>_<k> zones).
+  // false: the blades stay at the aircraft's collective_rad as meshed.
+  bool blade_pitch = true;
 
   bool operator==(const ResolvedRotorConfig&) const = default;
 };

@@ -229,6 +229,7 @@ std::string to_resolved_yaml(const Scenario& s) {
   number(out, "turn_per_substep_deg", s.solver.resolved.turn_per_substep_deg);
   out << YAML::Key << "substeps" << YAML::Value << s.solver.resolved.substeps;
   boolean(out, "conservative", s.solver.resolved.conservative);
+  boolean(out, "blade_pitch", s.solver.resolved.blade_pitch);
   out << YAML::EndMap << YAML::EndMap;
 
   out << YAML::Key << "bus" << YAML::Value << YAML::BeginMap;

@@ -133,7 +133,8 @@ std::optional<PreparedMesh> prepare_mesh(scenario::Scenario& s, const PrepareMes
   namespace mg = flightsim::meshgen;
   const bool disks = s.solver.rotor_model == scenario::RotorModel::actuator_disk;
   try {
-    mg::MeshRequest req = mg::aircraft_mesh_request(s.aircraft, mg::parse_preset(euler.mesh_preset), {.resolved = !disks});
+    const mg::RotorZoneOptions rotors{.resolved = !disks, .pitch_zones = !disks && s.solver.resolved.blade_pitch};
+    mg::MeshRequest req = mg::aircraft_mesh_request(s.aircraft, mg::parse_preset(euler.mesh_preset), rotors);
     if (disks) req = mg::conformal(req);
     if (options.say)
       options.say("meshing " + s.aircraft.name + ", " + euler.mesh_preset + (disks ? " (actuator disks)" : " (resolved blades)") +

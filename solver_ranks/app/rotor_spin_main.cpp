@@ -10,6 +10,9 @@
 //          [--inner-start turned|previous] [--within-bemt F]
 //          [--blade-size-m H] [--interface-size-m H] [--cap-clearance-chords C]  (mesh studies; the
 //          preset's sizes and 0.5 root chords from the blades to the zone's caps otherwise)
+//          [--pitch-zones [--collective-deg C] [--cyclic-lateral-deg A] [--cyclic-longitudinal-deg B]]
+//          (each blade in a pitch zone, turned to theta(psi) = C + A cos psi + B sin psi; the
+//          aircraft file's collective and no cyclic otherwise)
 #include "flight/captive_port.hpp"
 #include "flight/flight_driver.hpp"
 #include "flight/flow_flight.hpp"
@@ -53,7 +56,8 @@ int spin(int argc, char** argv, int rank) {
   std::string aircraft_file, out_dir, preset = "coarse", rotor;
   double revolutions = 1.0;
   int steps_per_rev = 180, output_every = 30, inner = 4;
-  bool conservative = false;
+  bool conservative = false, pitch_zones = false;
+  double collective_deg = std::nan(""), cyclic_lateral_deg = 0.0, cyclic_longitudinal_deg = 0.0;
   double blade_size_m = 0.0, interface_size_m = 0.0, cap_clearance_chords = 0.5, within_bemt = 0.0;
   std::string reconstruction = "limited", start = "still", inner_start = "turned";
   app.add_option("aircraft", aircraft_file, "aircraft file (YAML)")->required();
@@ -80,21 +84,31 @@ int spin(int argc, char** argv, int rank) {
   app.add_option("--within-bemt", within_bemt,
                  "exit 1 unless the thrust, the mean over the last revolution, is within this fraction of BEMT's")
       ->check(CLI::PositiveNumber);
+  app.add_flag("--pitch-zones", pitch_zones, "each blade in its own pitch zone, turned by the pitch below");
+  app.add_option("--collective-deg", collective_deg, "blade pitch at 0.75 R (deg; with --pitch-zones)");
+  app.add_option("--cyclic-lateral-deg", cyclic_lateral_deg, "cos psi amplitude (deg, psi 0 aft; with --pitch-zones)");
+  app.add_option("--cyclic-longitudinal-deg", cyclic_longitudinal_deg, "sin psi amplitude (deg; with --pitch-zones)");
   app.add_option("--start", start, "starting flow: still air, or each rotor's momentum-theory slipstream")
       ->check(CLI::IsMember({"still", "slipstream"}));
   try {
     app.parse(argc, argv);
+    if (!pitch_zones && (!std::isnan(collective_deg) || cyclic_lateral_deg != 0.0 || cyclic_longitudinal_deg != 0.0))
+      throw CLI::ValidationError("--collective-deg and the cyclic need --pitch-zones");
   } catch (const CLI::ParseError& e) {
     return rank == 0 ? app.exit(e) : (e.get_exit_code() == 0 ? 0 : 2);
   }
   const auto aircraft = mg::load_aircraft_file(aircraft_file);
+  const mg::RotorZoneOptions zone_options{.resolved = true, .clearance_chords = cap_clearance_chords, .pitch_zones = pitch_zones};
+  constexpr double deg = std::numbers::pi / 180.0;
+  // The blades' pitch at 0.75 R as flown: the command's, else the aircraft file's (as meshed).
+  const auto flown_collective = [&](double meshed) { return std::isnan(collective_deg) ? meshed : collective_deg * deg; };
   mg::MeshRequest req;
   if (rotor.empty()) {
-    req = mg::aircraft_mesh_request(aircraft, mg::parse_preset(preset), {.resolved = true, .clearance_chords = cap_clearance_chords});
+    req = mg::aircraft_mesh_request(aircraft, mg::parse_preset(preset), zone_options);
   } else {
     const auto it = std::find_if(aircraft.rotors.begin(), aircraft.rotors.end(), [&](const auto& r) { return r.name == rotor; });
     if (it == aircraft.rotors.end()) throw std::invalid_argument("no rotor '" + rotor + "' in " + aircraft_file);
-    req = mg::single_rotor_mesh_request(*it, mg::parse_preset(preset), {.resolved = true, .clearance_chords = cap_clearance_chords});
+    req = mg::single_rotor_mesh_request(*it, mg::parse_preset(preset), zone_options);
   }
   if (blade_size_m > 0.0) req.sizes.blade_m = blade_size_m;
   if (interface_size_m > 0.0) req.sizes.interface_m = interface_size_m;
@@ -107,7 +121,7 @@ int spin(int argc, char** argv, int rank) {
         fs::read_polar_csv(fs::find_polar_file(spec.airfoil, aircraft.source_file, {FLIGHTSIM_AIRFOIL_DIR}));
     const fs::HoverRotor hr{.blades = spec.blades, .radius = spec.radius_m, .root_cutout = spec.root_cutout,
                             .root_chord = spec.root_chord_m, .tip_chord = spec.tip_chord_m,
-                            .collective = spec.collective_rad, .twist = spec.twist_rad, .polar = &polar};
+                            .collective = flown_collective(spec.collective_rad), .twist = spec.twist_rad, .polar = &polar};
     bemt_thrust.push_back(
         fs::hover_bemt(hr, fs::ReferenceScales{}.rho_kg_m3, fs::rpm_to_rad_s(spec.hover_rpm)).thrust);
   }
@@ -129,14 +143,16 @@ int spin(int argc, char** argv, int rank) {
 
   // The rotors of the request, turning at their hover rpm: the flight driver's resolved rotor
   // model, one solver step per flight step, through a captive port.
-  fs::ResolvedRotorSetup rotor_setup{.substeps = 1, .conservative = conservative};
+  fs::ResolvedRotorSetup rotor_setup{.substeps = 1, .conservative = conservative, .blade_pitch = pitch_zones};
   std::vector<fs::RotorCommand> commands;
   std::vector<std::string> names;
   double omega_max = 0.0;  // rad/s
   for (const auto& z : req.rotors) {
     const fs::Vec3 hub{z.hub_m[0], z.hub_m[1], z.hub_m[2]}, axis{z.axis[0], z.axis[1], z.axis[2]};
     rotor_setup.rotors.push_back({z.name, hub, (1.0 / fs::norm(axis)) * axis, z.spin >= 0 ? 1 : -1});
-    commands.push_back({.rpm = z.hover_rpm});
+    rotor_setup.rotors.back().pitch = fs::BladePitch{z.blade.blades, z.blade.collective_rad};
+    commands.push_back({.rpm = z.hover_rpm, .collective_rad = flown_collective(z.blade.collective_rad),
+                        .cyclic_lateral_rad = cyclic_lateral_deg * deg, .cyclic_longitudinal_rad = cyclic_longitudinal_deg * deg});
     names.push_back(z.name);
     omega_max = std::max(omega_max, std::abs(fs::rpm_to_rad_s(z.hover_rpm)));
   }

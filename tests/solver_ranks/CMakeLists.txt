@@ -174,6 +174,12 @@ if(TARGET flightsim::meshgen)
     SOURCES interface/test_tilting_zone.cpp
     LIBS flightsim::solver flightsim::meshgen flightsim_solver_test_support
     LABELS verification)
+  add_library(flightsim_pitch_rotor_mesh STATIC interface/pitch_rotor_mesh.cpp)
+  target_link_libraries(flightsim_pitch_rotor_mesh PUBLIC flightsim::solver PRIVATE flightsim::meshgen flightsim::warnings)
+  flightsim_add_gtest(test_solver_blade_pitch
+    SOURCES interface/test_blade_pitch.cpp
+    LIBS flightsim::solver flightsim::meshgen flightsim_pitch_rotor_mesh flightsim_solver_test_support
+    LABELS verification)
   flightsim_add_gtest(test_solver_resolved_loads
     SOURCES rotor/test_resolved_loads.cpp
     LIBS flightsim::solver flightsim::meshgen flightsim_solver_test_support)

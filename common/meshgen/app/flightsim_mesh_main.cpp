@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// flightsim_mesh AIRCRAFT.yaml --preset coarse --out FILE.msh [--blades|--no-blades] [--sliding-zones]
+// flightsim_mesh AIRCRAFT.yaml --preset coarse --out FILE.msh [--blades [--pitch-zones]|--no-blades] [--sliding-zones]
 //                [--rotor NAME]
 // Meshes an aircraft (or one of its rotors alone) through the cache and copies the mesh to --out;
 // --check FILE.msh only checks a mesh against the naming contract. Exit 2 on bad input.
@@ -33,7 +33,7 @@ int check(const std::string& file) {
 int main(int argc, char** argv) {
   CLI::App app{"Mesh an aircraft or one rotor (Gmsh, cached by parameters)"};
   std::string aircraft_file, out, preset = "coarse", rotor, cache_dir, check_file;
-  bool blades = false, no_blades = false, no_hub = false, no_cache = false, verbose = false, sliding = false;
+  bool blades = false, no_blades = false, no_hub = false, pitch_zones = false, no_cache = false, verbose = false, sliding = false;
   int threads = 1;
   app.add_option("aircraft", aircraft_file, "aircraft or scenario file (YAML)");
   app.add_option("--preset", preset, "coarse | medium | fine")->check(CLI::IsMember({"coarse", "medium", "fine"}));
@@ -43,6 +43,7 @@ int main(int argc, char** argv) {
   app.add_flag("--sliding-zones", sliding,
                "bladeless zones meshed apart behind sliding interfaces (default: one conformal mesh)");
   app.add_flag("--no-hub", no_hub, "blades end in flat roots at the cutout, no hub body");
+  app.add_flag("--pitch-zones", pitch_zones, "each blade in its own pitch zone (with --blades; no hub)");
   app.add_option("--rotor", rotor, "mesh only this rotor, alone in a far field");
   app.add_option("--threads", threads, "Gmsh threads")->check(CLI::PositiveNumber);
   app.add_option("--cache-dir", cache_dir, "cache directory (default $FLIGHTSIM_MESH_CACHE or ~/.cache/flightsim/meshes)");
@@ -51,6 +52,7 @@ int main(int argc, char** argv) {
   app.add_option("--check", check_file, "check a .msh against the naming contract and exit");
   try {
     app.parse(argc, argv);
+    if (pitch_zones && !blades) throw CLI::ValidationError("--pitch-zones needs --blades");
     if (blades && no_blades) throw CLI::ValidationError("--blades and --no-blades exclude each other");
     if (check_file.empty() && (aircraft_file.empty() || out.empty()))
       throw CLI::ValidationError("give AIRCRAFT.yaml and --out FILE.msh (or --check FILE.msh)");
@@ -60,7 +62,7 @@ int main(int argc, char** argv) {
   try {
     if (!check_file.empty()) return check(check_file);
     const flightsim::scenario::Aircraft aircraft = mg::load_aircraft_file(aircraft_file);
-    const mg::RotorZoneOptions opt{.resolved = blades, .hub = !no_hub};
+    const mg::RotorZoneOptions opt{.resolved = blades, .hub = !no_hub, .pitch_zones = pitch_zones};
     mg::MeshRequest req;
     if (rotor.empty()) {
       req = mg::aircraft_mesh_request(aircraft, mg::parse_preset(preset), opt);

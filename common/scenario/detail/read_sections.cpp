@@ -109,10 +109,11 @@ void read_solver(const Field& field, SolverConfig& solver) {
     (void)disk.boolean("tip_loss", solver.actuator_disk.tip_loss);
   }
   if (const auto f = map.get("resolved")) {
-    const MapReader resolved(*f, {"turn_per_substep_deg", "substeps", "conservative"});
+    const MapReader resolved(*f, {"turn_per_substep_deg", "substeps", "conservative", "blade_pitch"});
     (void)resolved.number("turn_per_substep_deg", solver.resolved.turn_per_substep_deg, Range::closed(0.01, 90.0));
     (void)resolved.integer("substeps", solver.resolved.substeps, 0, 100000);
     (void)resolved.boolean("conservative", solver.resolved.conservative);
+    (void)resolved.boolean("blade_pitch", solver.resolved.blade_pitch);
   }
 }
 

@@ -21,12 +21,20 @@ struct TiltLine {
   Vec3 pivot, axis;
 };
 
+// Blades that pitch (zone tree body -> tilt -> spin -> pitch): blade k of `blades` in the zone
+// pitch_<R>_<k>, turning about its pitch axis (mesh_naming/blade_axes.hpp) through the hub.
+struct BladePitch {
+  int blades = 0;
+  double meshed_collective = 0.0;  // rad: the blades' pitch at 0.75 R as meshed
+};
+
 struct RotorTurn {
   std::string name;  // R of the zone rotor_<R>
   Vec3 hub, axis;    // body axes, at zero tilt
   int spin = 1;      // +1: right-handed about the axis
   double rpm = 0.0;
   std::optional<TiltLine> tilt{};
+  std::optional<BladePitch> pitch{};
 };
 
 struct TurningZone {

@@ -140,23 +140,61 @@ void build_body_zone(const MeshRequest& r) {
   set_background(fields);
 }
 
+// The size on a pitch zone's interface: a blade cell doubled, at most the interfaces' own.
+double pitch_interface_size(const MeshSizes& s) { return std::min(s.interface_m, 2.0 * s.blade_m); }
+
 // Rotor zone i in the current model, with its groups and size fields.
 void build_rotor_zone(const MeshRequest& r, std::size_t i) {
   const RotorZoneSpec& z = r.rotors[i];
   const double tol = 1e-6 * r.sizes.far_field_radius_m;
   const int zone = add_rotor_zone(z, r.sizes.disk_layers);
   std::vector<int> inner, walls;
+  std::vector<std::vector<int>> pitch_outer(z.pitch ? static_cast<std::size_t>(z.blade.blades) : 0);
   for (const int s : boundary_surfaces(zone)) {
-    if (all_on(sample_surface(s), [&](const Vec3& p) { return on_zone_boundary(z, p, tol); })) inner.push_back(s);
-    else walls.push_back(s);
+    const auto pts = sample_surface(s);
+    if (all_on(pts, [&](const Vec3& p) { return on_zone_boundary(z, p, tol); })) {
+      inner.push_back(s);
+      continue;
+    }
+    bool on_pitch = false;
+    for (int k = 0; k < static_cast<int>(pitch_outer.size()) && !on_pitch; ++k)
+      if (all_on(pts, [&](const Vec3& p) { return on_pitch_boundary(z, k, p, tol); }))
+        pitch_outer[static_cast<std::size_t>(k)].push_back(s), on_pitch = true;
+    if (on_pitch) continue;
+    if (z.pitch) throw GeometryError("rotor '" + z.name + "': a surface of its zone is on no interface");
+    walls.push_back(s);
   }
   physical(3, {zone}, rotor_zone_name(z.name));
   physical(2, inner, interface_inner_name(z.name));
-  if (z.resolved) physical(2, walls, rotor_wall_name(z.name));
+  if (z.resolved && !z.pitch) physical(2, walls, rotor_wall_name(z.name));
   else if (!walls.empty()) throw GeometryError("rotor '" + z.name + "': bladeless zone has wall surfaces");
   std::vector<double> fields{static_cast<double>(threshold_field(inner, r.sizes.interface_m, r.sizes))};
   if (!walls.empty()) fields.push_back(threshold_field(walls, r.sizes.blade_m, r.sizes));
+  std::vector<int> pitch_sides;
+  for (std::size_t k = 0; k < pitch_outer.size(); ++k) {
+    physical(2, pitch_outer[k], interface_outer_name(pitch_zone_name(z.name, static_cast<int>(k))));
+    pitch_sides.insert(pitch_sides.end(), pitch_outer[k].begin(), pitch_outer[k].end());
+  }
+  if (!pitch_sides.empty()) fields.push_back(threshold_field(pitch_sides, pitch_interface_size(r.sizes), r.sizes));
   set_background(fields);
+}
+
+// Blade k of rotor i in its pitch zone (the current model): the blade's walls and the pitch
+// interface's inner side.
+void build_pitch_zone(const MeshRequest& r, std::size_t i, int k) {
+  const RotorZoneSpec& z = r.rotors[i];
+  const double tol = 1e-6 * r.sizes.far_field_radius_m;
+  const int zone = add_pitch_zone(z, k);
+  std::vector<int> own, walls;
+  for (const int s : boundary_surfaces(zone))
+    (all_on(sample_surface(s), [&](const Vec3& p) { return on_pitch_boundary(z, k, p, tol); }) ? own : walls).push_back(s);
+  const std::string name = pitch_zone_name(z.name, k);
+  if (walls.empty()) throw GeometryError("rotor '" + z.name + "': the pitch zone of blade " + std::to_string(k) + " holds no blade");
+  physical(3, {zone}, name);
+  physical(2, own, interface_inner_name(name));
+  physical(2, walls, pitched_blade_wall_name(z.name, k));
+  set_background({static_cast<double>(threshold_field(own, pitch_interface_size(r.sizes), r.sizes)),
+                  static_cast<double>(threshold_field(walls, r.sizes.blade_m, r.sizes))});
 }
 
 // Rotor i's tilt zone in the current model: its cylinder minus the rotor zone's, holding the
@@ -318,7 +356,7 @@ MeshStats generate_mesh_unguarded(const MeshRequest& r, const std::filesystem::p
     st.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return st;
   }
-  // Body first, then each rotor zone, each tilting rotor's tilt zone after its rotor's.
+  // Body first, then each rotor zone followed by its blades' pitch zones and its tilt zone.
   std::vector<MeshPiece> pieces;
   auto mesh_piece = [&](const std::string& model, auto&& build) {
     gmsh::model::add(model);
@@ -330,6 +368,9 @@ MeshStats generate_mesh_unguarded(const MeshRequest& r, const std::filesystem::p
   mesh_piece("body", [&] { build_body_zone(r); });
   for (std::size_t i = 0; i < r.rotors.size(); ++i) {
     mesh_piece(r.rotors[i].name, [&] { build_rotor_zone(r, i); });
+    if (r.rotors[i].pitch)
+      for (int k = 0; k < r.rotors[i].blade.blades; ++k)
+        mesh_piece(pitch_zone_name(r.rotors[i].name, k), [&] { build_pitch_zone(r, i, k); });
     if (r.rotors[i].tilt) mesh_piece(tilt_zone_name(r.rotors[i].name), [&] { build_tilt_zone(r, i); });
   }
   MeshStats st;

@@ -85,8 +85,9 @@ MeshInventory inspect_mesh(const std::filesystem::path& file) {
   std::unordered_map<FaceKey, FaceUse, FaceKeyHash> faces;
   gmsh::vectorpair groups;
   gmsh::model::getPhysicalGroups(groups, 3);
-  int bodies = 0, body_index = -1;
-  // Turning zones by their interfaces' infix: rotor_<R> -> R, tilt_<R> -> tilt_<R>.
+  int bodies = 0;
+  // Turning zones by their interfaces' infix: rotor_<R> -> R, tilt_<R> -> tilt_<R>,
+  // pitch_<R>_<k> -> pitch_<R>_<k>.
   std::map<std::string, int> turning_zones;
   std::map<std::string, std::string> zone_of_infix;
   for (const auto& [dim, tag] : groups) {
@@ -94,10 +95,13 @@ MeshInventory inspect_mesh(const std::filesystem::path& file) {
     gmsh::model::getPhysicalName(dim, tag, z.name);
     const int index = static_cast<int>(inv.zones.size());
     const std::uint64_t bit = index < 64 ? std::uint64_t{1} << index : 0;
-    if (z.name == body_zone_name) ++bodies, body_index = index;
+    if (z.name == body_zone_name) ++bodies;
     else if (const auto r = rotor_of_zone(z.name)) turning_zones[*r] = index, zone_of_infix[*r] = z.name;
-    else if (tilting_rotor_of_zone(z.name)) turning_zones[z.name] = index, zone_of_infix[z.name] = z.name;
-    else inv.issues.push_back("volume group '" + z.name + "' is neither 'body' nor 'rotor_<name>' nor 'tilt_<name>'");
+    else if (tilting_rotor_of_zone(z.name) || pitched_blade_of_zone(z.name))
+      turning_zones[z.name] = index, zone_of_infix[z.name] = z.name;
+    else
+      inv.issues.push_back("volume group '" + z.name +
+                           "' is neither 'body' nor 'rotor_<name>' nor 'tilt_<name>' nor 'pitch_<name>_<blade>'");
     for (const detail::ElementBlock& blk : detail::group_elements(dim, tag)) {
       z.cells += blk.tags.size();
       const LocalFaces* local = faces_of(blk.type);
@@ -134,8 +138,10 @@ MeshInventory inspect_mesh(const std::filesystem::path& file) {
                                                   [&](const auto& kv) { return (kv.second & both) == both; }));
   };
 
-  // The zone holding a turning zone: its nacelle's tilt zone, else the body.
+  // The zone holding a turning zone: a pitch zone's rotor zone, a rotor's nacelle's tilt
+  // zone, else the body.
   auto parent_of = [&](const std::string& infix) {
+    if (const auto blade = pitched_blade_of_zone(infix)) return rotor_zone_name(blade->rotor);
     const std::string tilt = tilt_zone_name(infix);
     return !tilting_rotor_of_zone(infix) && turning_zones.count(tilt) ? tilt : std::string(body_zone_name);
   };
@@ -204,7 +210,15 @@ MeshInventory inspect_mesh(const std::filesystem::path& file) {
         if (g.zone != parent_of(g.meaning.rotor))
           inv.issues.push_back("group '" + g.name + "' must bound zone '" + parent_of(g.meaning.rotor) + "'");
         break;
-      case GroupRole::rotor_wall:
+      case GroupRole::rotor_wall: {
+        // In its rotor's zone, or (wall_<R>_blade<k>) in that blade's pitch zone.
+        bool in_own = false;
+        if (const auto r = rotor_of_zone(g.zone)) in_own = mesh_naming::is_rotor_wall(g.name, *r);
+        else if (const auto b = pitched_blade_of_zone(g.zone)) in_own = g.name == pitched_blade_wall_name(b->rotor, b->blade);
+        if (!in_own && g.zone != rotor_zone)
+          inv.issues.push_back("group '" + g.name + "' must bound zone '" + rotor_zone + "'");
+        break;
+      }
       case GroupRole::interface_inner:
         if (g.zone != rotor_zone) inv.issues.push_back("group '" + g.name + "' must bound zone '" + rotor_zone + "'");
         break;
@@ -220,7 +234,14 @@ MeshInventory inspect_mesh(const std::filesystem::path& file) {
   for (const auto& [r, zone] : turning_zones) {
     const auto i = inner.find(r), o = outer.find(r);
     const std::string parent = parent_of(r);
-    const std::size_t with_parent = shared_between(zone, parent == body_zone_name ? body_index : turning_zones.at(parent));
+    int parent_index = -1;
+    for (std::size_t k = 0; k < inv.zones.size(); ++k)
+      if (inv.zones[k].name == parent) parent_index = static_cast<int>(k);
+    if (parent_index < 0) {
+      inv.issues.push_back("zone '" + zone_named(r) + "' has no parent zone '" + parent + "'");
+      continue;
+    }
+    const std::size_t with_parent = shared_between(zone, parent_index);
     for (const auto& [other, other_zone] : turning_zones)
       if (other > r && shared_between(zone, other_zone) > 0)
         inv.issues.push_back("zones '" + zone_named(r) + "' and '" + zone_named(other) + "' share nodes");

@@ -47,12 +47,35 @@ TiltZoneSpec tilt_zone_around(const RotorZoneSpec& z, const Vec3& pivot, const V
   return {.pivot_m = pivot, .axis = t, .radius_m = rho + gap, .s_min_m = s_lo - gap, .s_max_m = s_hi + gap};
 }
 
+// Pitch cylinders of radius 0.9 c_max (a section turns about its quarter chord: its trailing
+// edge is 0.75 c from the pitch axis) from 0.15 c_root inside the root to 0.25 c_tip beyond the
+// tip. Neighbouring cylinders (pitch axes 2 pi / N apart through the hub) are disjoint when
+// s_min tan(pi / N) > radius: the bisecting plane then separates them.
+PitchZoneSpec pitch_zones_of(const scenario::RotorSpec& rotor) {
+  const double c_max = std::max(rotor.root_chord_m, rotor.tip_chord_m), r_cut = rotor.root_cutout * rotor.radius_m;
+  PitchZoneSpec p{.radius_m = 0.9 * c_max, .s_min_m = r_cut - 0.15 * rotor.root_chord_m,
+                  .s_max_m = rotor.radius_m + 0.25 * rotor.tip_chord_m};
+  if (rotor.blades >= 3) {
+    const double clearance = p.s_min_m * std::tan(M_PI / rotor.blades) - p.radius_m, need = 0.25 * rotor.root_chord_m;
+    if (clearance < need) {
+      std::ostringstream os;
+      os << "rotor '" << rotor.name << "': the pitch zones of neighbouring blades would collide at the root (clearance "
+         << clearance << " m between cylinders of radius " << p.radius_m << " m from r = " << p.s_min_m << " m, "
+         << rotor.blades << " blades; at least " << need
+         << " m needed): raise root_cutout, lower the root chord or mesh without pitch zones";
+      throw GeometryError(os.str());
+    }
+  }
+  return p;
+}
+
 }  // namespace
 
 RotorZoneSpec rotor_zone_spec(const scenario::RotorSpec& rotor, const RotorZoneOptions& opt) {
   std::ostringstream bad;
   if (rotor.name.empty() || rotor.name == "body" || rotor.name.find_first_of(" \t/") != std::string::npos)
     bad << "rotor name '" << rotor.name << "' must be non-empty, without spaces or '/', and not 'body'; ";
+  if (rotor.name.starts_with("pitch_")) bad << "rotor name '" << rotor.name << "' must not start with 'pitch_' (the blades' pitch zones); ";
   if (rotor.name.starts_with("tilt_")) bad << "rotor name '" << rotor.name << "' must not start with 'tilt_' (the nacelles' zones); ";
   if (!(rotor.radius_m > 0.0)) bad << "radius_m must be > 0; ";
   if (opt.resolved) {
@@ -60,6 +83,7 @@ RotorZoneSpec rotor_zone_spec(const scenario::RotorSpec& rotor, const RotorZoneO
     if (!(rotor.root_chord_m > 0.0) || !(rotor.tip_chord_m > 0.0)) bad << "root and tip chords must be > 0; ";
     if (!(rotor.root_cutout > 0.0 && rotor.root_cutout < 0.9)) bad << "root_cutout must lie in (0, 0.9); ";
   }
+  if (opt.pitch_zones && !opt.resolved) bad << "pitch zones need resolved blades; ";
   if (!(opt.radius_factor > 1.0)) bad << "zone radius factor must be > 1; ";
   if (!bad.str().empty()) throw GeometryError("rotor '" + rotor.name + "': " + bad.str());
 
@@ -79,7 +103,9 @@ RotorZoneSpec rotor_zone_spec(const scenario::RotorSpec& rotor, const RotorZoneO
   double extent = 0.05 * rotor.radius_m;  // bladeless: a thin disk of 10 % R
   if (opt.resolved) {
     z.blade_start_m = r_cut;
-    if (opt.hub) {
+    if (opt.pitch_zones) {
+      z.pitch = pitch_zones_of(rotor);
+    } else if (opt.hub) {
       // Blade roots reach into a hub of radius r_cut: start the blade solid where its whole
       // section (quarter chord at r, trailing edge 0.75 c behind) is inside the hub cylinder.
       z.hub_radius_m = r_cut;
@@ -96,6 +122,11 @@ RotorZoneSpec rotor_zone_spec(const scenario::RotorSpec& rotor, const RotorZoneO
     }
     extent = std::max(blade_axial_extent(b, r_cut, b.radius_m), z.hub_half_height_m);
     z.zone_half_height_m = extent + opt.clearance_chords * b.root_chord_m;
+    if (z.pitch) {  // the pitch cylinders inside the zone, 0.1 R (at least half a root chord) clear of it
+      const double gap = std::max(0.1 * b.radius_m, 0.5 * b.root_chord_m);
+      z.zone_half_height_m = std::max(z.zone_half_height_m, z.pitch->radius_m + gap);
+      z.zone_radius_m = std::max(z.zone_radius_m, z.pitch->s_max_m + gap);
+    }
   } else {
     z.zone_half_height_m = extent;
   }
@@ -217,6 +248,10 @@ std::string request_key_text(const MeshRequest& r) {
       put(os, " tilt_pivot", z.tilt->pivot_m), put(os, " tilt_axis", z.tilt->axis);
       put(os, " tilt_radius", z.tilt->radius_m), put(os, " tilt_s_min", z.tilt->s_min_m);
       put(os, " tilt_s_max", z.tilt->s_max_m);
+    }
+    if (z.pitch) {
+      put(os, " pitch_radius", z.pitch->radius_m), put(os, " pitch_s_min", z.pitch->s_min_m);
+      put(os, " pitch_s_max", z.pitch->s_max_m);
     }
   }
   return os.str();

@@ -32,6 +32,17 @@ struct TiltZoneSpec {
   double s_min_m = 0.0, s_max_m = 0.0;  // axial extent along the tilt axis from the pivot
 };
 
+// Blade pitch zones (zone tree body -> tilt -> spin -> pitch): blade k in a cylinder about its
+// pitch axis (the hub line along blade_axes.hpp's e_r(psi_k)), radius_m from that line and from
+// s_min_m to s_max_m along it; the cylinder maps onto itself as the blade pitches, so the blade
+// turns rigidly inside it behind its own sliding interface with the rotor zone (groups
+// pitch_<R>_<k>, interface_pitch_<R>_<k>_inner/_outer, wall_<R>_blade<k>).
+struct PitchZoneSpec {
+  double radius_m = 0.0;
+  double s_min_m = 0.0, s_max_m = 0.0;
+  bool operator==(const PitchZoneSpec&) const = default;
+};
+
 // One rotor zone: a cylinder about the rotor axis (radius zone_radius_m, axial extent
 // ±zone_half_height_m about the hub) holding the blades (resolved) or nothing (actuator disk:
 // then it is meshed as layers of prisms).
@@ -49,6 +60,7 @@ struct RotorZoneSpec {
   double blade_start_m = 0.0;       // inner end of the blade solid (inside the hub when there is one)
   double hover_rpm = 0.0;           // carried for provenance; the mesh does not depend on it
   std::optional<TiltZoneSpec> tilt{}; // set: the zone sits in its nacelle's tilt zone
+  std::optional<PitchZoneSpec> pitch{}; // set: each blade in its own pitch zone (no hub)
 
   [[nodiscard]] RotorFrame frame() const { return rotor_frame(hub_m, axis, spin); }
 };
@@ -59,10 +71,13 @@ struct RotorZoneOptions {
   bool hub = true;               // a cylindrical hub of radius root_cutout R holding the blade roots
   double radius_factor = 1.1;    // zone radius / R
   double clearance_chords = 0.5; // axial gap blade -> zone cap, in root chords
+  bool pitch_zones = false;      // resolved: each blade in a pitch zone (then no hub)
 };
 
 // Zone from the rotor's parameters; its half height is the blade's axial extent plus the
-// clearance, its radius radius_factor R. A tilting rotor gets the smallest tilt cylinder that
+// clearance, its radius radius_factor R (with pitch zones: enough to hold them with a gap of
+// 0.1 R, and throws GeometryError naming the clearance if neighbouring blades' pitch zones
+// would come closer than a quarter root chord at the root). A tilting rotor gets the smallest tilt cylinder that
 // holds its zone with a margin (distance from a line and position along it do not change as
 // the zone turns about it, so it holds the zone at every tilt). Throws GeometryError for
 // unusable parameters.

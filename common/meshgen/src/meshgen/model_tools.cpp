@@ -39,6 +39,15 @@ bool on_tilt_boundary(const TiltZoneSpec& t, const Vec3& p, double tol) {
   return side || cap;
 }
 
+bool on_pitch_boundary(const RotorZoneSpec& z, int k, const Vec3& p, double tol) {
+  const Vec3 e = blade_radial(z.frame(), z.blade, k), d = p - z.hub_m;
+  const double s = dot(d, e), rad = norm(d - s * e);
+  const PitchZoneSpec& c = *z.pitch;
+  const bool side = std::abs(rad - c.radius_m) < tol && s > c.s_min_m - tol && s < c.s_max_m + tol;
+  const bool cap = (std::abs(s - c.s_min_m) < tol || std::abs(s - c.s_max_m) < tol) && rad < c.radius_m + tol;
+  return side || cap;
+}
+
 std::vector<int> boundary_surfaces(int volume) {
   gmsh::vectorpair out;
   gmsh::model::getBoundary({{3, volume}}, out, false, false, false);

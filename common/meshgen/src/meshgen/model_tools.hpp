@@ -15,6 +15,8 @@ namespace flightsim::meshgen::detail {
 // On the zone's cylinder side or on one of its caps (to tol).
 [[nodiscard]] bool on_zone_boundary(const RotorZoneSpec& z, const Vec3& p, double tol);
 [[nodiscard]] bool on_tilt_boundary(const TiltZoneSpec& t, const Vec3& p, double tol);
+// On blade k's pitch cylinder (zone.pitch set).
+[[nodiscard]] bool on_pitch_boundary(const RotorZoneSpec& z, int k, const Vec3& p, double tol);
 
 // The 2-D entities bounding a volume, sorted, each once.
 [[nodiscard]] std::vector<int> boundary_surfaces(int volume);

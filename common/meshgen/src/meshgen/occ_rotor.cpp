@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 
 namespace flightsim::meshgen {
 
@@ -61,6 +62,38 @@ int add_tilt_cylinder(const TiltZoneSpec& t) {
   return gmsh::model::occ::addCylinder(base[0], base[1], base[2], h[0], h[1], h[2], t.radius_m);
 }
 
+int add_pitch_cylinder(const RotorZoneSpec& z, int k) {
+  const Vec3 e = blade_radial(z.frame(), z.blade, k);
+  const Vec3 base = z.hub_m + z.pitch->s_min_m * e, h = (z.pitch->s_max_m - z.pitch->s_min_m) * e;
+  return gmsh::model::occ::addCylinder(base[0], base[1], base[2], h[0], h[1], h[2], z.pitch->radius_m);
+}
+
+namespace {
+
+// The single volume a cut left, or GeometryError naming `what`.
+int only_volume(const gmsh::vectorpair& out, const std::string& what) {
+  int volume = -1;
+  for (const auto& [dim, tag] : out)
+    if (dim == 3) {
+      if (volume != -1) throw GeometryError(what + " splits into several volumes");
+      volume = tag;
+    }
+  if (volume == -1) throw GeometryError(what + " is empty after the cut");
+  return volume;
+}
+
+}  // namespace
+
+int add_pitch_zone(const RotorZoneSpec& z, int k) {
+  namespace occ = gmsh::model::occ;
+  const int cylinder = add_pitch_cylinder(z, k), blade = add_blade(z, k);
+  gmsh::vectorpair out;
+  std::vector<gmsh::vectorpair> map;
+  occ::cut({{3, cylinder}}, {{3, blade}}, out, map);
+  occ::synchronize();
+  return only_volume(out, "rotor '" + z.name + "': the pitch zone of blade " + std::to_string(k));
+}
+
 int add_rotor_zone(const RotorZoneSpec& z, int layers) {
   namespace occ = gmsh::model::occ;
   if (!z.resolved) {
@@ -82,8 +115,8 @@ int add_rotor_zone(const RotorZoneSpec& z, int layers) {
   }
   const int cylinder = add_zone_cylinder(z);
   gmsh::vectorpair tools;
-  for (int k = 0; k < z.blade.blades; ++k) tools.emplace_back(3, add_blade(z, k));
-  if (z.hub_radius_m > 0.0) {
+  for (int k = 0; k < z.blade.blades; ++k) tools.emplace_back(3, z.pitch ? add_pitch_cylinder(z, k) : add_blade(z, k));
+  if (z.hub_radius_m > 0.0 && !z.pitch) {
     const Vec3 base = z.hub_m - z.hub_half_height_m * z.axis, h = (2.0 * z.hub_half_height_m) * z.axis;
     tools.emplace_back(3, occ::addCylinder(base[0], base[1], base[2], h[0], h[1], h[2], z.hub_radius_m));
   }
@@ -91,14 +124,7 @@ int add_rotor_zone(const RotorZoneSpec& z, int layers) {
   std::vector<gmsh::vectorpair> map;
   occ::cut({{3, cylinder}}, tools, out, map);
   occ::synchronize();
-  int volume = -1;
-  for (const auto& [dim, tag] : out)
-    if (dim == 3) {
-      if (volume != -1) throw GeometryError("rotor '" + z.name + "': the zone splits into several volumes");
-      volume = tag;
-    }
-  if (volume == -1) throw GeometryError("rotor '" + z.name + "': cutting the blades left no volume");
-  return volume;
+  return only_volume(out, "rotor '" + z.name + "': the zone");
 }
 
 }  // namespace flightsim::meshgen

@@ -17,7 +17,13 @@ namespace flightsim::meshgen {
 // The tilt zone's cylinder about its tilt line (OCC volume tag).
 [[nodiscard]] int add_tilt_cylinder(const TiltZoneSpec& tilt);
 
-// The rotor zone's volume: cylinder minus blades and hub (resolved), or an extruded disk whose
+// Blade k's pitch zone cylinder about its pitch axis (zone.pitch must be set).
+[[nodiscard]] int add_pitch_cylinder(const RotorZoneSpec& zone, int k);
+// Blade k's pitch zone: its cylinder minus the blade. The model is synchronised.
+[[nodiscard]] int add_pitch_zone(const RotorZoneSpec& zone, int k);
+
+// The rotor zone's volume: cylinder minus blades and hub (resolved; with pitch zones minus
+// their cylinders instead), or an extruded disk whose
 // mesh is `layers` prism layers (actuator disk). Returns the volume tag; the model is synchronised.
 [[nodiscard]] int add_rotor_zone(const RotorZoneSpec& zone, int layers);
 

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "meshgen/rotor_geometry.hpp"
 
+#include "mesh_naming/blade_axes.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -12,11 +14,9 @@ RotorFrame rotor_frame(const Vec3& hub, const Vec3& axis, int spin) {
   f.hub = hub;
   f.axis = normalized(axis);
   f.spin = spin >= 0 ? 1 : -1;
-  // e1: body x projected on the rotor plane, or body y where the axis is (nearly) along x.
-  Vec3 ref{1.0, 0.0, 0.0};
-  if (std::abs(dot(ref, f.axis)) > 0.9) ref = {0.0, 1.0, 0.0};
-  f.e1 = normalized(ref - dot(ref, f.axis) * f.axis);
-  f.e2 = cross(f.axis, f.e1);  // e1 x e2 = axis
+  // e1, e2 as the mesh contract places the blades (mesh_naming/blade_axes.hpp).
+  const mesh_naming::RotorPlaneAxes plane = mesh_naming::rotor_plane_axes(f.axis);
+  f.e1 = plane.e1, f.e2 = plane.e2;
   return f;
 }
 

@@ -35,9 +35,11 @@ int resolved_substeps(const scenario::Scenario& s) {
 
 ResolvedRotorSetup resolved_rotor_setup(const scenario::Scenario& s, const ReferenceScales& scales) {
   const double l = scales.length_to_nondim(1.0);
-  ResolvedRotorSetup setup{.substeps = resolved_substeps(s), .conservative = s.solver.resolved.conservative};
+  ResolvedRotorSetup setup{.substeps = resolved_substeps(s), .conservative = s.solver.resolved.conservative,
+                           .blade_pitch = s.solver.resolved.blade_pitch};
   for (const scenario::RotorSpec& r : s.aircraft.rotors) {
     setup.rotors.push_back({r.name, vec(r.hub_m, l), unit(vec(r.axis)), r.spin >= 0 ? 1 : -1, 0.0});
+    setup.rotors.back().pitch = BladePitch{r.blades, r.collective_rad};
     if (r.tilt) setup.rotors.back().tilt = TiltLine{vec(r.tilt->pivot_m, l), unit(vec(r.tilt->axis))};
   }
   return setup;
@@ -49,16 +51,25 @@ ResolvedRotors::ResolvedRotors(ResolvedRotorSetup setup, FlowRun& run, const Rig
       rotors_(resolved_rotors(setup_.rotors)),
       spinning_(run.mesh(), setup_.rotors),
       omega_(setup_.rotors.size(), 0.0),
-      tilt_(setup_.rotors.size(), 0.0) {
+      tilt_(setup_.rotors.size(), 0.0),
+      pitch_(setup_.rotors.size()) {
   // The solver's pose (the body axes of the wall loads) is its first zone's.
   const std::string& first = run.mesh().zones.front();
   if (mesh_naming::rotor_of_zone(first) || mesh_naming::tilting_rotor_of_zone(first))
     throw MeshError("resolved rotors: the mesh's first volume group is \"" + first +
                     "\"; it must be the body's zone (the one that does not turn)");
   std::vector<InterfaceAxis> axes;
-  for (const RotorTurn& r : setup_.rotors) {
+  for (std::size_t i = 0; i < setup_.rotors.size(); ++i) {
+    const RotorTurn& r = setup_.rotors[i];
     axes.push_back({r.name, r.hub, r.axis});
     if (r.tilt) axes.push_back({mesh_naming::tilt_zone_name(r.name), r.tilt->pivot, r.tilt->axis});
+    for (std::size_t k = 0; k < spinning_.pitching_blades(i); ++k)
+      axes.push_back({mesh_naming::pitch_zone_name(r.name, static_cast<int>(k)), r.hub, spinning_.pitch_axis(i, k)});
+    if (setup_.blade_pitch && spinning_.pitching_blades(i) == 0)
+      throw MeshError("resolved rotor \"" + r.name + "\": solver.resolved.blade_pitch is on but the mesh has no pitch zone " +
+                      mesh_naming::pitch_zone_name(r.name, 0) +
+                      " (mesh_preset meshes them; for a mesh_file without them set blade_pitch: false)");
+    pitch_[i].collective = r.pitch ? r.pitch->meshed_collective : 0.0;
   }
   FlowSolver& solver = run.solver();
   solver.set_interfaces(axes, setup_.conservative);
@@ -77,8 +88,13 @@ ResolvedRotors::ResolvedRotors(ResolvedRotorSetup setup, FlowRun& run, const Rig
 }
 
 std::string ResolvedRotors::describe() const {
+  std::size_t pitching = 0;
+  for (std::size_t i = 0; i < spinning_.size(); ++i) pitching += spinning_.pitching_blades(i);
   return "resolved rotors: " + std::to_string(rotors_.size()) + " behind sliding interfaces (" +
          (setup_.conservative ? "conservative fluxes" : "eq. (4) ghost states") + "), " +
+         (pitching == 0 ? std::string("blades at their meshed pitch, ")
+                        : std::to_string(pitching) + " blades in pitch zones" +
+                              (setup_.blade_pitch ? " following collective and cyclic, " : " at their meshed pitch, ")) +
          std::to_string(setup_.substeps) + " solver substeps per flight step";
 }
 
@@ -91,8 +107,13 @@ RotorModelLoads ResolvedRotors::loads(const BodyMotion& /*motion*/) {
 }
 
 void ResolvedRotors::command(std::span<const DiskCommand> commands, const BodyMotion& motion, bool first) {
-  for (std::size_t i = 0; i < omega_.size() && i < commands.size(); ++i)
+  for (std::size_t i = 0; i < omega_.size() && i < commands.size(); ++i) {
     omega_[i] = commands[i].stopped ? 0.0 : commands[i].omega, tilt_[i] = commands[i].tilt;
+    if (setup_.blade_pitch)
+      pitch_[i] = {commands[i].collective, commands[i].cyclic_lateral, commands[i].cyclic_longitudinal};
+  }
+  // The pitch law holds over the step (each blade's pitch follows its azimuth every substep).
+  spinning_.set_pitch(pitch_);
   if (first) {  // start where the first command holds the nacelles, without motion
     spinning_.set_tilt(tilt_);
     run_.solver().set_zone_poses(spinning_.poses(motion.pose));

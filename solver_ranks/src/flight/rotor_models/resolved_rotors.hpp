@@ -7,7 +7,9 @@
 // substeps (blade passage runs faster than the flight step samples); each rotor's walls report
 // as one part named after it. A rotor with a nacelle (aircraft file `tilt`) turns inside its
 // tilt zone, which follows the commanded tilt; its thrust is reported along its tilted axis.
-// Collective pitch and cyclic are not applied to the blades yet (issue 20).
+// Blades meshed in pitch zones (pitch_<R>_<k>) turn by the command's collective and cyclic at
+// their azimuth every substep (motion/spinning_rotors.hpp), unless blade_pitch is off: then
+// they hold their meshed pitch.
 #include "flight/rotor_model.hpp"
 #include "motion/spinning_rotors.hpp"
 #include "rotor/resolved_rotor_loads.hpp"
@@ -20,6 +22,7 @@ struct ResolvedRotorSetup {
   std::vector<RotorTurn> rotors{};  // per aircraft rotor, solver units (rpm unused: the commands turn them)
   int substeps = 1;               // solver substeps per flight step
   bool conservative = false;      // fluxes per overlap piece instead of eq. (4) ghost states
+  bool blade_pitch = false;       // the blades follow the commanded pitch (each rotor needs pitch zones)
 };
 
 // Substeps per flight step: solver.resolved.substeps, or enough that the fastest rotor at 1.25
@@ -53,6 +56,7 @@ class ResolvedRotors final : public RotorModel {
   std::vector<PatchForce> mean_;
   bool have_mean_ = false;
   std::vector<double> omega_, tilt_;  // the last command's
+  std::vector<SpinningRotors::PitchCommand> pitch_;
 };
 
 }  // namespace flightsim::solver
