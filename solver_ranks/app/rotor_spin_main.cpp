@@ -12,8 +12,10 @@
 //          preset's sizes and 0.5 root chords from the blades to the zone's caps otherwise)
 //          [--pitch-zones [--collective-deg C] [--cyclic-lateral-deg A] [--cyclic-longitudinal-deg B]]
 //          (each blade in a pitch zone, turned to theta(psi) = C + A cos psi + B sin psi; the
-//          aircraft file's collective and no cyclic otherwise)
+//          aircraft file's collective and no cyclic otherwise) [--trim-thrust-n T] (each rotor's
+//          collective trimmed to thrust T every step, flight/collective_trim.hpp)
 #include "flight/captive_port.hpp"
+#include "flight/collective_trim.hpp"
 #include "flight/flight_driver.hpp"
 #include "flight/flow_flight.hpp"
 #include "flight/rotor_models/resolved_rotors.hpp"
@@ -57,7 +59,7 @@ int spin(int argc, char** argv, int rank) {
   double revolutions = 1.0;
   int steps_per_rev = 180, output_every = 30, inner = 4;
   bool conservative = false, pitch_zones = false;
-  double collective_deg = std::nan(""), cyclic_lateral_deg = 0.0, cyclic_longitudinal_deg = 0.0;
+  double collective_deg = std::nan(""), cyclic_lateral_deg = 0.0, cyclic_longitudinal_deg = 0.0, trim_thrust_n = 0.0;
   double blade_size_m = 0.0, interface_size_m = 0.0, cap_clearance_chords = 0.5, within_bemt = 0.0;
   std::string reconstruction = "limited", start = "still", inner_start = "turned";
   app.add_option("aircraft", aircraft_file, "aircraft file (YAML)")->required();
@@ -88,12 +90,15 @@ int spin(int argc, char** argv, int rank) {
   app.add_option("--collective-deg", collective_deg, "blade pitch at 0.75 R (deg; with --pitch-zones)");
   app.add_option("--cyclic-lateral-deg", cyclic_lateral_deg, "cos psi amplitude (deg, psi 0 aft; with --pitch-zones)");
   app.add_option("--cyclic-longitudinal-deg", cyclic_longitudinal_deg, "sin psi amplitude (deg; with --pitch-zones)");
+  app.add_option("--trim-thrust-n", trim_thrust_n, "trim each rotor's collective to this thrust (N; with --pitch-zones)")
+      ->check(CLI::PositiveNumber);
   app.add_option("--start", start, "starting flow: still air, or each rotor's momentum-theory slipstream")
       ->check(CLI::IsMember({"still", "slipstream"}));
   try {
     app.parse(argc, argv);
-    if (!pitch_zones && (!std::isnan(collective_deg) || cyclic_lateral_deg != 0.0 || cyclic_longitudinal_deg != 0.0))
-      throw CLI::ValidationError("--collective-deg and the cyclic need --pitch-zones");
+    if (!pitch_zones && (!std::isnan(collective_deg) || cyclic_lateral_deg != 0.0 || cyclic_longitudinal_deg != 0.0 ||
+                         trim_thrust_n > 0.0))
+      throw CLI::ValidationError("--collective-deg, the cyclic and --trim-thrust-n need --pitch-zones");
   } catch (const CLI::ParseError& e) {
     return rank == 0 ? app.exit(e) : (e.get_exit_code() == 0 ? 0 : 2);
   }
@@ -114,7 +119,7 @@ int spin(int argc, char** argv, int rank) {
   if (interface_size_m > 0.0) req.sizes.interface_m = interface_size_m;
   // Blade-element momentum theory for the same blades in hover (N), per rotor of the request:
   // the reference, and the starting slipstream's thrust where the file has no T = A n^2.
-  std::vector<double> bemt_thrust;
+  std::vector<double> bemt_thrust, bemt_slope;  // N, N per rad of collective
   for (const auto& z : req.rotors) {
     const auto& spec = *std::find_if(aircraft.rotors.begin(), aircraft.rotors.end(), [&](const auto& r) { return r.name == z.name; });
     const fs::AirfoilPolar polar =
@@ -122,8 +127,13 @@ int spin(int argc, char** argv, int rank) {
     const fs::HoverRotor hr{.blades = spec.blades, .radius = spec.radius_m, .root_cutout = spec.root_cutout,
                             .root_chord = spec.root_chord_m, .tip_chord = spec.tip_chord_m,
                             .collective = flown_collective(spec.collective_rad), .twist = spec.twist_rad, .polar = &polar};
-    bemt_thrust.push_back(
-        fs::hover_bemt(hr, fs::ReferenceScales{}.rho_kg_m3, fs::rpm_to_rad_s(spec.hover_rpm)).thrust);
+    const auto thrust_at = [&](double collective) {
+      fs::HoverRotor at = hr;
+      at.collective = collective;
+      return fs::hover_bemt(at, fs::ReferenceScales{}.rho_kg_m3, fs::rpm_to_rad_s(spec.hover_rpm)).thrust;
+    };
+    bemt_thrust.push_back(thrust_at(hr.collective));
+    bemt_slope.push_back((thrust_at(hr.collective + 0.5 * deg) - thrust_at(hr.collective - 0.5 * deg)) / deg);
   }
   std::string mesh_path;
   if (rank == 0) {
@@ -197,42 +207,69 @@ int spin(int argc, char** argv, int rank) {
     csv.open(std::filesystem::path(out_dir) / "loads.csv");
     csv << "step,time_s,turn_deg,inner_iterations,residual_drop";
     for (const std::string& r : names) csv << ',' << r << "_thrust_n," << r << "_torque_nm";
-    csv << '\n';
+    csv << ",collective_deg\n";
   }
   const auto t0 = std::chrono::steady_clock::now();
   double last_rev_thrust = 0.0, last_rev_torque = 0.0;  // summed over the rotors and the last revolution's steps
   const int last_rev_from = std::max(1, steps - steps_per_rev + 1);
   double thrust = 0.0;  // of the last step, all rotors
+  // The trim: each rotor's collective from its own thrust (the same numbers on every rank).
+  std::vector<fs::CollectiveTrim> trims;
+  for (std::size_t k = 0; k < commands.size() && trim_thrust_n > 0.0; ++k)
+    trims.push_back({.target_n = trim_thrust_n, .slope_n_per_rad = bemt_slope[k]});
+  double collective_at_last_rev = 0.0;  // of the first rotor, a revolution before the end
+  fs::Vec3 last_rev_force{}, last_rev_moment{};  // the first rotor's, body axes, moment about the CG (origin)
+  fs::CaptivePort* port_ptr = nullptr;
   const auto record = [&](std::int64_t n, double time_s, std::span<const fs::PartLoad>) {
     if (n == 0) return;  // the starting flow
     const std::vector<fs::RotorLoad>& loads = flight.whole_rotor_loads();
     thrust = 0.0;
     for (const fs::RotorLoad& l : loads) thrust += l.thrust;
-    if (n >= last_rev_from)
+    if (n >= last_rev_from) {
       for (const fs::RotorLoad& l : loads) last_rev_thrust += l.thrust, last_rev_torque += l.torque;
+      last_rev_force = last_rev_force + loads.front().force_body;
+      last_rev_moment = last_rev_moment + loads.front().moment_body;
+    }
+    if (n == last_rev_from) collective_at_last_rev = commands.front().collective_rad;
+    if (!trims.empty()) {
+      for (std::size_t k = 0; k < trims.size() && k < loads.size(); ++k)
+        commands[k].collective_rad = trims[k].next(commands[k].collective_rad, loads[k].thrust * scales.force_n());
+      port_ptr->set_commands(commands);
+    }
     if (rank != 0) return;
     const fs::StepReport& st = flight.last_step();
     csv << n << ',' << time_s << ',' << 360.0 * static_cast<double>(n) / steps_per_rev << ',' << st.inner_iterations << ','
         << (st.residual_first > 0 ? st.residual_last / st.residual_first : 0.0);
     for (const fs::RotorLoad& l : loads) csv << ',' << l.thrust * scales.force_n() << ',' << l.torque * scales.moment_nm();
-    csv << '\n' << std::flush;
+    csv << ',' << commands.front().collective_rad / deg << '\n' << std::flush;
     std::fprintf(stderr, "step %lld/%d  turn %.0f deg  thrust of %s %.2f N\n", static_cast<long long>(n), steps,
                  360.0 * static_cast<double>(n) / steps_per_rev, names.front().c_str(),
                  loads.front().thrust * scales.force_n());
   };
   fs::CaptivePort port(dt_s, commands, record);
+  port_ptr = &port;
   if (const int rc = fs::fly(port, flight, {.steps = steps, .loads_after_last_step = true}); rc != 0) return rc;
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const double mean_thrust = last_rev_thrust / (steps - last_rev_from + 1) * scales.force_n();
   const double mean_torque = last_rev_torque / (steps - last_rev_from + 1) * scales.force_n() * scales.length_m;
   const double bemt = std::accumulate(bemt_thrust.begin(), bemt_thrust.end(), 0.0);
+  // The first rotor's mean force and moment about its hub over the last revolution (body axes).
+  const double per_step = 1.0 / (steps - last_rev_from + 1);
+  const fs::Vec3 hub0{req.rotors.front().hub_m[0], req.rotors.front().hub_m[1], req.rotors.front().hub_m[2]};
+  const fs::Vec3 force_n = (per_step * scales.force_n()) * last_rev_force;
+  const fs::Vec3 hub_moment_nm = (per_step * scales.moment_nm()) * last_rev_moment - fs::cross(hub0, force_n);
   if (rank == 0) {
     std::printf("{\"mesh\": \"%s\", \"cells\": %llu, \"rotors\": %zu, \"ranks\": %d, \"steps\": %d, \"revolutions\": %.3g, "
                 "\"wall_s\": %.1f, \"s_per_step\": %.3f, \"total_thrust_n\": %.2f, \"last_revolution_thrust_n\": %.2f, "
-                "\"last_revolution_torque_nm\": %.2f, \"bemt_thrust_n\": %.2f, \"interface_s\": %.2f}\n",
+                "\"last_revolution_torque_nm\": %.2f, \"bemt_thrust_n\": %.2f, \"interface_s\": %.2f, "
+                "\"collective_deg\": %.4f, \"collective_change_last_revolution_deg\": %.4f, \"trim_thrust_n\": %.2f, "
+                "\"cyclic_lateral_deg\": %.4f, \"cyclic_longitudinal_deg\": %.4f, "
+                "\"last_revolution_force_n\": [%.3f, %.3f, %.3f], \"last_revolution_hub_moment_nm\": [%.4f, %.4f, %.4f]}\n",
                 req.name.c_str(), static_cast<unsigned long long>(run.global_cells()), names.size(), run.ranks(), steps,
                 revolutions, wall, wall / steps, thrust * scales.force_n(), mean_thrust, mean_torque, bemt,
-                run.solver().interfaces()->timing().total_s());
+                run.solver().interfaces()->timing().total_s(), commands.front().collective_rad / deg,
+                (commands.front().collective_rad - collective_at_last_rev) / deg, trim_thrust_n, cyclic_lateral_deg,
+                cyclic_longitudinal_deg, force_n.x, force_n.y, force_n.z, hub_moment_nm.x, hub_moment_nm.y, hub_moment_nm.z);
   }
   if (within_bemt > 0.0 && !(std::abs(mean_thrust - bemt) <= within_bemt * bemt)) {
     if (rank == 0)

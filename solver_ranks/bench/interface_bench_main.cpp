@@ -3,8 +3,13 @@
 // flow-solver step on the SD-03 octorotor's coarse mesh with its 8 rotor zones (bladeless)
 // turning at hover rpm behind sliding interfaces, one rank, 4 inner iterations per step as
 // the flights run; both the eq. (4) ghosts and the conservative per-piece fluxes. --quick:
-// one SD-03 rotor alone. Progress on stderr, one JSON line last on stdout.
+// one SD-03 rotor alone. Then blade pitch (issue 20): one SD-03 rotor with resolved blades,
+// fixed in its zone (hub, as meshed without pitch zones) and each blade in its pitch zone
+// following a collective and cyclic law; `pitching_cost` is the second step's time over the
+// first's, minus one (target at most 0.2). Progress on stderr, one JSON line last on stdout.
 #include "mesh/gmsh_reader.hpp"
+#include "mesh_naming/naming.hpp"
+#include "motion/spinning_rotors.hpp"
 #include "motion/turning_zones.hpp"
 #include "time/flow_solver.hpp"
 
@@ -71,6 +76,58 @@ Result run(const fs::Mesh& mesh, const mg::MeshRequest& req, bool conservative, 
   return r;
 }
 
+// One resolved rotor turning 2 degrees per step (its blades pitching when it has pitch zones:
+// collective 10 deg, cyclic 3 deg cos psi), eq. (4) ghosts.
+Result run_resolved(const fs::Mesh& mesh, const mg::RotorZoneSpec& z, int steps) {
+  const fs::Vec3 hub{z.hub_m[0], z.hub_m[1], z.hub_m[2]}, axis{z.axis[0], z.axis[1], z.axis[2]};
+  fs::RotorTurn turn{z.name, hub, axis, z.spin, z.hover_rpm};
+  if (z.pitch) turn.pitch = fs::BladePitch{z.blade.blades, z.blade.collective_rad};
+  fs::SpinningRotors rotors(mesh, std::span(&turn, 1));
+  std::vector<fs::InterfaceAxis> axes{{z.name, hub, axis}};
+  for (std::size_t k = 0; k < rotors.pitching_blades(0); ++k)
+    axes.push_back({flightsim::mesh_naming::pitch_zone_name(z.name, static_cast<int>(k)), hub, rotors.pitch_axis(0, k)});
+  const fs::Primitive still{1.0, 0.0, 0.0, 0.0, 1.0 / 1.4};
+  fs::FlowSolver solver(mesh, fs::SchemeParams{}, fs::DualTimeParams{.cfl = 2.5, .max_inner = 4, .tolerance = 0.0},
+                        fs::BoundaryData{still});
+  solver.set_interfaces(axes, false);
+  constexpr double deg = std::numbers::pi / 180.0;
+  const fs::SpinningRotors::PitchCommand law{10.0 * deg, 3.0 * deg, 0.0};
+  rotors.set_pitch(std::span(&law, 1));
+  const double omega = fs::rpm_to_rad_s(z.hover_rpm) / c_inf_m_s, dt = 2.0 * deg / omega;
+  solver.set_zone_poses(rotors.poses({}));
+  solver.set_state([&](double, double, double) { return still; });
+  auto step = [&] {
+    rotors.turn(std::vector<double>{omega}, dt);
+    (void)solver.advance_zones(dt, rotors.poses({}));
+  };
+  step();  // warm-up
+  const fs::InterfaceTiming before = solver.interfaces()->timing();
+  const double t0 = now_s();
+  for (int n = 0; n < steps; ++n) step();
+  Result r;
+  r.step_s = (now_s() - t0) / steps;
+  const fs::InterfaceTiming& after = solver.interfaces()->timing();
+  r.timing = {(after.update_s - before.update_s) / steps, (after.ghosts_s - before.ghosts_s) / steps,
+              (after.fluxes_s - before.fluxes_s) / steps, 0};
+  r.pieces = solver.interfaces()->pieces();
+  r.faces = solver.interfaces()->faces();
+  return r;
+}
+
+struct Resolved {
+  unsigned cells = 0;
+  Result result;
+};
+
+Resolved resolved_variant(const flightsim::scenario::RotorSpec& rotor, bool pitch_zones, int steps) {
+  const mg::MeshRequest req =
+      mg::single_rotor_mesh_request(rotor, mg::Preset::coarse, {.resolved = true, .pitch_zones = pitch_zones});
+  std::fprintf(stderr, "interface bench: meshing (or reading from the cache) %s with resolved blades%s ...\n", req.name.c_str(),
+               pitch_zones ? " in pitch zones" : "");
+  const fs::Mesh mesh = fs::load_gmsh_mesh(mg::cached_mesh(req, {}).file);
+  return {mesh.n_cells(), run_resolved(mesh, req.rotors.front(), steps)};
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -93,16 +150,24 @@ int main(int argc, char** argv) {
     const Result ghosts = run(mesh, req, false, steps);
     const Result pieces = run(mesh, req, true, steps);
     auto share = [](const Result& r) { return r.timing.total_s() / r.step_s; };
+    const Resolved fixed = resolved_variant(aircraft.rotors.front(), false, steps);
+    const Resolved pitching = resolved_variant(aircraft.rotors.front(), true, steps);
     std::printf(
         "{\"benchmark\": \"interface\", \"mesh\": \"%s\", \"cells\": %u, \"zones\": %zu, \"interfaces\": %zu, "
         "\"interface_faces\": %zu, \"overlap_pieces\": %zu, \"ranks\": 1, \"inner_iterations_per_step\": 4, "
         "\"step_s\": %.6g, \"interface_s\": %.6g, \"interface_share\": %.4f, \"update_s\": %.6g, \"ghosts_s\": %.6g, "
         "\"conservative_step_s\": %.6g, \"conservative_interface_s\": %.6g, \"conservative_interface_share\": %.4f, "
-        "\"conservative_fluxes_s\": %.6g, \"conservative_closure_iterations_per_step\": %llu, \"target_share\": 0.15}\n",
+        "\"conservative_fluxes_s\": %.6g, \"conservative_closure_iterations_per_step\": %llu, \"target_share\": 0.15, "
+        "\"resolved_cells\": %u, \"resolved_step_s\": %.6g, \"resolved_interface_s\": %.6g, "
+        "\"pitching_cells\": %u, \"pitching_interface_faces\": %zu, \"pitching_step_s\": %.6g, \"pitching_interface_s\": %.6g, "
+        "\"pitching_cost\": %.4f, \"pitching_cost_per_cell\": %.4f, \"target_pitching_cost\": 0.2}\n",
         req.name.c_str(), mesh.n_cells(), mesh.zones.size(), req.rotors.size(), ghosts.faces, ghosts.pieces,
         ghosts.step_s, ghosts.timing.total_s(), share(ghosts), ghosts.timing.update_s, ghosts.timing.ghosts_s,
         pieces.step_s, pieces.timing.total_s(), share(pieces), pieces.timing.fluxes_s,
-        static_cast<unsigned long long>(pieces.timing.closure_iterations));
+        static_cast<unsigned long long>(pieces.timing.closure_iterations), fixed.cells, fixed.result.step_s,
+        fixed.result.timing.total_s(), pitching.cells, pitching.result.faces, pitching.result.step_s,
+        pitching.result.timing.total_s(), pitching.result.step_s / fixed.result.step_s - 1.0,
+        (pitching.result.step_s / pitching.cells) / (fixed.result.step_s / fixed.cells) - 1.0);
     return 0;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "interface bench: %s\n", e.what());

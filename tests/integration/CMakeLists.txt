@@ -76,6 +76,25 @@ if(TARGET flightsim_spin)
     set_tests_properties(resolved_hover_${preset}_within_bemt PROPERTIES PROCESSORS 2 TIMEOUT 1500
       ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_btl_vader_single_copy_mechanism=none;FLIGHTSIM_MESH_CACHE=${CMAKE_BINARY_DIR}/mesh-cache-hover")
   endforeach()
-  set_tests_properties(resolved_hover_coarse_within_bemt PROPERTIES LABELS integration)
+  # Blades that pitch: the hover thrust's rise from 7 to 11 deg collective within 15 % of
+  # BEMT's (coarse preset with pitch zones, 8 revolutions each; about 6 minutes): long.
+  add_test(NAME resolved_hover_collective_slope
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/hover_collective_slope.sh $<TARGET_FILE:flightsim_spin>
+            ${PROJECT_SOURCE_DIR}/configs/aircraft/sd03_octorotor.yaml ${CMAKE_CURRENT_BINARY_DIR}/hover_collective_slope)
+  set_tests_properties(resolved_hover_collective_slope PROPERTIES PROCESSORS 2 TIMEOUT 1800 LABELS "integration;long"
+    ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_btl_vader_single_copy_mechanism=none;FLIGHTSIM_MESH_CACHE=${CMAKE_BINARY_DIR}/mesh-cache-hover")
+  add_test(NAME resolved_captive_collective_trim
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/captive_collective_trim.sh $<TARGET_FILE:flightsim_spin>
+            ${PROJECT_SOURCE_DIR}/configs/aircraft/sd03_octorotor.yaml ${CMAKE_CURRENT_BINARY_DIR}/captive_collective_trim)
+  add_test(NAME resolved_cyclic_moves_the_thrust_line
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/resolved_cyclic_moment.sh $<TARGET_FILE:flightsim_spin>
+            ${PROJECT_SOURCE_DIR}/configs/aircraft/sd03_octorotor.yaml ${CMAKE_CURRENT_BINARY_DIR}/resolved_cyclic_moment)
+  set_tests_properties(resolved_cyclic_moves_the_thrust_line PROPERTIES PROCESSORS 2 TIMEOUT 600 LABELS integration
+    ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_btl_vader_single_copy_mechanism=none;FLIGHTSIM_MESH_CACHE=${CMAKE_BINARY_DIR}/mesh-cache-trim")
+  set_tests_properties(resolved_captive_collective_trim PROPERTIES PROCESSORS 2 TIMEOUT 600 LABELS integration
+    ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_btl_vader_single_copy_mechanism=none;FLIGHTSIM_MESH_CACHE=${CMAKE_BINARY_DIR}/mesh-cache-trim")
+  # Both presets are long (coarse: about 11 min of two cores); CI flies resolved blades in the
+  # captive trim above and in ResolvedFlight.
+  set_tests_properties(resolved_hover_coarse_within_bemt PROPERTIES LABELS "integration;long")
   set_tests_properties(resolved_hover_medium_within_bemt PROPERTIES LABELS "integration;long")
 endif()

@@ -108,6 +108,10 @@ flightsim_add_gtest(test_solver_rotor_hover
   SOURCES rotor/test_hover.cpp
   LIBS flightsim_solver_rotor_cases
   LABELS verification)
+flightsim_add_gtest(test_solver_rotor_hover_long
+  SOURCES rotor/test_hover_long.cpp
+  LIBS flightsim_solver_rotor_cases
+  LABELS verification long)
 
 flightsim_add_gtest(test_solver_blade_element
   SOURCES rotor/test_blade_element.cpp
@@ -125,8 +129,8 @@ flightsim_add_gtest(test_solver_momentum_slipstream
   SOURCES rotor/test_momentum_slipstream.cpp
   LIBS flightsim::solver_numerics)
 
-# The vortex-ring state (three descent ratios, about 15 min on one core: the longest test of
-# the suite); the whole table, with Vd = v_h, is labelled long.
+# The vortex-ring state (hover and 0.7 v_h, about 8 min on one core: the longest test of the
+# suite); the whole table, with 0.3 and 1.0 v_h, is labelled long.
 flightsim_add_gtest(test_solver_rotor_descent
   SOURCES rotor/test_vortex_ring.cpp
   LIBS flightsim_solver_rotor_cases
@@ -180,6 +184,9 @@ if(TARGET flightsim::meshgen)
     SOURCES interface/test_blade_pitch.cpp
     LIBS flightsim::solver flightsim::meshgen flightsim_pitch_rotor_mesh flightsim_solver_test_support
     LABELS verification)
+  flightsim_solver_mpi_test(test_solver_blade_pitch_ranks SOURCES interface/test_blade_pitch_ranks.cpp RANKS 1 2 3
+                            LABELS verification)
+  target_link_libraries(test_solver_blade_pitch_ranks PRIVATE flightsim_pitch_rotor_mesh)
   flightsim_add_gtest(test_solver_resolved_loads
     SOURCES rotor/test_resolved_loads.cpp
     LIBS flightsim::solver flightsim::meshgen flightsim_solver_test_support)

@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 // A captive run's port, without a bus: the body held at rest at the origin, state n at time
-// n dt; the same rotor commands every step; the loads handed to the caller. flightsim_spin
-// flies the flight driver through it.
+// n dt; the rotor commands as last set (the same every step unless the caller trims them from
+// the loads); the loads handed to the caller. flightsim_spin flies the flight driver through it.
 #include "flight/step_port.hpp"
 
 #include <functional>
@@ -25,6 +25,8 @@ class CaptivePort final : public StepPort {
     if (on_loads_) on_loads_(step, time_s, parts);
   }
   void beat(std::string_view, std::int64_t, std::string_view) override {}
+  // The commands of the steps from the next on.
+  void set_commands(std::vector<RotorCommand> commands) { commands_ = std::move(commands); }
 
  private:
   double dt_s_;

@@ -180,6 +180,49 @@ TEST(BladePitch, EachBladesPitchMeasuredOnTheMeshFollowsTheLaw) {
               std::size(cases));
 }
 
+// Ghost states on the pitch interfaces sample the other side where each face is now: a field
+// that varies in space, the rotor turned by 0.9 rad and the blades pitched by a law with
+// 30 deg of cyclic. Told a collective 30 deg off, the cyclic a quarter turn late or the reverse
+// pitch, the ghosts are far off: the check tells a wrong pitch angle, azimuth or sense.
+TEST(BladePitch, GhostStatesSampleTheOtherSideWhereTheFaceIsNow) {
+  const fs::Mesh& mesh = meshed().mesh;
+  fs::SlidingInterfaces si(mesh, ft::pitch_rotor_axes(), false);
+  auto field = [](double x, double y, double z) { return 1.0 + 0.1 * std::sin(9.0 * x + 7.0 * y + 8.0 * z); };
+  const fs::SpinningRotors::PitchCommand law{10.0 * deg, 30.0 * deg, 0.0};
+  auto ghost_error = [&](const fs::SpinningRotors::PitchCommand& told) {
+    fs::SpinningRotors rotors(mesh, ft::pitch_rotor_turns());
+    rotors.turn(std::vector<double>{0.9}, 1.0);
+    rotors.set_pitch(std::span(&law, 1));
+    const std::vector<fs::RigidPose> at(rotors.poses({}).begin(), rotors.poses({}).end());
+    fs::GridGeometry geo = fs::make_static_geometry(mesh);
+    fs::place_zones_at_poses(mesh, at, geo);
+    fs::PrimitiveField prim(mesh.n_cells());
+    for (fs::CellIdx i = 0; i < mesh.n_cells(); ++i)
+      prim.q[i] = {field(geo.cx[i], geo.cy[i], geo.cz[i]), 0.0, 0.0, 0.0, 1.0 / 1.4};
+    rotors.set_pitch(std::span(&told, 1));
+    si.update(rotors.poses({}), geo);
+    std::vector<fs::Primitive> ghost(mesh.n_faces() - mesh.faces.n_interior);
+    si.fill_ghosts(geo, prim, nullptr, ghost);
+    double mean = 0.0;
+    std::size_t n = 0;
+    for (const fs::Patch& p : mesh.patches)
+      if (p.kind == fs::BoundaryKind::interface && p.name.find("pitch") != std::string::npos)
+        for (fs::FaceIdx f = p.begin; f < p.end; ++f, ++n)
+          mean += std::abs(ghost[f - mesh.faces.n_interior].rho - field(geo.fx[f], geo.fy[f], geo.fz[f]));
+    return mean / static_cast<double>(n);
+  };
+  const double right = ghost_error(law), off = ghost_error({40.0 * deg, 30.0 * deg, 0.0});
+  const double late = ghost_error({10.0 * deg, 0.0, 30.0 * deg});
+  const double reversed = ghost_error({2.0 * 10.3 * deg - 10.0 * deg, -30.0 * deg, 0.0});
+  std::printf("pitch interfaces' ghosts vs the field at the face (amplitude 0.1): mean %.4f; told 30 deg off %.4f; "
+              "told the cyclic a quarter turn late %.4f; told the reverse pitch %.4f\n",
+              right, off, late, reversed);
+  EXPECT_LT(right, 0.02);
+  EXPECT_GT(off, 2.0 * right);
+  EXPECT_GT(late, 2.0 * right);
+  EXPECT_GT(reversed, 2.0 * right);
+}
+
 // A uniform stream through all four interfaces while the rotor makes a full turn, the
 // collective sweeps from 10.3 to 18 deg and back to 6 and a cyclic of 4 deg comes on: every cell
 // keeps the free stream to round-off. The blades' walls are taken as far field here, so that

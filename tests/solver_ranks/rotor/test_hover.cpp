@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: MIT
 // Captive actuator disk in hover (issue 5): induced velocity against momentum theory, far
-// wake, thrust against rpm and reversed rotation. Steady states on a 43 k hexahedra box with
-// R / 6 cells at the disk (1.5 to 3 min each on one core). One test, so that ctest's one
-// process per test computes the hover once.
+// wake and reversed rotation. Steady states on a 43 k hexahedra box with R / 6 cells at the
+// disk (1.5 min on one core for the hover). One test, so that ctest's one process per test
+// computes the hover once. Thrust against rpm squared is test_hover_long.cpp (long).
 #include "rotor/hover_case.hpp"
 
 #include <gtest/gtest.h>
@@ -36,16 +36,6 @@ TEST(ActuatorDiskHover, MomentumTheoryRpmSquaredAndReversedRotation) {
   RecordProperty("wake_peak_over_v_h", std::to_string(wake));
   EXPECT_NEAR(ratio, 1.0, 0.05);
   EXPECT_NEAR(wake, 2.0, 0.2);
-
-  // Thrust with rpm squared at fixed collective (the flow is self-similar up to Mach effects).
-  // Pseudo-time to the steady state grows as the flow slows: 0.7 x the rpm gets 1 / 0.7 x the
-  // disk evaluations (with 150 and 150 the ratio was 0.978, still converging; 600 and 900 give
-  // 0.997).
-  const HoverResult slow = run_hover(HoverCase{.tip_mach = 0.42, .calls = 430});
-  const double rpm_ratio = slow.load.thrust / r.load.thrust / (0.7 * 0.7);
-  std::printf("T(0.7 rpm) / T(rpm) / 0.49 = %.4f\n", rpm_ratio);
-  RecordProperty("thrust_ratio_over_rpm_squared", std::to_string(rpm_ratio));
-  EXPECT_NEAR(rpm_ratio, 1.0, 0.02);
 
   // Reversed rotation: negative thrust (the octorotor study, Fig. 14), the air blown upwards.
   const HoverResult rev = run_hover(HoverCase{.tip_mach = -0.6, .calls = 60});
