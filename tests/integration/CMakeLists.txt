@@ -91,6 +91,13 @@ if(TARGET flightsim_spin)
             ${PROJECT_SOURCE_DIR}/configs/aircraft/sd03_octorotor.yaml ${CMAKE_CURRENT_BINARY_DIR}/resolved_cyclic_moment)
   set_tests_properties(resolved_cyclic_moves_the_thrust_line PROPERTIES PROCESSORS 2 TIMEOUT 600 LABELS integration
     ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_btl_vader_single_copy_mechanism=none;FLIGHTSIM_MESH_CACHE=${CMAKE_BINARY_DIR}/mesh-cache-trim")
+  # The 000 descent with resolved blades, 100 steps (about 2 minutes after meshing the V-22-like
+  # aircraft with its blades, 2 minutes more when not cached): long.
+  add_test(NAME resolved_descent_000_starts_and_holds_its_rate
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/resolved_descent_start.sh $<TARGET_FILE:flightsim>
+            ${PROJECT_SOURCE_DIR}/configs/studies/000_descent_004.yaml ${CMAKE_CURRENT_BINARY_DIR}/resolved_descent_start)
+  set_tests_properties(resolved_descent_000_starts_and_holds_its_rate PROPERTIES PROCESSORS 2 TIMEOUT 1800
+    LABELS "integration;long" ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
   set_tests_properties(resolved_captive_collective_trim PROPERTIES PROCESSORS 2 TIMEOUT 600 LABELS integration
     ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_btl_vader_single_copy_mechanism=none;FLIGHTSIM_MESH_CACHE=${CMAKE_BINARY_DIR}/mesh-cache-trim")
   # Both presets are long (coarse: about 11 min of two cores); CI flies resolved blades in the

@@ -23,9 +23,9 @@ TEST(SolverBus, StatePositionIsScaledByTheReferenceLengthAndAttitudeKept) {
 
 TEST(SolverBus, RotorCommandsAreMatchedByNameAndAnUnnamedRotorKeepsItsHoverCommand) {
   flightsim::scenario::Aircraft aircraft;
-  aircraft.rotors.resize(2);
-  aircraft.rotors[0].name = "L", aircraft.rotors[0].hover_rpm = 1000.0, aircraft.rotors[0].collective_rad = 0.1;
-  aircraft.rotors[1].name = "R", aircraft.rotors[1].hover_rpm = -1200.0, aircraft.rotors[1].collective_rad = 0.2;
+  // Built whole (GCC 12 warns falsely, -Wrestrict, on assigning a short literal to a name).
+  aircraft.rotors = {flightsim::scenario::RotorSpec{.name = "L", .collective_rad = 0.1, .hover_rpm = 1000.0},
+                     flightsim::scenario::RotorSpec{.name = "R", .collective_rad = 0.2, .hover_rpm = -1200.0}};
   flightsim::msg::RotorCmd cmd;
   flightsim::msg::RotorCommand c;
   c.rotor("R"), c.rpm(900.0), c.collective_rad(0.3), c.cyclic_lateral_rad(0.01), c.tilt_rad(1.2), c.stopped(true);
