@@ -30,9 +30,12 @@ using namespace std::chrono_literals;
 constexpr double dt = 0.01, mass = 2.0, g = 9.80665;
 constexpr int steps = 6, substeps = 120;
 
+// Resolved: each blade in its pitch zone, as the launcher meshes resolved rotors (blade_pitch is
+// on by default).
 void write_rotor_mesh(const fs::path& aircraft, const fs::path& file, bool resolved = true) {
   const auto ac = mg::load_aircraft_file(aircraft);
-  mg::MeshRequest req = mg::single_rotor_mesh_request(ac.rotors.front(), mg::Preset::coarse, {.resolved = resolved});
+  mg::MeshRequest req = mg::single_rotor_mesh_request(ac.rotors.front(), mg::Preset::coarse,
+                                                      {.resolved = resolved, .pitch_zones = resolved});
   if (!resolved) req = mg::conformal(req);
   req.sizes.blade_m = 0.04, req.sizes.interface_m = 0.08, req.sizes.far_m = 1.5, req.sizes.growth = 0.4;
   req.sizes.far_field_radius_m = 5.0;
