@@ -58,7 +58,6 @@ class SpinningRotors {
     tilt_.assign(rotors_.size(), 0.0);
   }
 
-
   // Turns rotor i by omega[i] dt: omega in rad per solver time unit, positive turning the rotor
   // its own spin way (the rotor_cmd's signed rpm), 0 when stopped.
   void turn(std::span<const double> omega, double dt) noexcept {

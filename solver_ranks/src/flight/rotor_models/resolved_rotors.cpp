@@ -55,7 +55,8 @@ ResolvedRotors::ResolvedRotors(ResolvedRotorSetup setup, FlowRun& run, const Rig
       pitch_(setup_.rotors.size()) {
   // The solver's pose (the body axes of the wall loads) is its first zone's.
   const std::string& first = run.mesh().zones.front();
-  if (mesh_naming::rotor_of_zone(first) || mesh_naming::tilting_rotor_of_zone(first))
+  if (mesh_naming::rotor_of_zone(first) || mesh_naming::tilting_rotor_of_zone(first) ||
+      mesh_naming::pitched_blade_of_zone(first))
     throw MeshError("resolved rotors: the mesh's first volume group is \"" + first +
                     "\"; it must be the body's zone (the one that does not turn)");
   std::vector<InterfaceAxis> axes;
