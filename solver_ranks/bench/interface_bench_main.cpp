@@ -3,7 +3,8 @@
 // flow-solver step on the SD-03 octorotor's coarse mesh with its 8 rotor zones (bladeless)
 // turning at hover rpm behind sliding interfaces, one rank, 4 inner iterations per step as
 // the flights run; both the eq. (4) ghosts and the conservative per-piece fluxes. --quick:
-// one SD-03 rotor alone. Then blade pitch (issue 20): one SD-03 rotor with resolved blades,
+// one SD-03 rotor alone (and the resolved rotor below at test sizes). Then blade pitch (issue
+// 20): one SD-03 rotor with resolved blades,
 // fixed in its zone (hub, as meshed without pitch zones) and each blade in its pitch zone
 // following a collective and cyclic law; `pitching_cost` is the second step's time over the
 // first's, minus one (target at most 0.2). Progress on stderr, one JSON line last on stdout.
@@ -119,9 +120,10 @@ struct Resolved {
   Result result;
 };
 
-Resolved resolved_variant(const flightsim::scenario::RotorSpec& rotor, bool pitch_zones, int steps) {
-  const mg::MeshRequest req =
-      mg::single_rotor_mesh_request(rotor, mg::Preset::coarse, {.resolved = true, .pitch_zones = pitch_zones});
+// --quick: at test sizes (blade 2.5 cm, interfaces 14 cm; some 20 k cells) instead of the preset's.
+Resolved resolved_variant(const flightsim::scenario::RotorSpec& rotor, bool pitch_zones, int steps, bool quick) {
+  mg::MeshRequest req = mg::single_rotor_mesh_request(rotor, mg::Preset::coarse, {.resolved = true, .pitch_zones = pitch_zones});
+  if (quick) req.sizes.blade_m = 0.025, req.sizes.interface_m = 0.14, req.sizes.far_m = 0.8, req.sizes.far_field_radius_m = 3.0;
   std::fprintf(stderr, "interface bench: meshing (or reading from the cache) %s with resolved blades%s ...\n", req.name.c_str(),
                pitch_zones ? " in pitch zones" : "");
   const fs::Mesh mesh = fs::load_gmsh_mesh(mg::cached_mesh(req, {}).file);
@@ -150,8 +152,8 @@ int main(int argc, char** argv) {
     const Result ghosts = run(mesh, req, false, steps);
     const Result pieces = run(mesh, req, true, steps);
     auto share = [](const Result& r) { return r.timing.total_s() / r.step_s; };
-    const Resolved fixed = resolved_variant(aircraft.rotors.front(), false, steps);
-    const Resolved pitching = resolved_variant(aircraft.rotors.front(), true, steps);
+    const Resolved fixed = resolved_variant(aircraft.rotors.front(), false, steps, quick);
+    const Resolved pitching = resolved_variant(aircraft.rotors.front(), true, steps, quick);
     std::printf(
         "{\"benchmark\": \"interface\", \"mesh\": \"%s\", \"cells\": %u, \"zones\": %zu, \"interfaces\": %zu, "
         "\"interface_faces\": %zu, \"overlap_pieces\": %zu, \"ranks\": 1, \"inner_iterations_per_step\": 4, "

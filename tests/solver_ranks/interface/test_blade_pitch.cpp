@@ -18,6 +18,8 @@
 #include <meshgen/inspect_mesh.hpp>
 #include <meshgen/mesh_request.hpp>
 
+#include "support/flow_checks.hpp"
+
 #include <gtest/gtest.h>
 
 #include <unistd.h>
@@ -203,13 +205,7 @@ TEST(BladePitch, GhostStatesSampleTheOtherSideWhereTheFaceIsNow) {
     si.update(rotors.poses({}), geo);
     std::vector<fs::Primitive> ghost(mesh.n_faces() - mesh.faces.n_interior);
     si.fill_ghosts(geo, prim, nullptr, ghost);
-    double mean = 0.0;
-    std::size_t n = 0;
-    for (const fs::Patch& p : mesh.patches)
-      if (p.kind == fs::BoundaryKind::interface && p.name.find("pitch") != std::string::npos)
-        for (fs::FaceIdx f = p.begin; f < p.end; ++f, ++n)
-          mean += std::abs(ghost[f - mesh.faces.n_interior].rho - field(geo.fx[f], geo.fy[f], geo.fz[f]));
-    return mean / static_cast<double>(n);
+    return fs::testing::mean_ghost_error(mesh, geo, ghost, field, "pitch");
   };
   const double right = ghost_error(law), off = ghost_error({40.0 * deg, 30.0 * deg, 0.0});
   const double late = ghost_error({10.0 * deg, 0.0, 30.0 * deg});
@@ -248,12 +244,7 @@ TEST(BladePitch, UniformStreamStaysUniformWhileTheBladesPitch) {
     rotors.turn(std::vector<double>{omega}, dt);
     (void)solver.advance_zones(dt, rotors.poses(fs::RigidPose{}));
   }
-  double worst = 0.0;
-  for (fs::CellIdx i = 0; i < mesh.n_owned; ++i) {
-    const fs::Primitive w = solver.primitive(i);
-    worst = std::max({worst, std::abs(w.rho - wind.rho), std::abs(w.u - wind.u), std::abs(w.v - wind.v),
-                      std::abs(w.w - wind.w), std::abs(w.p - wind.p)});
-  }
+  const double worst = fs::testing::max_deviation_from(solver, wind);
   std::printf("uniform stream after a turn with the blades pitching (%d steps): max deviation %.3e\n", steps, worst);
   EXPECT_LT(worst, 1e-12);
 }

@@ -9,6 +9,8 @@
 #include "support/mpi_test_mesh.hpp"
 #include "time/flow_solver.hpp"
 
+#include "support/flow_checks.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -56,19 +58,11 @@ TEST(BladePitchRanks, PitchingBladesGiveTheSerialField) {
   if (ft::world_rank() != 0) return;
   fs::FlowSolver ser(g, {}, time_params, bc);
   run(ser);
-  double scale = 0.0, diff = 0.0, change = 0.0;
-  for (fs::CellIdx c = 0; c < g.n_cells(); ++c) {
-    for (int k = 0; k < 5; ++k) {
-      const double s = ser.conserved().c[k][c];
-      scale = std::max(scale, std::abs(s));
-      diff = std::max(diff, std::abs(q_par[5 * c + k] - s));
-    }
-    change = std::max(change, std::abs(ser.conserved().c[0][c] - initial(g.cells.cx[c], g.cells.cy[c], g.cells.cz[c]).rho));
-  }
+  const auto [diff, change] = ft::compare_with_serial(g, q_par, ser, initial);
   int ranks = 1;
   MPI_Comm_size(MPI_COMM_WORLD, &ranks);
   std::printf("pitching blades, %d ranks, %u cells: max |q_N - q_1| / max |q_1| = %.3e (flow changed by %.3f)\n", ranks,
-              g.n_cells(), diff / scale, change);
+              g.n_cells(), diff, change);
   EXPECT_GT(change, 1e-3);
-  EXPECT_LE(diff / scale, 1e-12);
+  EXPECT_LE(diff, 1e-12);
 }

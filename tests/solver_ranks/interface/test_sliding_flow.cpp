@@ -8,6 +8,8 @@
 #include "time/flow_solver.hpp"
 #include "two_zone_mesh.hpp"
 
+#include "support/flow_checks.hpp"
+
 #include <gtest/gtest.h>
 
 
@@ -113,12 +115,7 @@ double uniform_flow_deviation(bool conservative) {
   solver.set_zone_poses(poses(mesh, 0.0, omega));
   solver.set_state([&](double, double, double) { return wind; });
   for (int n = 1; n <= steps; ++n) (void)solver.advance_zones(dt, poses(mesh, n * dt, omega));
-  double worst = 0.0;
-  for (fs::CellIdx i = 0; i < mesh.n_owned; ++i) {
-    const fs::Primitive w = solver.primitive(i);
-    worst = std::max({worst, std::abs(w.rho - wind.rho), std::abs(w.u - wind.u), std::abs(w.v - wind.v),
-                      std::abs(w.w - wind.w), std::abs(w.p - wind.p)});
-  }
+  const double worst = fs::testing::max_deviation_from(solver, wind);
   std::printf("uniform flow after one revolution (%d steps, %s): max deviation %.3e\n", steps,
               conservative ? "conservative" : "eq. (4) ghosts", worst);
   return worst;

@@ -7,6 +7,8 @@
 #include "time/flow_solver.hpp"
 #include "two_zone_mesh.hpp"
 
+#include "support/flow_checks.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -59,22 +61,14 @@ void check_against_serial(bool conservative) {
   for (const fs::Patch& p : g.patches)
     if (p.kind == fs::BoundaryKind::interface) interface_faces += p.end - p.begin;
   EXPECT_EQ(faces[0], interface_faces);
-  double scale = 0.0, diff = 0.0, change = 0.0;
-  for (fs::CellIdx c = 0; c < g.n_cells(); ++c) {
-    for (int k = 0; k < 5; ++k) {
-      const double s = ser.conserved().c[k][c];
-      scale = std::max(scale, std::abs(s));
-      diff = std::max(diff, std::abs(q_par[5 * c + k] - s));
-    }
-    change = std::max(change, std::abs(ser.conserved().c[0][c] - initial(g.cells.cx[c], g.cells.cy[c], g.cells.cz[c]).rho));
-  }
+  const auto [diff, change] = ft::compare_with_serial(g, q_par, ser, initial);
   int ranks = 1;
   MPI_Comm_size(MPI_COMM_WORLD, &ranks);
   std::printf("%s, %d ranks (interface patches held %.0f times over the ranks): max |q_N - q_1| / max |q_1| = %.3e "
               "(flow changed by %.3f)\n",
-              conservative ? "conservative" : "eq. (4) ghosts", ranks, faces[1], diff / scale, change);
+              conservative ? "conservative" : "eq. (4) ghosts", ranks, faces[1], diff, change);
   EXPECT_GT(change, 1e-3);
-  EXPECT_LE(diff / scale, 1e-12);
+  EXPECT_LE(diff, 1e-12);
 }
 
 }  // namespace

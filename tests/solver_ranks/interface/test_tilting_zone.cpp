@@ -14,6 +14,8 @@
 #include <meshgen/inspect_mesh.hpp>
 #include <meshgen/mesh_request.hpp>
 
+#include "support/flow_checks.hpp"
+
 #include <gtest/gtest.h>
 
 #include <unistd.h>
@@ -135,13 +137,7 @@ TEST(TiltingZone, GhostStatesSampleTheOtherSideWhereTheFaceIsNow) {
     si.update(rotors.poses({}), geo);
     std::vector<fs::Primitive> ghost(mesh.n_faces() - mesh.faces.n_interior);
     si.fill_ghosts(geo, prim, nullptr, ghost);
-    double mean = 0.0;
-    std::size_t n = 0;
-    for (const fs::Patch& p : mesh.patches)
-      if (p.kind == fs::BoundaryKind::interface)
-        for (fs::FaceIdx f = p.begin; f < p.end; ++f, ++n)
-          mean += std::abs(ghost[f - mesh.faces.n_interior].rho - field(geo.fx[f], geo.fy[f], geo.fz[f]));
-    return mean / static_cast<double>(n);
+    return fs::testing::mean_ghost_error(mesh, geo, ghost, field);
   };
   const double right = ghost_error(0.8), wrong = ghost_error(1.1), reversed = ghost_error(-0.8);
   std::printf("ghost vs field at the face (amplitude 0.1): mean %.4f; told 0.3 rad off %.4f; told -0.8 %.4f\n", right,
@@ -170,12 +166,7 @@ TEST(TiltingZone, UniformFlowStaysUniformWhileTheNacelleTilts) {
     rotors.set_tilt(std::vector<double>{full_tilt * n / steps});
     (void)solver.advance_zones(dt, rotors.poses(fs::RigidPose{}));
   }
-  double worst = 0.0;
-  for (fs::CellIdx i = 0; i < mesh.n_owned; ++i) {
-    const fs::Primitive w = solver.primitive(i);
-    worst = std::max({worst, std::abs(w.rho - wind.rho), std::abs(w.u - wind.u), std::abs(w.v - wind.v),
-                      std::abs(w.w - wind.w), std::abs(w.p - wind.p)});
-  }
+  const double worst = fs::testing::max_deviation_from(solver, wind);
   std::printf("uniform flow after a turn of the rotor and 60 degrees of tilt (%d steps): max deviation %.3e\n", steps, worst);
   EXPECT_LT(worst, 1e-12);
 }

@@ -358,19 +358,27 @@ MeshStats generate_mesh_unguarded(const MeshRequest& r, const std::filesystem::p
   }
   // Body first, then each rotor zone followed by its blades' pitch zones and its tilt zone.
   std::vector<MeshPiece> pieces;
-  auto mesh_piece = [&](const std::string& model, auto&& build) {
+  // `own_optimizer`: HXT without its own optimisation pass, then Gmsh's tetrahedron optimiser.
+  // Gmsh 4.8's HXT crashed (SIGSEGV in hxtOptimizeTetrahedra) in about one meshing in seven of
+  // a rotor zone with pitch zones or of a pitch zone (Delaunay instead gave 9 % more cells).
+  auto mesh_piece = [&](const std::string& model, auto&& build, bool own_optimizer = false) {
     gmsh::model::add(model);
     build();
+    const bool optimize = opt.optimize_passes > 0;
+    if (own_optimizer) gmsh::option::setNumber("Mesh.Optimize", 0);
     gmsh::model::mesh::generate(3);
+    if (own_optimizer && optimize) gmsh::model::mesh::optimize("");
+    if (own_optimizer) gmsh::option::setNumber("Mesh.Optimize", optimize ? 1 : 0);
     pieces.push_back(extract_current_model());
     gmsh::model::remove();
   };
   mesh_piece("body", [&] { build_body_zone(r); });
   for (std::size_t i = 0; i < r.rotors.size(); ++i) {
-    mesh_piece(r.rotors[i].name, [&] { build_rotor_zone(r, i); });
-    if (r.rotors[i].pitch)
+    const bool pitch = r.rotors[i].pitch.has_value();
+    mesh_piece(r.rotors[i].name, [&] { build_rotor_zone(r, i); }, pitch);
+    if (pitch)
       for (int k = 0; k < r.rotors[i].blade.blades; ++k)
-        mesh_piece(pitch_zone_name(r.rotors[i].name, k), [&] { build_pitch_zone(r, i, k); });
+        mesh_piece(pitch_zone_name(r.rotors[i].name, k), [&] { build_pitch_zone(r, i, k); }, true);
     if (r.rotors[i].tilt) mesh_piece(tilt_zone_name(r.rotors[i].name), [&] { build_tilt_zone(r, i); });
   }
   MeshStats st;

@@ -252,6 +252,7 @@ std::string request_key_text(const MeshRequest& r) {
     if (z.pitch) {
       put(os, " pitch_radius", z.pitch->radius_m), put(os, " pitch_s_min", z.pitch->s_min_m);
       put(os, " pitch_s_max", z.pitch->s_max_m);
+      os << " pitch_volume_optimizer=gmsh\n";  // generate.cpp: not HXT's for these pieces
     }
   }
   return os.str();
