@@ -60,6 +60,17 @@ void guarded(const SourceFile& source, Read read) {
 
 // `aircraft:` is a path relative to the scenario file, or an inline mapping (the resolved
 // form written by to_resolved_yaml).
+// Whether the file gives top.a.b.c (a map at each level).
+bool given(const detail::MapReader& top, std::string_view a, std::string_view b, std::string_view c) {
+  const auto f = top.get(a);
+  if (!f || !f->node.IsMap()) return false;
+  const YAML::Node map = f->node;  // const: a lookup must not add the key to the tree
+  const YAML::Node section = map[std::string(b)];
+  if (!section || !section.IsMap()) return false;
+  const YAML::Node value = section[std::string(c)];
+  return static_cast<bool>(value);
+}
+
 Aircraft read_aircraft_entry(const Field& field, std::deque<SourceFile>& files) {
   if (field.node.IsMap()) return detail::read_aircraft(field);
   const auto name = detail::read_text(field);
@@ -124,6 +135,10 @@ void read_scenario(const Field& root, Scenario& s, std::deque<SourceFile>& files
   const bool aircraft_ok = diagnostics.count() == issues_before_aircraft;
   if (const auto f = top.need("time")) detail::read_time(*f, s.time);
   if (const auto f = top.get("solver")) detail::read_solver(*f, s.solver);
+  // solver.resolved.blade_pitch, when not given, follows the aircraft: a tiltrotor's law acts
+  // through collective and cyclic, so its blades pitch; a multicopter's fixed-pitch propellers
+  // do not (and its coaxial pairs leave no room for pitch zones).
+  if (!given(top, "solver", "resolved", "blade_pitch")) s.solver.resolved.blade_pitch = s.aircraft.kind == AircraftKind::tiltrotor;
   if (const auto f = top.get("bus")) detail::read_bus(*f, s.bus);
   if (const auto f = top.get("initial")) detail::read_initial(*f, s.initial);
   if (const auto f = top.get("dynamics")) detail::read_dynamics(*f, s.dynamics);

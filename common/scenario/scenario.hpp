@@ -140,7 +140,8 @@ struct ResolvedRotorConfig {
   bool conservative = false;        // fluxes per overlap piece instead of eq. (4) ghost states
   // Each blade in a pitch zone that turns by the command's collective and cyclic every substep
   // (meshed by the launcher with mesh_preset; a mesh_file must then hold pitch_<R>_<k> zones).
-  // false: the blades stay at the aircraft's collective_rad as meshed.
+  // false: the blades stay at the aircraft's collective_rad as meshed. Not given in the file:
+  // true for a tiltrotor, false for a multicopter (fixed-pitch propellers).
   bool blade_pitch = true;
 
   bool operator==(const ResolvedRotorConfig&) const = default;

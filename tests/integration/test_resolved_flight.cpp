@@ -30,8 +30,8 @@ using namespace std::chrono_literals;
 constexpr double dt = 0.01, mass = 2.0, g = 9.80665;
 constexpr int steps = 6, substeps = 120;
 
-// Resolved: each blade in its pitch zone, as the launcher meshes resolved rotors (blade_pitch is
-// on by default).
+// Resolved: each blade in its pitch zone (the scenario sets blade_pitch, which a multicopter
+// would have off by default), so that the flights below carry pitch zones through the bus.
 void write_rotor_mesh(const fs::path& aircraft, const fs::path& file, bool resolved = true) {
   const auto ac = mg::load_aircraft_file(aircraft);
   mg::MeshRequest req = mg::single_rotor_mesh_request(ac.rotors.front(), mg::Preset::coarse,
@@ -50,7 +50,7 @@ std::string scenario_text(const fs::path& aircraft, const fs::path& mesh, int n_
          "solver:\n"
          "  model: euler\n  ranks: 2\n  rotor_model: " + rotor_model + "\n"
          "  euler: {mesh_file: " + mesh.string() + ", max_inner: 3, tolerance: 1e-2, output_every: 0}\n"
-         "  resolved: {substeps: " + std::to_string(n_substeps) + "}\n"
+         "  resolved: {substeps: " + std::to_string(n_substeps) + ", blade_pitch: true}\n"
          "bus: {peer_timeout_s: 1, startup_timeout_s: 60}\n"
          "dynamics: {dofs: {x: fixed, y: free, z: fixed, roll: fixed, yaw: fixed, pitch: fixed}}\n"
          "control: {law: open_loop, open_loop: " + open_loop + "}\n"

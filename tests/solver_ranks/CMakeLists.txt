@@ -184,6 +184,7 @@ if(TARGET flightsim::meshgen)
     SOURCES interface/test_blade_pitch.cpp
     LIBS flightsim::solver flightsim::meshgen flightsim_pitch_rotor_mesh flightsim_solver_test_support
     LABELS verification)
+  target_compile_definitions(test_solver_blade_pitch PRIVATE FLIGHTSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   flightsim_solver_mpi_test(test_solver_blade_pitch_ranks SOURCES interface/test_blade_pitch_ranks.cpp RANKS 1 2 3
                             LABELS verification)
   target_link_libraries(test_solver_blade_pitch_ranks PRIVATE flightsim_pitch_rotor_mesh)

@@ -14,6 +14,7 @@
 #include "pitch_rotor_mesh.hpp"
 #include "time/flow_solver.hpp"
 
+#include <meshgen/aircraft_file.hpp>
 #include <meshgen/geometry_error.hpp>
 #include <meshgen/inspect_mesh.hpp>
 #include <meshgen/mesh_request.hpp>
@@ -263,6 +264,19 @@ TEST(BladePitch, PitchZonesThatWouldCollideAreRefusedNamingTheClearance) {
     EXPECT_NE(what.find("clearance"), std::string::npos) << what;
   }
   EXPECT_NO_THROW((void)mg::rotor_zone_spec(ft::pitch_rotor(), {.resolved = true, .pitch_zones = true}));
+}
+
+// The SD-03 octorotor's coaxial pairs (0.3 m apart) leave no room for pitch zones (radius 9 cm
+// each side, and the body zone's gap between them): refused, naming the key that turns them off.
+TEST(BladePitch, CoaxialRotorsTooCloseForPitchZonesAreRefusedNamingTheKey) {
+  const auto aircraft = mg::load_aircraft_file(FLIGHTSIM_SOURCE_DIR "/configs/aircraft/sd03_octorotor.yaml");
+  try {
+    (void)mg::aircraft_mesh_request(aircraft, mg::Preset::coarse, {.resolved = true, .pitch_zones = true});
+    ADD_FAILURE() << "no error";
+  } catch (const mg::GeometryError& e) {
+    EXPECT_NE(std::string(e.what()).find("solver.resolved.blade_pitch: false"), std::string::npos) << e.what();
+  }
+  EXPECT_NO_THROW((void)mg::aircraft_mesh_request(aircraft, mg::Preset::coarse, {.resolved = true}));
 }
 
 // A mesh whose blades have pitch zones is refused without the blade count (the zones would be

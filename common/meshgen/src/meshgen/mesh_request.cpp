@@ -164,10 +164,13 @@ void separate_coaxial(std::vector<RotorZoneSpec>& zones) {
       for (RotorZoneSpec* z : {&a, &b}) {
         const double blade = z->resolved ? z->zone_half_height_m - 0.5 * z->blade.root_chord_m
                                          : 0.25 * z->zone_half_height_m;
-        const double need = std::max(blade + 0.2 * (z->zone_half_height_m - blade), z->hub_half_height_m * 1.05);
+        double need = std::max(blade + 0.2 * (z->zone_half_height_m - blade), z->hub_half_height_m * 1.05);
+        if (z->pitch) need = std::max(need, z->pitch->radius_m + 0.25 * z->blade.root_chord_m);
         if (half < need)
           throw GeometryError("coaxial rotors '" + a.name + "' and '" + b.name + "' are too close (" +
-                              std::to_string(along) + " m) for their blades");
+                              std::to_string(along) + " m) for their blades" +
+                              (z->pitch ? std::string(" in pitch zones (mesh them without: solver.resolved.blade_pitch: false)")
+                                        : std::string()));
         z->zone_half_height_m = std::min(z->zone_half_height_m, half);
       }
     }
