@@ -20,6 +20,11 @@ using Vec3 = std::array<double, 3>;        // body or inertial axes: x forward, 
 using Mat3 = std::array<double, 9>;        // row-major
 
 enum class AircraftKind { multicopter, tiltrotor };
+// How a rotor's blades meet the shaft. rigid: the cyclic pitches rigid blades, whose uneven
+// lift is a hub moment (a fixed-pitch propeller has no cyclic). gimballed (the V-22's
+// proprotors): the blades flap freely as one disk, so in the quasi-steady response at zero
+// hinge offset the tip-path plane follows the cyclic and the hub carries thrust and torque only.
+enum class HubType { rigid, gimballed };
 enum class SolverModel { fixture, euler };
 enum class RotorModel { resolved, actuator_disk };
 // MUSCL reconstruction: limited (Barth-Jespersen, for flows with shocks), unlimited (smooth
@@ -64,6 +69,7 @@ struct RotorSpec {
   std::string airfoil = "naca0012";
   double hover_rpm = 0.0;
   std::optional<NacelleTilt> tilt{};  // none: the rotor's axis is fixed in the body
+  HubType hub = HubType::rigid;
 
   bool operator==(const RotorSpec&) const = default;
 };

@@ -23,6 +23,8 @@ constexpr std::span<const EnumName<E>> enum_names() noexcept;
 namespace names {
 inline constexpr std::array<EnumName<AircraftKind>, 2> aircraft_kind{
     {{AircraftKind::multicopter, "multicopter"}, {AircraftKind::tiltrotor, "tiltrotor"}}};
+inline constexpr std::array<EnumName<HubType>, 2> hub_type{
+    {{HubType::rigid, "rigid"}, {HubType::gimballed, "gimballed"}}};
 inline constexpr std::array<EnumName<SolverModel>, 2> solver_model{
     {{SolverModel::fixture, "fixture"}, {SolverModel::euler, "euler"}}};
 inline constexpr std::array<EnumName<RotorModel>, 2> rotor_model{
@@ -58,6 +60,7 @@ inline constexpr std::array<EnumName<LogLevel>, 5> log_level{
 }  // namespace names
 
 template <> constexpr std::span<const EnumName<AircraftKind>> enum_names() noexcept { return names::aircraft_kind; }
+template <> constexpr std::span<const EnumName<HubType>> enum_names() noexcept { return names::hub_type; }
 template <> constexpr std::span<const EnumName<SolverModel>> enum_names() noexcept { return names::solver_model; }
 template <> constexpr std::span<const EnumName<RotorModel>> enum_names() noexcept { return names::rotor_model; }
 template <> constexpr std::span<const EnumName<ControlLaw>> enum_names() noexcept { return names::control_law; }

@@ -51,6 +51,7 @@ void rotor(YAML::Emitter& out, const RotorSpec& r) {
   number(out, "collective_rad", r.collective_rad);
   text(out, "airfoil", r.airfoil);
   number(out, "hover_rpm", r.hover_rpm);
+  enumeration(out, "hub", r.hub);
   if (r.tilt) {
     out << YAML::Key << "tilt" << YAML::Value << YAML::BeginMap;
     vec3(out, "pivot_m", r.tilt->pivot_m);

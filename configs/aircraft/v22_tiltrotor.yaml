@@ -48,6 +48,9 @@ rotor_defaults:
   collective_deg: 13.6                  # pitch at 0.75 R for W/2 by blade-element momentum theory
   airfoil: naca0012                     # NACA 4-digit stand-in for the real (XN-series) sections
   hover_rpm: 397                        # 000 §3.1
+  # The V-22's proprotors are gimballed: the disk flaps as one, so the cyclic tilts it (000
+  # §3.2: pitch "by tilting two proprotor disks forward or backward at same time").
+  hub: gimballed                        # rigid | gimballed
 # Hubs at the wing tips: 25.78 m over the tips minus one radius on each side. The two
 # proprotors turn opposite ways so that their torques cancel (which one turns which way is
 # assumed). spin: +1 counter-clockwise seen from the thrust side, -1 clockwise.

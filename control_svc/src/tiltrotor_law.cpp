@@ -62,7 +62,8 @@ LawOutput TiltrotorLaw::step(const VehicleState& s, const Setpoint& sp, const Ti
     r.rpm = r.stopped ? 0.0 : limit_rpm(trim.rpm, control_);
     r.collective_rad =
         std::clamp(trim.collective_rad + collective - side * roll, cfg.collective_min_rad, cfg.collective_max_rad);
-    r.cyclic_longitudinal_rad = std::clamp(-pitch + side * yaw, -cfg.cyclic_max_rad, cfg.cyclic_max_rad);
+    const double forward_tilt = std::clamp(-pitch + side * yaw, -cfg.cyclic_max_rad, cfg.cyclic_max_rad);
+    r.cyclic_longitudinal_rad = -forward_tilt;
   }
   const bool alt = sp.vertical == VerticalMode::altitude && !sp.captive;
   const bool climb = sp.vertical == VerticalMode::climb_rate && !sp.captive;
@@ -76,8 +77,8 @@ LawOutput TiltrotorLaw::step(const VehicleState& s, const Setpoint& sp, const Ti
                 {"pitch_rad", e_pitch}, {"yaw_rad", e_yaw},         {"speed_m_s", not_applicable}};
   out.manipulated = {{"collective_rad", collective},
                      {"differential_collective_rad", roll},
-                     {"longitudinal_cyclic_rad", -pitch},
-                     {"differential_cyclic_rad", yaw},
+                     {"disk_tilt_forward_rad", -pitch},
+                     {"differential_disk_tilt_rad", yaw},
                      {"trim_collective_rad", trim.collective_rad},
                      {"trim_rpm", trim.rpm}};
   return out;

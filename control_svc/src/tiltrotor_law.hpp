@@ -3,10 +3,14 @@
 //   vertical: collective θ_c = θ_trim + PD(descent rate) (or PD(altitude) in a hover);
 //   roll:  differential collective, θ_i = θ_c − side_i u_R (side −1 port, +1 starboard): the
 //          port rotor pulls harder for φ > 0 (M_x = −z T);
-//   pitch: both disks tilted together by the longitudinal cyclic c = −u_P (c > 0 tilts the
-//          thrust forward, +x; above the CG that pitches the nose down, M_z = −y F_x);
-//   yaw:   differential cyclic c_i = c + side_i u_Y (starboard forward turns the nose to port,
+//   pitch: both disks tilted together, forwards by c = −u_P (c > 0 tilts the thrust forward,
+//          +x; above the CG that pitches the nose down, M_z = −y F_x);
+//   yaw:   differentially, c_i = c + side_i u_Y (starboard forward turns the nose to port,
 //          M_y = z F_x).
+// The proprotors are gimballed (aircraft file `hub: gimballed`): their tip-path plane follows
+// the cyclic a quarter turn behind the pitch, so a disk tilts forward by c under the
+// longitudinal cyclic θ1s = −c (pitch least on the blade a quarter turn past aft, most a
+// quarter turn before it; rotor/actuator_disk.hpp).
 // Collective within [collective_min, collective_max], cyclic within ±cyclic_max; the rotors
 // turn at the trim speed (the aircraft's hover_rpm unless trimmed by rpm).
 #pragma once

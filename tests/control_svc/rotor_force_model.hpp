@@ -2,8 +2,9 @@
 // The rotor-force model the controller tests fly against: the solver fixture's load
 // (tests/fixtures/fixture_load.hpp: T = A n|n| along each axis at its hub, reaction torque
 // −spin B n|n|), extended by what the fixture ignores so that the tiltrotor law can be
-// tested too: thrust ∝ collective / design collective, and the thrust axis tilted forward
-// (toward +x, about body z) by the longitudinal cyclic.
+// tested too: thrust ∝ collective / design collective, and the thrust axis tilted by the
+// longitudinal cyclic as the actuator disk tilts a gimballed hub's tip-path plane
+// (rotor/actuator_disk.hpp): θ1s > 0 leans it aft, about body z.
 #pragma once
 
 #include <cmath>
@@ -28,9 +29,9 @@ inline BodyLoad rotor_load(const scenario::Aircraft& a, const std::vector<RotorS
     const double n2 = cmd[i].rpm * std::abs(cmd[i].rpm);
     const double pitch_ratio = r.collective_rad != 0.0 ? cmd[i].collective_rad / r.collective_rad : 1.0;
     const Eigen::Vector3d axis0(r.axis[0], r.axis[1], r.axis[2]);
-    // Tilting forward turns the axis from +y toward +x: a rotation about body z by −c.
+    // θ1s turns the axis from +y toward −x (aft): a rotation about body z by θ1s.
     const Eigen::Vector3d axis =
-        Eigen::AngleAxisd(-cmd[i].cyclic_longitudinal_rad, Eigen::Vector3d::UnitZ()) * axis0;
+        Eigen::AngleAxisd(cmd[i].cyclic_longitudinal_rad, Eigen::Vector3d::UnitZ()) * axis0;
     const Eigen::Vector3d thrust = a.thrust_coefficient_n_per_rpm2 * n2 * pitch_ratio * axis;
     const Eigen::Vector3d reaction = -r.spin * a.torque_coefficient_nm_per_rpm2 * n2 * axis;
     load.force_body_n += thrust;

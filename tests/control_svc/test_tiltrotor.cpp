@@ -39,20 +39,20 @@ TEST(Tiltrotor, EachChannelMovesTheRightRotorControl) {
   auto out = l1.step(st, sp, trim, 0.01);
   EXPECT_GT(out.rotors[0].collective_rad, out.rotors[1].collective_rad);
   EXPECT_NEAR(out.rotors[0].collective_rad - trim.collective_rad, trim.collective_rad - out.rotors[1].collective_rad, 1e-15);
-  // Pitch target > 0 (nose up): both disks tilt back together.
+  // Pitch target > 0 (nose up): both disks tilt back together (θ1s > 0 on gimballed hubs).
   TiltrotorLaw l2(s.aircraft, s.control);
   sp.roll_rad = 0.0;
   sp.pitch_rad = 2.0 * deg;
   out = l2.step(st, sp, trim, 0.01);
-  EXPECT_LT(out.rotors[0].cyclic_longitudinal_rad, 0.0);
+  EXPECT_GT(out.rotors[0].cyclic_longitudinal_rad, 0.0);
   EXPECT_EQ(out.rotors[0].cyclic_longitudinal_rad, out.rotors[1].cyclic_longitudinal_rad);
   // Yaw target > 0 (nose to port): starboard disk forward, port disk back.
   TiltrotorLaw l3(s.aircraft, s.control);
   sp.pitch_rad = 0.0;
   sp.yaw_rad = 2.0 * deg;
   out = l3.step(st, sp, trim, 0.01);
-  EXPECT_LT(out.rotors[0].cyclic_longitudinal_rad, 0.0);
-  EXPECT_GT(out.rotors[1].cyclic_longitudinal_rad, 0.0);
+  EXPECT_GT(out.rotors[0].cyclic_longitudinal_rad, 0.0);
+  EXPECT_LT(out.rotors[1].cyclic_longitudinal_rad, 0.0);
   // Descent: less collective.
   TiltrotorLaw l4(s.aircraft, s.control);
   sp.yaw_rad = 0.0;

@@ -17,11 +17,12 @@ namespace {
 constexpr std::string_view blade_keys[] = {"axis",        "spin",      "radius_m",       "blades",
                                            "root_chord_m", "tip_chord_m", "root_cutout", "twist_deg",
                                            "twist_rad",   "collective_deg", "collective_rad", "airfoil",
-                                           "hover_rpm"};
+                                           "hover_rpm",   "hub"};
 constexpr std::string_view rotor_keys[] = {"name",         "hub_m",     "axis",        "spin",
                                            "radius_m",     "blades",    "root_chord_m", "tip_chord_m",
                                            "root_cutout",  "twist_deg", "twist_rad",   "collective_deg",
-                                           "collective_rad", "airfoil", "hover_rpm", "tilt"};
+                                           "collective_rad", "airfoil", "hover_rpm", "tilt",
+                                           "hub"};
 
 // Keys every rotor needs, from its own entry or from rotor_defaults.
 constexpr std::string_view required_blade_keys[] = {"radius_m", "blades", "root_chord_m", "tip_chord_m",
@@ -66,6 +67,7 @@ void read_blade_keys(const MapReader& map, RotorSpec& rotor, std::set<std::strin
     }
   }
   (void)map.number("hover_rpm", rotor.hover_rpm, Range::positive());
+  (void)map.enumeration("hub", rotor.hub);
 }
 
 // `tilt: {pivot_m: [x, y, z], axis: [ax, ay, az]}`: the nacelle's pivot line (axis optional).

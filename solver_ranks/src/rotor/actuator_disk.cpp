@@ -175,7 +175,18 @@ RotorLoad ActuatorDisk::loads(const DiskCommand& cmd, const Field5& q, const Gas
 
   const Rotation rot = rotation_of(motion.pose.attitude);
   const DiskRotor& rt = rotor_;
-  const Vec3& a = axis_;
+  // The blades' plane: the shaft's, or a gimballed hub's tip-path plane turned from it by the
+  // flap tilt g (the tip rises by g . e_r) about g x axis.
+  Vec3 a = axis_, e1 = e1_, e2 = e2_;
+  double cyclic_lateral = cmd.cyclic_lateral, cyclic_longitudinal = cmd.cyclic_longitudinal;
+  if (rt.gimballed) {
+    const Vec3 g = -cyclic_longitudinal * e1_ + rt.spin * cyclic_lateral * e2_;
+    if (norm(g) > 0.0) {
+      const Rotation flap = rotation_of(axis_angle(cross(g, axis_), norm(g)));
+      a = apply(flap, axis_), e1 = apply(flap, e1_), e2 = apply(flap, e2_);
+    }
+    cyclic_lateral = cyclic_longitudinal = 0.0;
+  }
   const double R = rt.radius, cut = rt.root_cutout;
   const double omega = cmd.stopped ? 0.0 : cmd.omega;
   RotorLoad load;
@@ -184,8 +195,8 @@ RotorLoad ActuatorDisk::loads(const DiskCommand& cmd, const Field5& q, const Gas
   for (int s = 0; s < n_st; ++s) {
     const int k = s / n_psi_;
     const double r = cut * R + (k + 0.5) * dr_, psi = (s % n_psi_ + 0.5) * dpsi_;
-    const Vec3 e_r = std::cos(psi) * e1_ + rt.spin * std::sin(psi) * e2_;
-    const Vec3 e_m = -std::sin(psi) * e1_ + rt.spin * std::cos(psi) * e2_;  // forward motion
+    const Vec3 e_r = std::cos(psi) * e1 + rt.spin * std::sin(psi) * e2;
+    const Vec3 e_m = -std::sin(psi) * e1 + rt.spin * std::cos(psi) * e2;  // forward motion
     const Vec3 x = hub_ + r * e_r;
     const double* m = set_[s] == Set::own ? &sums_[5 * s] : set_[s] == Set::ring ? &ring_sums_[5 * k] : disk_sums;
     const double rho = m[1] / m[0];
@@ -193,8 +204,8 @@ RotorLoad ActuatorDisk::loads(const DiskCommand& cmd, const Field5& q, const Gas
     const Vec3 grid = motion.velocity_inertial + apply(rot, cross(motion.rates_body, x));
     const Vec3 rel = transpose_apply(rot, u - grid);  // body axes
     const double u_t = omega * r - dot(rel, e_m), u_p = -dot(rel, a);
-    const double theta = cmd.collective + rt.twist * (r / R - 0.75) / (1.0 - cut) + cmd.cyclic_lateral * std::cos(psi) +
-                         cmd.cyclic_longitudinal * std::sin(psi);
+    const double theta = cmd.collective + rt.twist * (r / R - 0.75) / (1.0 - cut) + cyclic_lateral * std::cos(psi) +
+                         cyclic_longitudinal * std::sin(psi);
     const double chord = rt.root_chord + (rt.tip_chord - rt.root_chord) * (r / R - cut) / (1.0 - cut);
     const SectionLoad sl = section_load(rho, u_t, u_p, theta, chord, *rt.polar);
     const double f_tip = tip_loss_ ? prandtl_tip_loss(rt.blades, r / R, sl.phi) : 1.0;
@@ -202,7 +213,9 @@ RotorLoad ActuatorDisk::loads(const DiskCommand& cmd, const Field5& q, const Gas
     const Vec3 f = scale * (sl.axial * a + sl.tangential * e_m);  // on the blades
     station_force_body_[s] = f;
     load.force_body += local_fraction_[s] * f;
-    load.moment_body += local_fraction_[s] * cross(x, f);
+    // A gimbal carries the blades' force through the hub, and of their moment only the torque.
+    const Vec3 about_hub = cross(r * e_r, f);
+    load.moment_body += local_fraction_[s] * (cross(hub_, f) + (rt.gimballed ? dot(about_hub, a) * a : about_hub));
     load.thrust += dot(f, a);
     load.torque -= r * scale * sl.tangential;
     load.inplane_body += f - dot(f, a) * a;

@@ -9,7 +9,13 @@
 //
 // Azimuth psi is 0 aft (the projection of -x body on the disk) and grows with the rotation;
 // pitch theta(r, psi) = collective + twist (r/R - 0.75) / (1 - cutout)
-//                      + cyclic_lateral cos psi + cyclic_longitudinal sin psi.
+//                      + cyclic_lateral cos psi + cyclic_longitudinal sin psi
+// on rigid blades. A gimballed hub flaps instead: at zero hinge offset the quasi-steady flap
+// beta(psi) = -cyclic_longitudinal cos psi + cyclic_lateral sin psi (a quarter turn behind the
+// pitch) tilts the tip-path plane, so the blades see the collective and twist about the tilted
+// plane, the thrust leans with it (cyclic_longitudinal > 0 leans it towards psi = 0, aft) and the
+// hub passes on no moment but the torque. The slab stays where the shaft puts it (a tilt c
+// moves the tips by R sin c, within the slab's cells for the few degrees a loop asks).
 // The grid is the body's: a disk with a fixed axis finds its stations' cells once. A disk in a
 // tilting nacelle (DiskRotor::tilt) turns its hub, axis and azimuth reference about the tilt
 // line by the command's tilt, right-handed (as SpinningRotors turns a resolved rotor's zone),
@@ -39,6 +45,7 @@ struct DiskRotor {
   double radius = 0.0, root_cutout = 0.0;  // cutout as a fraction of the radius
   double root_chord = 0.0, tip_chord = 0.0, twist = 0.0;
   int blades = 0;
+  bool gimballed = false;  // see the header comment; false: rigid blades
   const AirfoilPolar* polar = nullptr;
   std::optional<TiltLine> tilt{};  // the nacelle's tilt line (body axes); none: the axis is fixed
 };
@@ -68,7 +75,7 @@ struct BodyMotion {
 // the CG: this rank's part, summing to the whole over ranks. The scalars are the whole rotor's.
 struct RotorLoad {
   Vec3 force_body, moment_body;
-  double thrust = 0.0;       // along the axis
+  double thrust = 0.0;       // along the axis (a gimballed hub's: the tip-path plane's)
   double torque = 0.0;       // shaft torque the air resists with (positive when turning forwards)
   Vec3 inplane_body;         // force in the disk plane
   double mean_inflow = 0.0;  // area mean of the inflow u_p through the annulus (against the axis)

@@ -178,6 +178,52 @@ TEST(ActuatorDisk, ATiltedNacelleTurnsTheDiskItsCellsAndItsThrustAboutTheTiltLin
               moved, load.thrust);
 }
 
+// A gimballed hub (the V-22's proprotors): the tip-path plane leans by the cyclic a quarter turn
+// behind the pitch, beta(psi) = -theta_1s cos psi + theta_1c sin psi, the thrust leans with it
+// and the hub passes on no moment but the torque. Rigid blades under the same cyclic keep
+// the thrust on the shaft and pass on a hub moment.
+TEST(ActuatorDisk, AGimballedHubLeansItsThrustWithTheCyclicAndPassesOnOnlyTheTorque) {
+  const fs::Mesh& m = global_mesh();
+  fs::DiskRotor r = rotor();
+  r.gimballed = true;
+  fs::ActuatorDisk gimballed(r, {}, m, nullptr), rigid(rotor(), {}, m, nullptr);
+  std::vector<fs::CellSource> src;
+  const fs::Field5 still = uniform_still(m);
+  fs::DiskCommand plain = command;
+  plain.cyclic_lateral = plain.cyclic_longitudinal = 0.0;
+  const fs::RotorLoad level = gimballed.evaluate(plain, still, {}, {}, src);
+  const fs::RotorLoad leaned = gimballed.evaluate(command, still, {}, {}, src);
+  // The expected plane: psi 0 aft (-x projected on the disk), e2 = axis x e1, the tip raised
+  // by g . e_r with g = -theta_1s e1 + spin theta_1c e2.
+  const fs::Vec3 a = (1.0 / fs::norm(r.axis)) * r.axis, aft{-1.0, 0.0, 0.0};
+  const fs::Vec3 e1 = (1.0 / fs::norm(aft - fs::dot(aft, a) * a)) * (aft - fs::dot(aft, a) * a), e2 = fs::cross(a, e1);
+  const fs::Vec3 g = -command.cyclic_longitudinal * e1 + r.spin * command.cyclic_lateral * e2;
+  const fs::Vec3 tpp = rodrigues(a, (1.0 / fs::norm(fs::cross(g, a))) * fs::cross(g, a), fs::norm(g));
+  EXPECT_NEAR(fs::dot(tpp, a), std::cos(fs::norm(g)), 1e-15);
+  EXPECT_LT(fs::dot(tpp, g), 0.0);  // away from the raised tips
+  // Still, uniform air: the same thrust as without cyclic, along the tip-path plane's normal.
+  EXPECT_NEAR(leaned.thrust, level.thrust, 1e-13 * level.thrust);
+  EXPECT_LE(fs::norm(leaned.force_body - leaned.thrust * tpp), 1e-12 * leaned.thrust);
+  // About the hub only the torque, along the plane's normal.
+  const fs::Vec3 hub_moment = leaned.moment_body - fs::cross(r.hub, leaned.force_body);
+  EXPECT_LE(fs::norm(hub_moment - fs::dot(hub_moment, tpp) * tpp), 1e-13 * leaned.thrust * r.radius);
+  EXPECT_NEAR(-fs::dot(hub_moment, tpp) * r.spin, leaned.torque, 1e-12 * leaned.torque);
+  // Rigid blades: the thrust stays on the shaft, the uneven lift is a hub moment across it.
+  const fs::RotorLoad stiff = rigid.evaluate(command, still, {}, {}, src);
+  const fs::Vec3 stiff_moment = stiff.moment_body - fs::cross(r.hub, stiff.force_body);
+  EXPECT_LT(fs::norm(stiff.force_body - fs::dot(stiff.force_body, a) * a), 0.2 * fs::norm(leaned.force_body - leaned.thrust * a));
+  EXPECT_GT(fs::norm(stiff_moment - fs::dot(stiff_moment, a) * a), 0.01 * stiff.thrust * r.radius);
+  // A shaft along +y and theta_1s > 0 alone: the thrust leans aft, by theta_1s.
+  fs::DiskRotor upright = r;
+  upright.axis = {0.0, 1.0, 0.0};
+  fs::ActuatorDisk up(upright, {}, m, nullptr);
+  fs::DiskCommand aft_cyclic = plain;
+  aft_cyclic.cyclic_longitudinal = 3 * deg;
+  const fs::RotorLoad back = up.evaluate(aft_cyclic, still, {}, {}, src);
+  EXPECT_NEAR(std::atan2(-back.force_body.x, back.force_body.y), 3 * deg, 1e-12);
+  EXPECT_NEAR(back.force_body.z, 0.0, 1e-12 * back.thrust);
+}
+
 TEST(ActuatorDisk, ADiskWithoutATiltLineIgnoresTheCommandsTilt) {
   const fs::Mesh& m = global_mesh();
   fs::ActuatorDisk disk(rotor(), {}, m, nullptr);

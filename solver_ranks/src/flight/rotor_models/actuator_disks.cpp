@@ -30,7 +30,7 @@ ActuatorDiskSet make_actuator_disk_set(const scenario::Scenario& s, const Refere
     rotors.push_back({.name = r.name, .hub = vec(r.hub_m, l), .axis = vec(r.axis), .spin = r.spin,
                       .radius = l * r.radius_m, .root_cutout = r.root_cutout, .root_chord = l * r.root_chord_m,
                       .tip_chord = l * r.tip_chord_m, .twist = r.twist_rad, .blades = r.blades,
-                      .polar = by_name[r.airfoil]});
+                      .gimballed = r.hub == scenario::HubType::gimballed, .polar = by_name[r.airfoil]});
     if (r.tilt) rotors.back().tilt = TiltLine{vec(r.tilt->pivot_m, l), vec(r.tilt->axis)};
   }
   const scenario::ActuatorDiskConfig& d = s.solver.actuator_disk;

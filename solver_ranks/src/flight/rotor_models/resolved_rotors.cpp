@@ -5,6 +5,9 @@
 #include "mesh_naming/naming.hpp"
 #include "scenario/scenario.hpp"
 
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
 #include <algorithm>
 #include <cmath>
 #include <tuple>
@@ -41,6 +44,7 @@ ResolvedRotorSetup resolved_rotor_setup(const scenario::Scenario& s, const Refer
     setup.rotors.push_back({r.name, vec(r.hub_m, l), unit(vec(r.axis)), r.spin >= 0 ? 1 : -1, 0.0});
     setup.rotors.back().pitch = BladePitch{r.blades, r.collective_rad};
     if (r.tilt) setup.rotors.back().tilt = TiltLine{vec(r.tilt->pivot_m, l), unit(vec(r.tilt->axis))};
+    if (r.hub == scenario::HubType::gimballed) setup.gimballed.push_back(r.name);
   }
   return setup;
 }
@@ -96,7 +100,11 @@ std::string ResolvedRotors::describe() const {
          (pitching == 0 ? std::string("blades at their meshed pitch, ")
                         : std::to_string(pitching) + " blades in pitch zones" +
                               (setup_.blade_pitch ? " following collective and cyclic, " : " at their meshed pitch, ")) +
-         std::to_string(setup_.substeps) + " solver substeps per flight step";
+         std::to_string(setup_.substeps) + " solver substeps per flight step" +
+         (setup_.gimballed.empty() || !setup_.blade_pitch
+              ? std::string()
+              : "; gimballed hubs (" + fmt::format("{}", fmt::join(setup_.gimballed, ", ")) +
+                    ") do not flap here: their cyclic pitches rigid blades, a hub moment where the actuator disk tilts the disk");
 }
 
 RotorModelLoads ResolvedRotors::loads(const BodyMotion& /*motion*/) {

@@ -23,6 +23,9 @@ struct ResolvedRotorSetup {
   int substeps = 1;               // solver substeps per flight step
   bool conservative = false;      // fluxes per overlap piece instead of eq. (4) ghost states
   bool blade_pitch = false;       // the blades follow the commanded pitch (each rotor needs pitch zones)
+  // Rotors whose aircraft file gives a gimballed hub: resolved blades do not flap, so their
+  // cyclic pitches rigid blades (a hub moment, where the actuator disk tilts the tip-path plane).
+  std::vector<std::string> gimballed{};
 };
 
 // Substeps per flight step: solver.resolved.substeps, or enough that the fastest rotor at 1.25
