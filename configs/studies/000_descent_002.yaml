@@ -39,7 +39,7 @@ control:
     descent_rate: {kp: 0.0265, kd: 0, ki: 0.01}   # collective
     altitude:     {kp: 0.0265, kd: 0.042}         # collective, hover phases
     roll:         {kp: 0.3, kd: 0.24}              # differential collective
-    pitch:        {kp: 1.46, kd: 1.56}             # longitudinal cyclic, both disks
+    pitch:        {kp: 1.46, kd: 1.56, ki: 0.3}    # disk tilt, both disks; ki: the descent's pitching moment (PD left 1.5°)
     yaw:          {kp: 1.11, kd: 1.19}             # differential cyclic
 
 mission:

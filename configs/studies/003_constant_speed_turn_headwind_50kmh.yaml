@@ -33,7 +33,7 @@ control:
     trim_rpm: 2440                           # start of the captive trim (the demo's): the computed air needs
                                              # more than T = A n² gives (1930 rpm): coaxial pairs, cabin download
     roll:       {kp: 8000, kd: 2200}         # rpm/rad, rpm/(rad/s)  (the demo's gains, configs/demo.yaml)
-    pitch:      {kp: 20000, kd: 3600}
+    pitch:      {kp: 20000, kd: 3600, ki: 10000}   # rpm/(rad s): 003 holds 15° nose down (§4.1); PD alone sagged to 11-13°
     yaw:        {kp: 35000, kd: 28000}
     altitude:   {kp: 7000, kd: 3800, ki: 0}  # rpm/m, rpm/(m/s), rpm/(m s)
     climb_rate: {kp: 1600, kd: 0, ki: 0}     # rpm/(m/s), rpm/(m/s²), rpm/m

@@ -47,7 +47,7 @@ LawOutput TiltrotorLaw::step(const VehicleState& s, const Setpoint& sp, const Ti
       collective = descent_.step_within(e_climb, s.acceleration_m_s2.y(), dt_s, lo, hi);
     }
     roll = roll_.step(e_roll, w.x(), dt_s);
-    pitch = pitch_.step(e_pitch, w.z(), dt_s);
+    pitch = pitch_.step_within(e_pitch, w.z(), dt_s, -cfg.cyclic_max_rad, cfg.cyclic_max_rad);  // the tilt's room
     yaw = yaw_.step(e_yaw, w.y() - sp.yaw_rate_rad_s, dt_s);
   }
   LawOutput out;

@@ -94,20 +94,24 @@ def integrate(t, v):
 
 
 # --- 003 -----------------------------------------------------------------------------------
-def case_003(root, mode, wind, dt=0.01, duration=16.0):
+SPIN_UP_003_S = 1.5  # the captive spin-up before forward flight, as the study files fly it
+
+
+def case_003(root, mode, wind, dt=0.01, duration=17.5):
     name = f"003_{mode}_turn_headwind_{wind:02d}kmh"
     folder = root / name
     folder.mkdir(parents=True)
     rng = np.random.default_rng(wind + (100 if mode == "constant_speed" else 0))
     t = np.round(np.arange(0.0, duration + dt / 2, dt), 10)
     tau = 2.0 + wind / 60.0
-    speed = 60.0 * (1.0 - np.exp(-t / tau))  # km/h
+    t_f = np.clip(t - SPIN_UP_003_S, 0.0, None)  # time since forward flight began
+    speed = 60.0 * (1.0 - np.exp(-t_f / tau))  # km/h
     t_turn = t[np.nonzero(np.abs(speed - 60.0) < 2.0)[0][0]]
     yaw_rate = 30.0 * (1.0 + wind / 60.0)  # deg/s
     yaw = np.clip((t - t_turn) * yaw_rate, 0.0, None)
     in_turn = (t >= t_turn) & (yaw <= 90.0)
-    phases = np.where(t < t_turn, 0, np.where(in_turn, 1, 2))
-    yaw = np.where(phases == 2, np.minimum(yaw, 95.0), yaw)
+    phases = np.where(t < SPIN_UP_003_S, 0, np.where(t < t_turn, 1, np.where(in_turn, 2, 3)))
+    yaw = np.where(phases == 3, np.minimum(yaw, 95.0), yaw)
     if mode == "accelerating":
         speed = speed + np.where(t >= t_turn, 3.0 * (t - t_turn), 0.0)
     else:
@@ -116,19 +120,20 @@ def case_003(root, mode, wind, dt=0.01, duration=16.0):
     psi = np.radians(yaw)
     s = {"vx": v * np.cos(psi), "vy": np.zeros_like(t), "vz": -v * np.sin(psi)}
     s.update(x=integrate(t, s["vx"]), y=10.0 + np.zeros_like(t), z=integrate(t, s["vz"]),
-             roll=np.where(phases == 1, -30.0, 0.0), pitch=-15.0 * (1.0 - np.exp(-t)), yaw=yaw)
+             roll=np.where(phases == 2, -30.0, 0.0), pitch=-15.0 * (1.0 - np.exp(-t_f)), yaw=yaw)
     amplitude = 200.0 - 2.0 * wind
-    rpm = {r: 1930.0 + 10.0 * rng.standard_normal(len(t)) + np.where(phases == 1, amplitude * np.sin(5 * t + i), 0.0)
+    rpm = {r: 1930.0 + 10.0 * rng.standard_normal(len(t)) + np.where(phases == 2, amplitude * np.sin(5 * t + i), 0.0)
            for i, r in enumerate(OCTO)}
     fx = 760.0 - 3.5 * wind + 25.0 * np.sin(2.0 * t) + 5.0 * rng.standard_normal(len(t))
     force = (fx, 3900.0 + rng.standard_normal(len(t)), np.zeros_like(t))
     law = {"throttle_rpm": np.full(len(t), 1930.0), "aileron_rpm": np.zeros_like(t), "elevator_rpm": np.zeros_like(t),
            "rudder_rpm": np.zeros_like(t), "trim_rpm": np.full(len(t), 1930.0)}
-    names = ["forward", "turn", "level"]
+    names = ["spin_up", "forward", "turn", "level"]
     write_trajectory(folder, t, s)
     write_control(folder, t, s, phases, names, law, rpm, force)
     write_loads(folder, t, {r: 0.9 * A_OCTO * rpm[r] ** 2 for r in OCTO})
-    scenario = octo_scenario(name, [{"name": "forward", "kind": "forward", "stop_rotors": []},
+    scenario = octo_scenario(name, [{"name": "spin_up", "kind": "captive_trim", "stop_rotors": []},
+                                    {"name": "forward", "kind": "forward", "stop_rotors": []},
                                     {"name": "turn", "kind": "turn", "stop_rotors": [], "turn_mode": mode},
                                     {"name": "level", "kind": "forward", "stop_rotors": []}],
                              (-wind / KM_H, 0.0, 0.0))

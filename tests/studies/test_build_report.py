@@ -135,10 +135,13 @@ class Study003(ReportCase, unittest.TestCase):
                 c = read_columns(folder / "control.csv")
                 loads = read_columns(folder / "rotor_loads.csv")
                 self.assertEqual(c["time_s"], loads["time_s"])  # same steps: no interpolation needed
-                fx = mean_between(c["time_s"], c["fx_n"], 4.0, 8.0)
+                # The window counts from the start of forward flight (the paper's t = 0), after the spin-up.
+                t0 = c["time_s"][next(i for i, p in enumerate(c["phase"]) if p == "forward")]
+                self.assertAlmostEqual(t0, synthetic.SPIN_UP_003_S, delta=1e-9)
+                fx = mean_between(c["time_s"], c["fx_n"], t0 + 4.0, t0 + 8.0)
                 thrust = [sum(loads[f"{r}_thrust_n"][i] for r in synthetic.OCTO) for i in range(len(c["time_s"]))]
                 t_sin = mean_between(c["time_s"], [T * math.sin(math.radians(-p)) for T, p in
-                                                   zip(thrust, c["pitch_deg"])], 4.0, 8.0)
+                                                   zip(thrust, c["pitch_deg"])], t0 + 4.0, t0 + 8.0)
                 row = rows[wind]
                 self.assertAlmostEqual(float(row["Fx flightsim N"]), fx, delta=1e-9 * abs(fx))
                 self.assertAlmostEqual(float(row["T sin θ flightsim N"]), t_sin, delta=1e-9 * abs(t_sin))
