@@ -3,7 +3,9 @@
 Time is shown as the paper's t* = t c_inf / L, t from the start of the run (the paper's
 t = 0 is the start of the computation, before spin-up and release). Pitch is trajectory.csv
 pitch_deg; the disturbance is measured from the pitch at release (the start of the descent
-phase). Descent rate is -vy (y up).
+phase). Descent rate is -vy (y up). The downwash is the disks' mean inflow (rotor_loads.csv
+<ROTOR>_inflow_m_s, relative to the rotor, downwards through the disk): over the last half of
+the descent as a fraction of its mean over the last second before release.
 """
 import math
 
@@ -11,7 +13,7 @@ import numpy as np
 
 import paper_values as pv
 from content import ReportTable
-from runs import total_thrust
+from runs import mean_in, total_thrust
 from verdicts import fmt, numeric, qualitative
 
 
@@ -31,7 +33,8 @@ def release_s(case):
 def measure(case):
     m = {"L": reference_length(case), "release": release_s(case), "target": pv.DESCENT_RATE_MACH.get(case.name, math.nan)
          * pv.C_INF_M_S}
-    for key in ("rate", "onset_t_star", "max_dpitch", "growth", "thrust_mean", "thrust_std"):
+    for key in ("rate", "onset_t_star", "max_dpitch", "growth", "thrust_mean", "thrust_std", "downwash_hover",
+                "downwash_late", "downwash_ratio"):
         m[key] = math.nan
     traj = case.trajectory
     if traj is None or m["release"] is None:
@@ -56,7 +59,22 @@ def measure(case):
         half = tl >= m["release"] + 0.5 * (tl[-1] - m["release"])
         if half.any():
             m["thrust_mean"], m["thrust_std"] = float(np.mean(thrust[half])), float(np.std(thrust[half]))
+    inflow = mean_inflow(case.loads)
+    if inflow is not None:
+        tl = case.loads["time_s"]
+        m["downwash_hover"] = mean_in(tl, inflow, m["release"] - 1.0, m["release"])
+        m["downwash_late"] = mean_in(tl, inflow, m["release"] + 0.5 * (tl[-1] - m["release"]), tl[-1])
+        if m["downwash_hover"] > 0.0:
+            m["downwash_ratio"] = m["downwash_late"] / m["downwash_hover"]
     return m
+
+
+def mean_inflow(loads):
+    """Mean over the rotors of <ROTOR>_inflow_m_s, or None where no rotor has one (resolved rotors write nan)."""
+    if loads is None:
+        return None
+    cols = [n for n in loads.names() if n.endswith("_inflow_m_s") and np.isfinite(loads[n]).all()]
+    return sum(loads[c] for c in cols) / len(cols) if cols else None
 
 
 def tables(cases, metrics):
@@ -66,15 +84,20 @@ def tables(cases, metrics):
         rows.append([c.name, pv.DESCENT_RATE_MACH.get(c.name), m["target"], m["rate"],
                      t_star(c, m["release"]) if m["release"] is not None else None,
                      m["onset_t_star"], m["max_dpitch"], m["growth"],
-                     m["thrust_mean"], m["thrust_std"], c.status])
+                     m["thrust_mean"], m["thrust_std"], m["downwash_hover"], m["downwash_late"],
+                     m["downwash_ratio"], c.status])
     return [ReportTable(
         "descent", "Descent — rate, pitch disturbance and rotor thrust per case",
         ["case", "descent rate / c∞", "target m/s", "mean −vy, last half of descent m/s", "release t*",
          "pitch onset t*", "max |Δpitch| deg", "growth G deg", "mean total thrust, last half N",
-         "thrust std, last half N", "status"], rows,
+         "thrust std, last half N", "downwash before release m/s", "downwash, last half m/s",
+         "downwash ratio", "status"], rows,
         f"t* = t·c∞/L (c∞ = {pv.C_INF_M_S} m/s, L from scenario.yaml). Δpitch = pitch − pitch at release. "
         f"Onset = first t* with |Δpitch| > {pv.PITCH_ONSET_DEG}°. G = max |Δpitch| over the last quarter of "
-        "the descent − max over its third quarter. Thrust = sum of rotor_loads.csv <ROTOR>_thrust_n.")]
+        "the descent − max over its third quarter. Thrust = sum of rotor_loads.csv <ROTOR>_thrust_n. "
+        "Downwash = mean over the rotors of rotor_loads.csv <ROTOR>_inflow_m_s (through the disk, relative to "
+        "it, downwards): over the last second before release and over the last half of the descent; ratio = "
+        "the second / the first.")]
 
 
 def rows(cases, metrics):
@@ -116,4 +139,15 @@ def rows(cases, metrics):
         if known else "–", mf["thrust_std"] > ms["thrust_std"] if known else None,
         "std of total rotor thrust over the last half of the descent larger at 0.04 c∞ than at 0.02 c∞ "
         "(the paper shows this by flow pictures only; this is flightsim's measurable stand-in)", [slow, fast]))
+    for case, m, kept in ((slow, ms, True), (fast, mf, False)):
+        mach = pv.DESCENT_RATE_MACH[case.name]
+        known = math.isfinite(m["downwash_ratio"])
+        out.append(qualitative(
+            f"{mach} c∞: downwash {'kept' if kept else 'gone (vortex ring state)'} [000 §4.2, Fig. {10 if kept else 11}]",
+            "blown down from both proprotors throughout" if kept else "disappeared after a while",
+            f"{fmt(m['downwash_late'])} m/s over the last half, {fmt(m['downwash_ratio'])} of {fmt(m['downwash_hover'])} "
+            "m/s before release" if known else "–",
+            ((m["downwash_ratio"] >= pv.DOWNWASH_KEPT_FRACTION) == kept) if known else None,
+            f"mean inflow through the disks over the last half of the descent {'≥' if kept else '<'} "
+            f"{pv.DOWNWASH_KEPT_FRACTION} × its mean over the last second before release", [case]))
     return out

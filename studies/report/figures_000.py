@@ -114,9 +114,11 @@ def inflow(cases, metrics, out_dir):
     ax.set(xlabel="t* [–]", ylabel="inflow through the disk [m/s]")
     ax.legend(fontsize=8)
     save(fig, out_dir, "inflow.png")
-    return Figure("inflow.png", "Area-mean inflow through each rotor disk, against the rotor axis (rotor_loads.csv "
-                                "<ROTOR>_inflow_m_s) vs t*; the vortex ring state sets in as the descent rate "
-                                "approaches the rotor's wake speed (000 §1).")
+    return Figure("inflow.png", "The downwash: area-mean inflow through each rotor disk, against the rotor axis, "
+                                "relative to the rotor (rotor_loads.csv <ROTOR>_inflow_m_s) vs t*. Positive: the air "
+                                "leaves the disk downwards, the downwash of the paper's Figs. 10 and 11 (induced "
+                                "velocity = this + the descent rate). The vortex ring state sets in as the descent "
+                                "rate approaches the wake speed and this falls towards zero (000 §1).")
 
 
 def descent_rate(cases, metrics, out_dir):

@@ -27,6 +27,11 @@ STABLE_MAX_PITCH_DEG = 5.0  # 0.02: "slightly disturbs ... no significant change
 GROWTH_DEG = 0.5          # growth G = max |dpitch| over the last quarter of the descent minus
                           # that over the third quarter; G > this means "still increasing"
 DESCENT_SETTLED_FRACTION = 0.5  # descent rate judged over the last half of the descent phase
+# §4.2, Figs. 10-11: at 0.02 "downwash is blown down from left and right proprotors" throughout;
+# at 0.04 "the downwash ... disappeared". Measured as the disks' mean inflow (rotor_loads.csv,
+# relative to the rotor, downwards) over the last half of the descent against its mean over
+# the last second before release (the trimmed hover): kept at or above this fraction, gone below.
+DOWNWASH_KEPT_FRACTION = 0.5
 
 # --- 001: SD-03-like octorotor, sudden rotor stop ----------------------------------------------
 PAPER_001 = "Numerical simulation of the octorotor flying car in sudden rotor stop"

@@ -259,6 +259,15 @@ class Study000(ReportCase, unittest.TestCase):
             self.assertAlmostEqual(float(rows[name]["mean −vy, last half of descent m/s"]), expected,
                                    delta=1e-9 * expected)
             self.assertEqual(rows[name]["status"], "completed")
+            # Downwash: the rotors' mean inflow over the last half against the last second before release.
+            loads = read_columns(self.runs / name / "rotor_loads.csv")
+            inflow = [(a + b) / 2 for a, b in zip(loads["left_inflow_m_s"], loads["right_inflow_m_s"])]
+            hover = mean_between(loads["time_s"], inflow, release - 1.0, release)
+            late = mean_between(loads["time_s"], inflow, settled, t[-1])
+            self.assertAlmostEqual(float(rows[name]["downwash ratio"]), late / hover, delta=1e-9)
+        verdicts = {r["quantity"][:24]: r["verdict"] for r in self.table("paper_vs_flightsim")}
+        self.assertTrue(verdicts["0.02 c∞: downwash kept ["].startswith("reproduced"))
+        self.assertTrue(verdicts["0.04 c∞: downwash gone ("].startswith("differs"))
 
 
 class CommandLine(unittest.TestCase):
