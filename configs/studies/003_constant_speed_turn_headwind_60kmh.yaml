@@ -8,7 +8,7 @@ aircraft: ../aircraft/sd03_octorotor.yaml    # aircraft file, relative to this f
 
 time:
   dt_s: 0.02                                 # laptop tier: 0.02 s flight steps (dual time; the demo's); resolved: tiers below
-  duration_s: 24.0                           # captive spin-up and trim, forward flight (003 averages forces over 4-8 s of it), the turn
+  duration_s: 46.0                           # as the others, longer: against 60 km/h the speed was 45.8 km/h and rising at 24 s run time
 
 solver:
   model: euler                               # the finite-volume Euler solver
