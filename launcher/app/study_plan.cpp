@@ -64,7 +64,7 @@ CaseRecord read_case(const fs::path& case_dir) {
 
 std::optional<double> study_eta_s(double wall_s_done, double sim_s_done, double sim_s_left) {
   if (sim_s_done <= 0.0) return std::nullopt;
-  return wall_s_done / sim_s_done * sim_s_left;
+  return wall_s_done / sim_s_done * std::max(sim_s_left, 0.0);  // a case can outrun its plan (file edited since)
 }
 
 }  // namespace flightsim::launcher

@@ -65,6 +65,7 @@ TEST(StudyPlan, ACaseFolderSaysWhetherItsRunCompleted) {
 TEST(StudyPlan, TheEtaScalesTheWallTimePerSimulatedSecondSoFar) {
   EXPECT_FALSE(study_eta_s(10.0, 0.0, 5.0));
   EXPECT_DOUBLE_EQ(*study_eta_s(100.0, 10.0, 24.0), 240.0);
+  EXPECT_DOUBLE_EQ(*study_eta_s(100.0, 10.0, -3.0), 0.0);  // a case longer than planned: never a negative ETA
 }
 
 }  // namespace
