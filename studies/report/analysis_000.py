@@ -13,7 +13,7 @@ import numpy as np
 
 import paper_values as pv
 from content import ReportTable
-from runs import mean_in, total_thrust
+from runs import mean_in, mean_inflow, total_thrust
 from verdicts import fmt, numeric, qualitative
 
 
@@ -53,28 +53,22 @@ def measure(case):
     quarter = (t_d - t_d[0]) / max(t_d[-1] - t_d[0], 1e-12)
     last, third = dpitch[quarter >= 0.75], dpitch[(quarter >= 0.5) & (quarter < 0.75)]
     m["growth"] = float(np.max(last) - np.max(third)) if len(last) and len(third) else math.nan
+    if case.loads is None:
+        return m
+    tl = case.loads["time_s"]
+    late_from = m["release"] + 0.5 * (tl[-1] - m["release"])  # the last half of the descent
     thrust = total_thrust(case.loads)
     if thrust is not None:
-        tl = case.loads["time_s"]
-        half = tl >= m["release"] + 0.5 * (tl[-1] - m["release"])
+        half = tl >= late_from
         if half.any():
             m["thrust_mean"], m["thrust_std"] = float(np.mean(thrust[half])), float(np.std(thrust[half]))
     inflow = mean_inflow(case.loads)
     if inflow is not None:
-        tl = case.loads["time_s"]
         m["downwash_hover"] = mean_in(tl, inflow, m["release"] - 1.0, m["release"])
-        m["downwash_late"] = mean_in(tl, inflow, m["release"] + 0.5 * (tl[-1] - m["release"]), tl[-1])
+        m["downwash_late"] = mean_in(tl, inflow, late_from, tl[-1])
         if m["downwash_hover"] > 0.0:
             m["downwash_ratio"] = m["downwash_late"] / m["downwash_hover"]
     return m
-
-
-def mean_inflow(loads):
-    """Mean over the rotors of <ROTOR>_inflow_m_s, or None where no rotor has one (resolved rotors write nan)."""
-    if loads is None:
-        return None
-    cols = [n for n in loads.names() if n.endswith("_inflow_m_s") and np.isfinite(loads[n]).all()]
-    return sum(loads[c] for c in cols) / len(cols) if cols else None
 
 
 def tables(cases, metrics):

@@ -5,7 +5,7 @@ import paper_values as pv
 from analysis_000 import t_star
 from content import Figure
 from plotting import case_label, new_figure, no_data, save
-from runs import thrust_columns
+from runs import inflow_columns, thrust_columns
 
 STYLE = {"000_descent_002": "C0", "000_descent_004": "C3"}
 
@@ -102,15 +102,14 @@ def thrust(cases, metrics, out_dir):
 def inflow(cases, metrics, out_dir):
     """Inflow through the disks, where rotor_loads.csv has <ROTOR>_inflow_m_s values (actuator
     disks; resolved rotors write nan)."""
-    columns = {c.name: [n for n in c.loads.names() if n.endswith("_inflow_m_s") and np.isfinite(c.loads[n]).any()]
-               for c in cases if c.loads is not None}
+    columns = {c.name: inflow_columns(c.loads) for c in cases}
     if not any(columns.values()):
         return None
     fig, (ax,) = new_figure(1, 1, (9, 4.5))
     for case in cases:
-        for col in columns.get(case.name, []):
+        for rotor, col in columns[case.name].items():
             ax.plot(t_star(case, case.loads["time_s"]), case.loads[col], color=STYLE.get(case.name, "k"),
-                    ls="-" if "left" in col else "--", lw=0.8, label=f"{_label(case)}, {col[:-len('_inflow_m_s')]}")
+                    ls="-" if rotor == "left" else "--", lw=0.8, label=f"{_label(case)}, {rotor}")
     ax.set(xlabel="t* [–]", ylabel="inflow through the disk [m/s]")
     ax.legend(fontsize=8)
     save(fig, out_dir, "inflow.png")

@@ -268,3 +268,18 @@ def thrust_columns(loads):
 def total_thrust(loads):
     cols = thrust_columns(loads)
     return sum(loads[c] for c in cols.values()) if cols else None
+
+
+def inflow_columns(loads):
+    """{rotor: column} of each rotor's inflow through its disk in rotor_loads.csv, for the rotors
+    that have one (resolved rotors write nan there)."""
+    if loads is None:
+        return {}
+    return {n[:-len("_inflow_m_s")]: n for n in loads.names()
+            if n.endswith("_inflow_m_s") and np.isfinite(loads[n]).any()}
+
+
+def mean_inflow(loads):
+    """Mean over the rotors of their inflow (inflow_columns), or None where no rotor has one."""
+    cols = inflow_columns(loads)
+    return sum(loads[c] for c in cols.values()) / len(cols) if cols else None
