@@ -18,6 +18,8 @@ set(layer_run 6)
 set(layer_flight 7)
 set(layer_bridge 8)
 set(layer_fixture 8)
+# Project libraries every folder may use: the one Vec3 (common/geometry).
+set(outside_every geometry)
 # Project libraries outside the solver, per folder ("flightsim/msg/..." are the IDL types;
 # mesh_naming is the header-only naming contract meshgen writes, solver_params the parameter
 # structs the scenario holds).
@@ -56,8 +58,8 @@ foreach(folder IN LISTS folders)
         if(NOT layer_${target} LESS layer_${folder})
           string(APPEND problems "  ${file}: ${line}: ${folder} (layer ${layer_${folder}}) may not include ${target} (layer ${layer_${target}})\n")
         endif()
-      elseif(NOT target IN_LIST outside_${folder})
-        string(APPEND problems "  ${file}: ${line}: ${folder} may not use ${target} (it may use: ${outside_${folder}})\n")
+      elseif(NOT target IN_LIST outside_${folder} AND NOT target IN_LIST outside_every)
+        string(APPEND problems "  ${file}: ${line}: ${folder} may not use ${target} (it may use: ${outside_every};${outside_${folder}})\n")
       endif()
     endforeach()
   endforeach()

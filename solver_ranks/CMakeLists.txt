@@ -5,6 +5,7 @@ add_library(flightsim_solver_numerics INTERFACE)
 add_library(flightsim::solver_numerics ALIAS flightsim_solver_numerics)
 target_include_directories(flightsim_solver_numerics INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_compile_features(flightsim_solver_numerics INTERFACE cxx_std_20)
+target_link_libraries(flightsim_solver_numerics INTERFACE flightsim::geometry)
 
 # The layering of src/ (cmake/check_layers.cmake), checked before the solver builds: an include
 # running back up a layer fails the build.

@@ -14,7 +14,7 @@ add_library(flightsim_scenario STATIC
   detail/yaml_reader.cpp)
 add_library(flightsim::scenario ALIAS flightsim_scenario)
 target_include_directories(flightsim_scenario PUBLIC "${PROJECT_SOURCE_DIR}/common")
-target_link_libraries(flightsim_scenario PUBLIC flightsim::solver_params PRIVATE yaml-cpp Eigen3::Eigen flightsim::warnings)
+target_link_libraries(flightsim_scenario PUBLIC flightsim::geometry flightsim::solver_params PRIVATE yaml-cpp Eigen3::Eigen flightsim::warnings)
 
 # flightsim_check_scenario FILE: validate a scenario, print it resolved (exit 0) or the issues (exit 2).
 add_executable(flightsim_check_scenario check_scenario_main.cpp)

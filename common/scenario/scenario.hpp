@@ -5,6 +5,7 @@
 // Every struct compares memberwise (operator==), so a round trip can be checked whole.
 #pragma once
 
+#include "geometry/vec3.hpp"
 #include "solver_params/dual_time_params.hpp"
 #include <array>
 #include <cstdint>
@@ -16,7 +17,6 @@
 
 namespace flightsim::scenario {
 
-using Vec3 = std::array<double, 3>;        // body or inertial axes: x forward, y up, z starboard
 using Mat3 = std::array<double, 9>;        // row-major
 
 enum class AircraftKind { multicopter, tiltrotor };
@@ -336,8 +336,8 @@ struct OutputConfig {
   // by the loader from the aircraft's reference length.
   int field_every = 0;
   std::array<int, 3> field_dims{64, 64, 64};
-  std::array<double, 3> field_origin_m{0.0, 0.0, 0.0};
-  std::array<double, 3> field_spacing_m{0.0, 0.0, 0.0};
+  Vec3 field_origin_m{0.0, 0.0, 0.0};
+  Vec3 field_spacing_m{0.0, 0.0, 0.0};
   std::vector<FieldPlane> field_planes;
 
   bool operator==(const OutputConfig&) const = default;

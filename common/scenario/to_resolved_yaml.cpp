@@ -23,7 +23,7 @@ void text(YAML::Emitter& out, std::string_view key, const std::string& value) {
 
 void vec3(YAML::Emitter& out, std::string_view key, const Vec3& v) {
   out << YAML::Key << std::string(key) << YAML::Value << YAML::Flow << YAML::BeginSeq;
-  for (const double x : v) out << format_number(x);
+  for (std::size_t c = 0; c < 3; ++c) out << format_number(v[c]);
   out << YAML::EndSeq;
 }
 

@@ -158,8 +158,8 @@ int spin(int argc, char** argv, int rank) {
   std::vector<std::string> names;
   double omega_max = 0.0;  // rad/s
   for (const auto& z : req.rotors) {
-    const fs::Vec3 hub{z.hub_m[0], z.hub_m[1], z.hub_m[2]}, axis{z.axis[0], z.axis[1], z.axis[2]};
-    rotor_setup.rotors.push_back({z.name, hub, (1.0 / fs::norm(axis)) * axis, z.spin >= 0 ? 1 : -1});
+    const flightsim::Vec3 hub = z.hub_m, axis = z.axis;
+    rotor_setup.rotors.push_back({z.name, hub, (1.0 / flightsim::norm(axis)) * axis, z.spin >= 0 ? 1 : -1});
     rotor_setup.rotors.back().pitch = fs::BladePitch{z.blade.blades, z.blade.collective_rad};
     commands.push_back({.rpm = z.hover_rpm, .collective_rad = flown_collective(z.blade.collective_rad),
                         .cyclic_lateral_rad = cyclic_lateral_deg * deg, .cyclic_longitudinal_rad = cyclic_longitudinal_deg * deg});
@@ -177,8 +177,8 @@ int spin(int argc, char** argv, int rank) {
       const double n = z.hover_rpm, A = std::numbers::pi * z.blade.radius_m * z.blade.radius_m;
       const double T = aircraft.thrust_coefficient_n_per_rpm2 > 0.0 ? aircraft.thrust_coefficient_n_per_rpm2 * n * n
                                                                     : bemt_thrust[k];
-      const fs::Vec3 axis{z.axis[0], z.axis[1], z.axis[2]};
-      slipstreams.push_back({.hub = {z.hub_m[0], z.hub_m[1], z.hub_m[2]}, .axis = (1.0 / fs::norm(axis)) * axis,
+      const flightsim::Vec3 axis = z.axis;
+      slipstreams.push_back({.hub = z.hub_m, .axis = (1.0 / flightsim::norm(axis)) * axis,
                              .radius = z.blade.radius_m,
                              .induced = scales.speed_to_nondim(std::sqrt(T / (2.0 * scales.rho_kg_m3 * A)))});
     }
@@ -188,7 +188,7 @@ int spin(int argc, char** argv, int rank) {
   setup.initial_flow = [&](double x, double y, double z) {
     fs::Primitive q = still;
     for (const fs::MomentumSlipstream& s : slipstreams) {
-      const fs::Vec3 v = fs::slipstream_velocity(s, {x, y, z});
+      const flightsim::Vec3 v = fs::slipstream_velocity(s, {x, y, z});
       q.u += v.x, q.v += v.y, q.w += v.z;
     }
     return q;
@@ -218,7 +218,7 @@ int spin(int argc, char** argv, int rank) {
   for (std::size_t k = 0; k < commands.size() && trim_thrust_n > 0.0; ++k)
     trims.push_back({.target_n = trim_thrust_n, .slope_n_per_rad = bemt_slope[k]});
   double collective_at_last_rev = 0.0;  // of the first rotor, a revolution before the end
-  fs::Vec3 last_rev_force{}, last_rev_moment{};  // the first rotor's, body axes, moment about the CG (origin)
+  flightsim::Vec3 last_rev_force{}, last_rev_moment{};  // the first rotor's, body axes, moment about the CG (origin)
   fs::CaptivePort* port_ptr = nullptr;
   const auto record = [&](std::int64_t n, double time_s, std::span<const fs::PartLoad>) {
     if (n == 0) return;  // the starting flow
@@ -255,9 +255,9 @@ int spin(int argc, char** argv, int rank) {
   const double bemt = std::accumulate(bemt_thrust.begin(), bemt_thrust.end(), 0.0);
   // The first rotor's mean force and moment about its hub over the last revolution (body axes).
   const double per_step = 1.0 / (steps - last_rev_from + 1);
-  const fs::Vec3 hub0{req.rotors.front().hub_m[0], req.rotors.front().hub_m[1], req.rotors.front().hub_m[2]};
-  const fs::Vec3 force_n = (per_step * scales.force_n()) * last_rev_force;
-  const fs::Vec3 hub_moment_nm = (per_step * scales.moment_nm()) * last_rev_moment - fs::cross(hub0, force_n);
+  const flightsim::Vec3 hub0 = req.rotors.front().hub_m;
+  const flightsim::Vec3 force_n = (per_step * scales.force_n()) * last_rev_force;
+  const flightsim::Vec3 hub_moment_nm = (per_step * scales.moment_nm()) * last_rev_moment - flightsim::cross(hub0, force_n);
   if (rank == 0) {
     std::printf("{\"mesh\": \"%s\", \"cells\": %llu, \"rotors\": %zu, \"ranks\": %d, \"steps\": %d, \"revolutions\": %.3g, "
                 "\"wall_s\": %.1f, \"s_per_step\": %.3f, \"total_thrust_n\": %.2f, \"last_revolution_thrust_n\": %.2f, "

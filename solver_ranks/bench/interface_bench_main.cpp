@@ -47,7 +47,7 @@ constexpr double c_inf_m_s = 340.29;
 Result run(const fs::Mesh& mesh, const mg::MeshRequest& req, bool conservative, int steps) {
   std::vector<fs::InterfaceAxis> axes;
   for (const auto& z : req.rotors)
-    axes.push_back({z.name, {z.hub_m[0], z.hub_m[1], z.hub_m[2]}, {z.axis[0], z.axis[1], z.axis[2]}});
+    axes.push_back({z.name, z.hub_m, z.axis});
   const fs::Primitive still{1.0, 0.0, 0.0, 0.0, 1.0 / 1.4};
   fs::FlowSolver solver(mesh, fs::SchemeParams{}, fs::DualTimeParams{.cfl = 2.5, .max_inner = 4, .tolerance = 0.0},
                         fs::BoundaryData{still});
@@ -55,7 +55,7 @@ Result run(const fs::Mesh& mesh, const mg::MeshRequest& req, bool conservative, 
   // Each zone turns at its rotor's hover rpm with its spin; 2 degrees per step.
   std::vector<fs::RotorTurn> turns;
   for (const auto& z : req.rotors)
-    turns.push_back({z.name, {z.hub_m[0], z.hub_m[1], z.hub_m[2]}, {z.axis[0], z.axis[1], z.axis[2]}, z.spin, z.hover_rpm});
+    turns.push_back({z.name, z.hub_m, z.axis, z.spin, z.hover_rpm});
   const auto zones = fs::turning_zones(mesh, turns, 1.0 / c_inf_m_s);
   double omega_max = 0.0;
   for (const auto& z : zones) omega_max = std::max(omega_max, std::abs(z.omega));
@@ -80,7 +80,7 @@ Result run(const fs::Mesh& mesh, const mg::MeshRequest& req, bool conservative, 
 // One resolved rotor turning 2 degrees per step (its blades pitching when it has pitch zones:
 // collective 10 deg, cyclic 3 deg cos psi), eq. (4) ghosts.
 Result run_resolved(const fs::Mesh& mesh, const mg::RotorZoneSpec& z, int steps) {
-  const fs::Vec3 hub{z.hub_m[0], z.hub_m[1], z.hub_m[2]}, axis{z.axis[0], z.axis[1], z.axis[2]};
+  const flightsim::Vec3 hub = z.hub_m, axis = z.axis;
   fs::RotorTurn turn{z.name, hub, axis, z.spin, z.hover_rpm};
   if (z.pitch) turn.pitch = fs::BladePitch{z.blade.blades, z.blade.collective_rad};
   fs::SpinningRotors rotors(mesh, std::span(&turn, 1));

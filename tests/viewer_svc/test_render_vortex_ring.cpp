@@ -68,9 +68,9 @@ SceneFrame ring_frame(const RingCase& c, int n) {
 cv::Mat ray_cast(const RingCase& c, const SceneFrame& frame) {
   cv::Mat image(height, width, CV_8UC3);
   const Camera& cam = c.camera;
-  const Vec3 f = normalized(cam.target - cam.eye), s = normalized(cross(f, cam.up)), u = cross(s, f);
+  const Vec3 f = normalized_or_zero(cam.target - cam.eye), s = normalized_or_zero(cross(f, cam.up)), u = cross(s, f);
   const double t_half = std::tan(0.5 * cam.fovy_rad), aspect = static_cast<double>(width) / height;
-  const Vec3 l = normalized(frame.light_direction);
+  const Vec3 l = normalized_or_zero(frame.light_direction);
   auto inside = [&](const Vec3& p) {
     double rho = 0.0;
     Vec3 swirl{};
@@ -80,7 +80,7 @@ cv::Mat ray_cast(const RingCase& c, const SceneFrame& frame) {
   for (int py = 0; py < height; ++py)
     for (int px = 0; px < width; ++px) {
       const double nx = 2.0 * (px + 0.5) / width - 1.0, ny = 1.0 - 2.0 * (py + 0.5) / height;
-      const Vec3 dir = normalized(f + (nx * t_half * aspect) * s + (ny * t_half) * u);
+      const Vec3 dir = normalized_or_zero(f + (nx * t_half * aspect) * s + (ny * t_half) * u);
       Rgb colour = frame.background;
       // March only inside the bounding sphere |p - centre| < ring radius + tube.
       const Vec3 oc = cam.eye - c.ring.centre;
@@ -98,7 +98,7 @@ cv::Mat ray_cast(const RingCase& c, const SceneFrame& frame) {
         const Vec3 p = cam.eye + hi * dir;
         const Vec3 r = p - c.ring.centre;
         Vec3 in_plane = r - dot(r, c.ring.axis) * c.ring.axis;
-        Vec3 n = normalized(p - c.ring.ring_radius_m * normalized(in_plane));  // out of the tube
+        Vec3 n = normalized_or_zero(p - c.ring.ring_radius_m * normalized_or_zero(in_plane));  // out of the tube
         if (dot(n, dir) > 0.0) n = -1.0 * n;
         const Rgb base = colour_map(static_cast<float>(p[1]), c.range);
         const double k = shade_ambient + shade_diffuse * std::max(0.0, dot(n, l));

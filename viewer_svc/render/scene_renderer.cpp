@@ -102,7 +102,7 @@ void SceneRenderer::render(const SceneFrame& frame, cv::Mat& image) {
   const Mat4 view_projection = multiply(projection_matrix(frame.camera, aspect), view_matrix(frame.camera));
   const Mat4 body = pose_matrix(frame.body_position_m, frame.body_attitude);
   const Mat4 identity{1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
-  const Vec3 l = normalized(frame.light_direction);
+  const Vec3 l = normalized_or_zero(frame.light_direction);
   glBindVertexArray(g.vao);
 
   auto draw_mesh = [&](const DrawMesh& m) {

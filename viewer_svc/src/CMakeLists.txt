@@ -10,4 +10,4 @@ add_library(flightsim_viewer_core STATIC
 add_library(flightsim::viewer_core ALIAS flightsim_viewer_core)
 target_include_directories(flightsim_viewer_core PUBLIC "${PROJECT_SOURCE_DIR}")
 # The picture's settings and defaults are the scenario's (viewer_config.hpp).
-target_link_libraries(flightsim_viewer_core PUBLIC flightsim::scenario PRIVATE flightsim::warnings)
+target_link_libraries(flightsim_viewer_core PUBLIC flightsim::geometry flightsim::scenario PRIVATE flightsim::warnings)

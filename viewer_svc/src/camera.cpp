@@ -6,7 +6,7 @@ namespace flightsim::viewer {
 Camera follow_camera(CameraMode mode, const Vec3& position, const Quat& attitude, double distance_m) {
   Vec3 heading = rotate(attitude, {1.0, 0.0, 0.0});
   heading[1] = 0.0;
-  heading = norm(heading) > 1e-6 ? normalized(heading) : Vec3{1.0, 0.0, 0.0};  // nose straight up: keep x
+  heading = norm(heading) > 1e-6 ? normalized_or_zero(heading) : Vec3{1.0, 0.0, 0.0};  // nose straight up: keep x
   const Vec3 up{0.0, 1.0, 0.0};
   const Vec3 starboard = cross(heading, up);
   Camera c;
@@ -25,8 +25,8 @@ Camera follow_camera(CameraMode mode, const Vec3& position, const Quat& attitude
 }
 
 Mat4 view_matrix(const Camera& c) {
-  const Vec3 f = normalized(c.target - c.eye);
-  const Vec3 s = normalized(cross(f, c.up));
+  const Vec3 f = normalized_or_zero(c.target - c.eye);
+  const Vec3 s = normalized_or_zero(cross(f, c.up));
   const Vec3 u = cross(s, f);
   auto F = [](double v) { return static_cast<float>(v); };
   return {F(s[0]), F(u[0]), F(-f[0]), 0.0f, F(s[1]), F(u[1]), F(-f[1]), 0.0f, F(s[2]), F(u[2]), F(-f[2]), 0.0f,

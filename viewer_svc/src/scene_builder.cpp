@@ -29,7 +29,7 @@ std::string format(const char* fmt, auto... args) {
 // Two unit vectors spanning the plane normal to `axis`.
 void plane_basis(const Vec3& axis, Vec3& a, Vec3& b) {
   const Vec3 helper = std::abs(axis[0]) < 0.9 ? Vec3{1.0, 0.0, 0.0} : Vec3{0.0, 0.0, 1.0};
-  a = normalized(cross(axis, helper));
+  a = normalized_or_zero(cross(axis, helper));
   b = cross(axis, a);
 }
 
@@ -186,7 +186,7 @@ void SceneBuilder::add_aircraft(const SceneInputs& in, const RotorSample* rotor_
   std::vector<Quat> spin(rotors.size());
   for (std::size_t r = 0; r < rotors.size(); ++r) {
     const double angle = rotor_state != nullptr && r < rotor_state->angle_rad.size() ? rotor_state->angle_rad[r] : 0.0;
-    spin[r] = axis_angle(normalized(rotors[r].axis_body), angle);
+    spin[r] = axis_angle(normalized_or_zero(rotors[r].axis_body), angle);
   }
   if (in.surface != nullptr && !in.surface->triangles.empty()) {
     const AircraftSurface& s = *in.surface;
@@ -207,7 +207,7 @@ void SceneBuilder::add_aircraft(const SceneInputs& in, const RotorSample* rotor_
           p[c] = rg.hub_body_m + rotate(spin[static_cast<std::size_t>(rotor)], p[c] - rg.hub_body_m);
         }
       }
-      const Vec3 n = normalized(cross(p[1] - p[0], p[2] - p[0]));
+      const Vec3 n = normalized_or_zero(cross(p[1] - p[0], p[2] - p[0]));
       const Rgb colour = rotor >= 0 ? Rgb{0.95f, 0.6f, 0.25f} : Rgb{0.78f, 0.8f, 0.84f};
       for (int c = 0; c < 3; ++c) {
         push(mesh.positions, p[c]);
@@ -225,7 +225,7 @@ void SceneBuilder::add_aircraft(const SceneInputs& in, const RotorSample* rotor_
     const bool stopped = rotor_state != nullptr && r < rotor_state->stopped.size() && rotor_state->stopped[r];
     const Rgb ring = stopped ? Rgb{0.95f, 0.2f, 0.2f} : Rgb{0.6f, 0.65f, 0.7f};
     Vec3 a, b;
-    plane_basis(normalized(rg.axis_body), a, b);
+    plane_basis(normalized_or_zero(rg.axis_body), a, b);
     constexpr int segments = 32;
     for (int k = 0; k < segments; ++k) {
       const double t0 = 2.0 * std::numbers::pi * k / segments, t1 = 2.0 * std::numbers::pi * (k + 1) / segments;

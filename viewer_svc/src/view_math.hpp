@@ -1,29 +1,16 @@
 // SPDX-License-Identifier: MIT
-// Small vector, quaternion and 4x4 matrix helpers for the scene (double for geometry,
+// Quaternion and 4x4 matrix helpers (over the one Vec3) for the scene (double for geometry,
 // float column-major matrices for GL). Frames as DESIGN §4: x forward, y up, z starboard.
 #pragma once
 
+#include "geometry/vec3.hpp"
 #include <array>
 #include <cmath>
 
 namespace flightsim::viewer {
 
-using Vec3 = std::array<double, 3>;
 struct Quat { double w = 1.0, x = 0.0, y = 0.0, z = 0.0; };  // body -> inertial, scalar first
 using Mat4 = std::array<float, 16>;                         // column-major (GL)
-
-constexpr Vec3 operator+(const Vec3& a, const Vec3& b) { return {a[0] + b[0], a[1] + b[1], a[2] + b[2]}; }
-constexpr Vec3 operator-(const Vec3& a, const Vec3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
-constexpr Vec3 operator*(double s, const Vec3& a) { return {s * a[0], s * a[1], s * a[2]}; }
-constexpr double dot(const Vec3& a, const Vec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
-constexpr Vec3 cross(const Vec3& a, const Vec3& b) {
-  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
-}
-inline double norm(const Vec3& a) { return std::sqrt(dot(a, a)); }
-inline Vec3 normalized(const Vec3& a) {
-  const double n = norm(a);
-  return n > 0.0 ? (1.0 / n) * a : Vec3{0.0, 0.0, 0.0};
-}
 
 // v' = q v q*
 constexpr Vec3 rotate(const Quat& q, const Vec3& v) {

@@ -27,9 +27,9 @@ struct VortexRing {
     Vec3 in_plane = r - along * axis;
     const double radial = norm(in_plane);
     const Vec3 e_r = radial > 1e-12 ? (1.0 / radial) * in_plane : Vec3{1.0, 0.0, 0.0} - dot({1.0, 0.0, 0.0}, axis) * axis;
-    const Vec3 d = (radial - ring_radius_m) * normalized(e_r) + along * axis;  // core point -> p
+    const Vec3 d = (radial - ring_radius_m) * normalized_or_zero(e_r) + along * axis;  // core point -> p
     rho = norm(d);
-    const Vec3 tangent = cross(axis, normalized(e_r));
+    const Vec3 tangent = cross(axis, normalized_or_zero(e_r));
     swirl = rho > 1e-12 ? cross(tangent, (1.0 / rho) * d) : Vec3{0.0, 0.0, 0.0};
   }
 

@@ -228,7 +228,7 @@ void read_wind(const Field& field, WindConfig& wind) {
   // Heading ψ as the yaw angle (about +y, right-handed): ψ = 0 looks along +x, ψ = 90° along
   // -z. Wind from heading ψ blows the opposite way: v = -speed (cos ψ, 0, -sin ψ).
   wind.velocity_m_s = scaled(heading_direction(heading_deg), -speed);
-  for (double& c : wind.velocity_m_s) c += 0.0;  // -0 → +0, for a tidy resolved file
+  for (std::size_t c = 0; c < 3; ++c) wind.velocity_m_s[c] += 0.0;  // -0 → +0, for a tidy resolved file
 }
 
 OutputRefs read_output(const Field& field, OutputConfig& output) {
@@ -269,7 +269,7 @@ OutputRefs read_output(const Field& field, OutputConfig& output) {
   given.spacing_given = map.vec3("field_spacing_m", output.field_spacing_m, Range::positive());
   (void)map.integer("field_every", output.field_every, 0, 1 << 30);
   if (const auto f = map.get("field_dims")) {
-    std::array<double, 3> d{};
+    Vec3 d{};  // read as numbers, checked whole below
     if (map.vec3("field_dims", d)) {
       for (int a = 0; a < 3; ++a) {
         if (d[a] < 2 || d[a] > 1024 || d[a] != std::floor(d[a])) {

@@ -3,7 +3,7 @@
 // Volume sources of momentum and energy, integrated over a cell (solver units, inertial
 // frame): what a rotor model puts into the air. The residual subtracts them (R = fluxes out).
 #include "mesh/mesh.hpp"
-#include "numerics/vec3.hpp"
+#include "geometry/vec3.hpp"
 
 namespace flightsim::solver {
 

@@ -6,7 +6,7 @@
 // solver units. No DDS and no numerics here.
 #include "motion/rigid_pose.hpp"
 #include "numerics/units.hpp"
-#include "numerics/vec3.hpp"
+#include "geometry/vec3.hpp"
 
 #include <cstdint>
 #include <string>

@@ -10,7 +10,7 @@
 // rotation and no accumulated round-off.
 #include "interface/face_bins.hpp"
 #include "interface/polygon_clip.hpp"
-#include "numerics/vec3.hpp"
+#include "geometry/vec3.hpp"
 
 #include <array>
 #include <cstdint>

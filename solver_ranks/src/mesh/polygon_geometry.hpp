@@ -4,7 +4,7 @@
 // face area vectors and swept volumes all use this one triangulation, so that for every cell
 //   sum_f S_f = 0   and   sum_f dV_f = V(t1) - V(t0)
 // hold to round-off (closed cells; discrete geometric conservation law).
-#include "numerics/vec3.hpp"
+#include "geometry/vec3.hpp"
 
 #include <cstdint>
 #include <span>

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 // Pose of a rigid zone: x_inertial = translation + R(attitude) x_zone, attitude a unit quaternion.
-#include "numerics/vec3.hpp"
+#include "geometry/vec3.hpp"
 
 #include <cmath>
 

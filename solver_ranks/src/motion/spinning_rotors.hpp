@@ -146,8 +146,7 @@ class SpinningRotors {
         throw MeshError("resolved rotor \"" + r.name + "\": the mesh has pitch zones for " + std::to_string(k) + " of its " +
                         std::to_string(r.pitch->blades) + " blades (no zone " + name + ")");
       rotor.pitch_zones.push_back(static_cast<ZoneIdx>(it - mesh.zones.begin()));
-      const mesh_naming::Axis3 e = mesh_naming::blade_pitch_axis({a.x, a.y, a.z}, k, r.pitch->blades);
-      rotor.pitch_axes.push_back({e[0], e[1], e[2]});
+      rotor.pitch_axes.push_back(mesh_naming::blade_pitch_axis(a, k, r.pitch->blades));
     }
     rotor.meshed_collective = r.pitch->meshed_collective;
     Vec3 aft{-1.0, 0.0, 0.0};

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 // Ideal gas: p = (gamma - 1) (rho E - rho |u|^2 / 2), c^2 = gamma p / rho (reference 000, eq. 3).
-#include "numerics/vec3.hpp"
+#include "geometry/vec3.hpp"
 
 #include <cmath>
 

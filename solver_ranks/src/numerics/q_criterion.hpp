@@ -2,7 +2,7 @@
 #pragma once
 // Q-criterion (Hunt, Wray & Moin 1988): Q = (|W|^2 - |S|^2) / 2 with S, W the symmetric and
 // antisymmetric parts of the velocity gradient G_ij = du_i/dx_j; equivalently Q = -G_ij G_ji / 2.
-#include "numerics/vec3.hpp"
+#include "geometry/vec3.hpp"
 
 namespace flightsim::solver {
 

@@ -8,7 +8,7 @@
 // v_i at the disk, 0 far above, 2 v_i far below; across the stream tube of radius
 // r_s = R sqrt(v_i / w), which carries the disk's mass flux, it is taken uniform, with its edge
 // smoothed over 5 % of R. Away from the tube: still air. A kernel: numbers in, numbers out.
-#include "numerics/vec3.hpp"
+#include "geometry/vec3.hpp"
 
 #include <cmath>
 

@@ -32,8 +32,8 @@ TEST(OutputSection, FieldLatticeWhereTheFileSays) {
   const Scenario s = load_scenario(dir.write("s.yaml", minimal_scenario_head() +
                                                            "output:\n  field_every: 2\n  field_dims: [8, 4, 8]\n"
                                                            "  field_origin_m: [-3, -6, -2.5]\n  field_spacing_m: [0.5, 0.25, 0.75]\n"));
-  EXPECT_EQ(s.output.field_origin_m, (std::array<double, 3>{-3.0, -6.0, -2.5}));
-  EXPECT_EQ(s.output.field_spacing_m, (std::array<double, 3>{0.5, 0.25, 0.75}));
+  EXPECT_EQ(s.output.field_origin_m, (flightsim::Vec3{-3.0, -6.0, -2.5}));
+  EXPECT_EQ(s.output.field_spacing_m, (flightsim::Vec3{0.5, 0.25, 0.75}));
   EXPECT_EQ(load_scenario(dir.write("r.yaml", to_resolved_yaml(s))).output, s.output);
 }
 

@@ -18,11 +18,11 @@ namespace {
 // Largest error of the density and pressure gradients against the exact ones, over the cells
 // with depth[i] >= min_depth (depth 0: has a boundary face; 1: next to such a cell; ...).
 double gradient_error(const fs::GradientField& g, const std::vector<int>& depth, int min_depth,
-                      const fs::Vec3& grad_rho, const fs::Vec3& grad_p) {
+                      const flightsim::Vec3& grad_rho, const flightsim::Vec3& grad_p) {
   double e = 0.0;
   for (fs::CellIdx i = 0; i < depth.size(); ++i) {
     if (depth[i] < min_depth) continue;
-    e = std::max({e, fs::norm(g.g[i].rho - grad_rho), fs::norm(g.g[i].p - grad_p)});
+    e = std::max({e, flightsim::norm(g.g[i].rho - grad_rho), flightsim::norm(g.g[i].p - grad_p)});
   }
   return e;
 }
@@ -50,11 +50,11 @@ TEST(Gradients, LinearFieldsAreExactWithLeastSquaresAndCorrectedGreenGaussOnJitt
   // exactness is checked away from it: least squares in cells without a boundary face, the
   // corrected Green-Gauss (which also uses the neighbours' gradients) one layer further in.
   const std::vector<int> depth = boundary_depth(mesh);
-  const fs::Vec3 grad_rho{0.3, -0.2, 0.1}, grad_p{-0.05, 0.12, 0.07};
+  const flightsim::Vec3 grad_rho{0.3, -0.2, 0.1}, grad_p{-0.05, 0.12, 0.07};
   fs::PrimitiveField prim(mesh.n_cells());
   for (fs::CellIdx i = 0; i < mesh.n_cells(); ++i) {
-    const fs::Vec3 x{geo.cx[i], geo.cy[i], geo.cz[i]};
-    fs::scatter(prim, i, fs::Primitive{1.0 + fs::dot(grad_rho, x), 0.0, 0.0, 0.0, 0.7 + fs::dot(grad_p, x)});
+    const flightsim::Vec3 x{geo.cx[i], geo.cy[i], geo.cz[i]};
+    fs::scatter(prim, i, fs::Primitive{1.0 + flightsim::dot(grad_rho, x), 0.0, 0.0, 0.0, 0.7 + flightsim::dot(grad_p, x)});
   }
   const fs::BoundaryData bc{{1.0, 0, 0, 0, 1.0 / 1.4}};
   fs::GradientField g(mesh.n_cells()), lsq_grad(mesh.n_cells());

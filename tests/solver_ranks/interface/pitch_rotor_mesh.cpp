@@ -31,19 +31,16 @@ void write_pitch_rotor_mesh(const std::filesystem::path& file) {
 
 std::vector<RotorTurn> pitch_rotor_turns() {
   const scenario::RotorSpec s = pitch_rotor();
-  RotorTurn t{s.name, {s.hub_m[0], s.hub_m[1], s.hub_m[2]}, {s.axis[0], s.axis[1], s.axis[2]}, s.spin, 0.0};
+  RotorTurn t{s.name, s.hub_m, s.axis, s.spin, 0.0};
   t.pitch = BladePitch{s.blades, s.collective_rad};
   return {t};
 }
 
 std::vector<InterfaceAxis> pitch_rotor_axes() {
   const scenario::RotorSpec s = pitch_rotor();
-  const Vec3 hub{s.hub_m[0], s.hub_m[1], s.hub_m[2]};
-  std::vector<InterfaceAxis> axes{{s.name, hub, {s.axis[0], s.axis[1], s.axis[2]}}};
-  for (int k = 0; k < s.blades; ++k) {
-    const mesh_naming::Axis3 e = mesh_naming::blade_pitch_axis(s.axis, k, s.blades);
-    axes.push_back({mesh_naming::pitch_zone_name(s.name, k), hub, {e[0], e[1], e[2]}});
-  }
+  std::vector<InterfaceAxis> axes{{s.name, s.hub_m, s.axis}};
+  for (int k = 0; k < s.blades; ++k)
+    axes.push_back({mesh_naming::pitch_zone_name(s.name, k), s.hub_m, mesh_naming::blade_pitch_axis(s.axis, k, s.blades)});
   return axes;
 }
 

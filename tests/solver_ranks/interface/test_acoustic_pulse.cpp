@@ -20,7 +20,7 @@ namespace ft = flightsim::solver::testing;
 
 namespace {
 
-const fs::Vec3 centre{-1.3, 1.0, 0.0}, above{-1.3, 0.55, 0.0}, below{-1.3, -0.55, 0.0};
+const flightsim::Vec3 centre{-1.3, 1.0, 0.0}, above{-1.3, 0.55, 0.0}, below{-1.3, -0.55, 0.0};
 
 fs::Primitive pulse(double x, double y, double z) {
   const double r2 = (x - centre.x) * (x - centre.x) + (y - centre.y) * (y - centre.y) + (z - centre.z) * (z - centre.z);
@@ -30,7 +30,7 @@ fs::Primitive pulse(double x, double y, double z) {
 
 // p - p_inf at the probe: inverse-square-distance mean over the cells within 0.35 (the two
 // meshes' cells differ; some are 0.3 across there).
-double probe(const fs::FlowSolver& s, const fs::Vec3& at) {
+double probe(const fs::FlowSolver& s, const flightsim::Vec3& at) {
   const fs::GridGeometry& g = s.geometry();
   double sum = 0.0, weight = 0.0;
   for (fs::CellIdx i = 0; i < s.mesh().n_owned; ++i) {

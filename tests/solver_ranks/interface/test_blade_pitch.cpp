@@ -54,11 +54,11 @@ const Meshed& meshed() {
   return m;
 }
 
-const fs::Vec3 hub{0.3, 0.2, -0.1}, axis{0.0, 1.0, 0.0};
+const flightsim::Vec3 hub{0.3, 0.2, -0.1}, axis{0.0, 1.0, 0.0};
 constexpr int spin = -1;
 constexpr double R = 0.8;
 
-fs::Vec3 pitch_axis(int k) {
+flightsim::Vec3 pitch_axis(int k) {
   const auto e = flightsim::mesh_naming::blade_pitch_axis({0.0, 1.0, 0.0}, k, 3);
   return {e[0], e[1], e[2]};
 }
@@ -72,8 +72,8 @@ std::size_t zone_index(const fs::Mesh& mesh, const std::string& name) {
 // Blade k's azimuth at rest, measured as the actuator disk does: 0 aft (-x), growing with the
 // rotation (spin -1 about +y turns -x towards -z).
 double azimuth_at_rest(int k) {
-  const fs::Vec3 e = pitch_axis(k), e1{-1.0, 0.0, 0.0}, e2 = fs::cross(axis, e1);
-  return std::atan2(spin * fs::dot(e, e2), fs::dot(e, e1));
+  const flightsim::Vec3 e = pitch_axis(k), e1{-1.0, 0.0, 0.0}, e2 = flightsim::cross(axis, e1);
+  return std::atan2(spin * flightsim::dot(e, e2), flightsim::dot(e, e1));
 }
 
 // Blade k's pitch at 0.75 R on the placed mesh: its walls cut by the plane normal to the pitch
@@ -82,32 +82,32 @@ double azimuth_at_rest(int k) {
 double measured_pitch(const fs::Mesh& mesh, const fs::GridGeometry& geo, const fs::RigidPose& rotor_pose, int k) {
   const fs::Rotation rot = fs::rotation_of(rotor_pose.attitude);
   auto in_rotor_frame = [&](fs::NodeIdx v) {  // R^T (x - T)
-    const fs::Vec3 d = fs::Vec3{geo.nodes.x[v], geo.nodes.y[v], geo.nodes.z[v]} - rotor_pose.translation;
-    return fs::Vec3{rot.r0.x * d.x + rot.r1.x * d.y + rot.r2.x * d.z, rot.r0.y * d.x + rot.r1.y * d.y + rot.r2.y * d.z,
+    const flightsim::Vec3 d = flightsim::Vec3{geo.nodes.x[v], geo.nodes.y[v], geo.nodes.z[v]} - rotor_pose.translation;
+    return flightsim::Vec3{rot.r0.x * d.x + rot.r1.x * d.y + rot.r2.x * d.z, rot.r0.y * d.x + rot.r1.y * d.y + rot.r2.y * d.z,
                     rot.r0.z * d.x + rot.r1.z * d.y + rot.r2.z * d.z};
   };
-  const fs::Vec3 e = pitch_axis(k), t = static_cast<double>(spin) * fs::cross(axis, e);
-  const double s0 = fs::dot(hub, e) + 0.75 * R;
-  std::vector<fs::Vec3> cut;
+  const flightsim::Vec3 e = pitch_axis(k), t = static_cast<double>(spin) * flightsim::cross(axis, e);
+  const double s0 = flightsim::dot(hub, e) + 0.75 * R;
+  std::vector<flightsim::Vec3> cut;
   for (const fs::Patch& p : mesh.patches) {
     if (p.name != flightsim::mesh_naming::pitched_blade_wall_name("T", k)) continue;
     for (fs::FaceIdx f = p.begin; f < p.end; ++f) {
       const std::uint32_t b = mesh.faces.node_offset[f], n = mesh.faces.node_offset[f + 1] - b;
       for (std::uint32_t q = 0; q < n; ++q) {
-        const fs::Vec3 a = in_rotor_frame(mesh.faces.nodes[b + q]), c = in_rotor_frame(mesh.faces.nodes[b + (q + 1) % n]);
-        const double da = fs::dot(a, e) - s0, dc = fs::dot(c, e) - s0;
+        const flightsim::Vec3 a = in_rotor_frame(mesh.faces.nodes[b + q]), c = in_rotor_frame(mesh.faces.nodes[b + (q + 1) % n]);
+        const double da = flightsim::dot(a, e) - s0, dc = flightsim::dot(c, e) - s0;
         if ((da < 0.0) != (dc < 0.0)) cut.push_back(a + (da / (da - dc)) * (c - a));
       }
     }
   }
   EXPECT_GT(cut.size(), 10u) << "blade " << k;
   double best = 0.0;
-  fs::Vec3 le{}, te{};
-  for (const fs::Vec3& p : cut)
-    for (const fs::Vec3& q : cut)
-      if (const double d = fs::norm(p - q); d > best) best = d, le = p, te = q;
-  if (fs::dot(le - te, t) < 0.0) std::swap(le, te);
-  return std::atan2(fs::dot(le - te, axis), fs::dot(le - te, t));
+  flightsim::Vec3 le{}, te{};
+  for (const flightsim::Vec3& p : cut)
+    for (const flightsim::Vec3& q : cut)
+      if (const double d = flightsim::norm(p - q); d > best) best = d, le = p, te = q;
+  if (flightsim::dot(le - te, t) < 0.0) std::swap(le, te);
+  return std::atan2(flightsim::dot(le - te, axis), flightsim::dot(le - te, t));
 }
 
 }  // namespace

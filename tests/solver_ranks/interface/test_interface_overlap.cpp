@@ -29,8 +29,8 @@ constexpr double radius = 1.0, length = 1.2;
 
 // A tilted axis away from the origin, so that no coordinate is special.
 fs::RevolutionSurface test_surface() {
-  const fs::Vec3 a{0.2, 0.3, 0.93};
-  return {{0.3, -0.2, 0.5}, (1.0 / fs::norm(a)) * a, radius, 0.0, length};
+  const flightsim::Vec3 a{0.2, 0.3, 0.93};
+  return {{0.3, -0.2, 0.5}, (1.0 / flightsim::norm(a)) * a, radius, 0.0, length};
 }
 
 // The whole cylinder surface (side and both caps) meshed by Gmsh with triangles of size h.
@@ -42,7 +42,7 @@ fs::InterfaceFaces gmsh_cylinder(double h) {
   gmsh::option::setNumber("General.Terminal", 0);
   gmsh::option::setNumber("General.NumThreads", 1);
   gmsh::model::add("cylinder");
-  const fs::Vec3 d = length * s.axis;
+  const flightsim::Vec3 d = length * s.axis;
   gmsh::model::occ::addCylinder(s.origin.x, s.origin.y, s.origin.z, d.x, d.y, d.z, radius);
   gmsh::model::occ::synchronize();
   gmsh::option::setNumber("Mesh.MeshSizeMax", h);
@@ -86,9 +86,9 @@ fs::InterfaceFaces reversed(fs::InterfaceFaces f) {
 // (R theta, s).
 fs::InterfaceFaces structured_side(int n_theta, int n_s, bool theta_jitter, unsigned seed, double rim_noise = 0.0) {
   const fs::RevolutionSurface s = test_surface();
-  const fs::Vec3 helper{1, 0, 0};
-  const fs::Vec3 w = helper - fs::dot(helper, s.axis) * s.axis;
-  const fs::Vec3 b1 = (1.0 / fs::norm(w)) * w, b2 = fs::cross(s.axis, b1);
+  const flightsim::Vec3 helper{1, 0, 0};
+  const flightsim::Vec3 w = helper - flightsim::dot(helper, s.axis) * s.axis;
+  const flightsim::Vec3 b1 = (1.0 / flightsim::norm(w)) * w, b2 = flightsim::cross(s.axis, b1);
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> jitter(-0.2, 0.2);
   std::vector<double> row_jitter(static_cast<std::size_t>(n_s) + 1);
@@ -119,8 +119,8 @@ double max_node_radius(const fs::InterfaceFaces& f, std::size_t face) {
   const fs::RevolutionSurface s = test_surface();
   double r = 0.0;
   for (std::uint32_t k = f.offset[face]; k < f.offset[face + 1]; ++k) {
-    const fs::Vec3 d = f.nodes[f.face_nodes[k]] - s.origin;
-    r = std::max(r, fs::norm(d - fs::dot(d, s.axis) * s.axis));
+    const flightsim::Vec3 d = f.nodes[f.face_nodes[k]] - s.origin;
+    r = std::max(r, flightsim::norm(d - flightsim::dot(d, s.axis) * s.axis));
   }
   return r;
 }
@@ -390,23 +390,23 @@ TEST(InterfaceOverlap, TurnIsRightHandedAboutTheAxis) {
   const fs::InterfaceSide inner(surface, inner_faces, 1e-6, "inner");
   const fs::InterfaceSide outer(surface, outer_faces, 1e-6, "outer");
   auto centre = [](const fs::InterfaceFaces& f, std::size_t face) {
-    fs::Vec3 c;
+    flightsim::Vec3 c;
     for (std::uint32_t k = f.offset[face]; k < f.offset[face + 1]; ++k) c += f.nodes[f.face_nodes[k]];
     return (1.0 / (f.offset[face + 1] - f.offset[face])) * c;
   };
   for (const double phi : {0.5, -1.2, 2.5}) {
     const fs::InterfaceOverlap ov = fs::compute_overlap(inner, outer, phi);
     const std::vector<double> w = fs::weights_inner(ov);
-    std::vector<fs::Vec3> partners(inner.face_count());
+    std::vector<flightsim::Vec3> partners(inner.face_count());
     for (std::size_t p = 0; p < ov.pieces.size(); ++p)
       partners[ov.pieces[p].inner] += w[p] * centre(outer_faces, ov.pieces[p].outer);
     double worst = 0.0;
-    const fs::Vec3& a = surface.axis;
+    const flightsim::Vec3& a = surface.axis;
     for (std::size_t i = 0; i < inner.face_count(); ++i) {
-      const fs::Vec3 d = centre(inner_faces, i) - surface.origin;  // Rodrigues' rotation by phi about a
-      const fs::Vec3 turned =
-          std::cos(phi) * d + std::sin(phi) * fs::cross(a, d) + (1.0 - std::cos(phi)) * fs::dot(a, d) * a;
-      worst = std::max(worst, fs::norm(surface.origin + turned - partners[i]));
+      const flightsim::Vec3 d = centre(inner_faces, i) - surface.origin;  // Rodrigues' rotation by phi about a
+      const flightsim::Vec3 turned =
+          std::cos(phi) * d + std::sin(phi) * flightsim::cross(a, d) + (1.0 - std::cos(phi)) * flightsim::dot(a, d) * a;
+      worst = std::max(worst, flightsim::norm(surface.origin + turned - partners[i]));
     }
     std::printf("[ figures  ] phi = %.1f: largest distance from a turned face centre to its partners' %.3f R\n", phi,
                 worst / radius);
@@ -425,14 +425,14 @@ TEST(InterfaceSide, FaceOffTheSurfaceThrowsNamingIt) {
     fs::InterfaceFaces bad = good;
     std::uint32_t node = 0;
     for (; node < bad.nodes.size(); ++node) {
-      const fs::Vec3 d = bad.nodes[node] - surface.origin;
-      const double s = fs::dot(d, surface.axis), r = fs::norm(d - s * surface.axis);
+      const flightsim::Vec3 d = bad.nodes[node] - surface.origin;
+      const double s = flightsim::dot(d, surface.axis), r = flightsim::norm(d - s * surface.axis);
       if (on_cap ? std::abs(s) < 1e-9 && r < 0.7 * radius : std::abs(r - radius) < 1e-9 && s > 0.3 && s < 0.9) break;
     }
     ASSERT_LT(node, bad.nodes.size());
-    const fs::Vec3 d = bad.nodes[node] - surface.origin;
-    const fs::Vec3 radial = d - fs::dot(d, surface.axis) * surface.axis;
-    bad.nodes[node] += on_cap ? 0.03 * radius * surface.axis : (0.03 / fs::norm(radial)) * radial;
+    const flightsim::Vec3 d = bad.nodes[node] - surface.origin;
+    const flightsim::Vec3 radial = d - flightsim::dot(d, surface.axis) * surface.axis;
+    bad.nodes[node] += on_cap ? 0.03 * radius * surface.axis : (0.03 / flightsim::norm(radial)) * radial;
     std::size_t face = 0;
     while (std::find(bad.face_nodes.begin() + bad.offset[face], bad.face_nodes.begin() + bad.offset[face + 1],
                      node) == bad.face_nodes.begin() + bad.offset[face + 1])
@@ -484,9 +484,9 @@ TEST(InterfaceSide, MalformedFacesThrow) {
   other.radius *= 1.001;
   const fs::InterfaceSide a(surface, good, 1e-6, "inner");
   fs::InterfaceFaces scaled = good;
-  for (fs::Vec3& x : scaled.nodes) {
-    const fs::Vec3 d = x - surface.origin;
-    const double s = fs::dot(d, surface.axis);
+  for (flightsim::Vec3& x : scaled.nodes) {
+    const flightsim::Vec3 d = x - surface.origin;
+    const double s = flightsim::dot(d, surface.axis);
     x = surface.origin + s * surface.axis + 1.001 * (d - s * surface.axis);
   }
   const fs::InterfaceSide b(other, scaled, 1e-6, "outer");

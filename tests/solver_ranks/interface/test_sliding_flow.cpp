@@ -33,14 +33,14 @@ std::vector<fs::RigidPose> poses(const fs::Mesh& mesh, double t, double omega) {
 
 TEST(SlidingFlow, ZonePosesComposeAndTheirTurnIsRecovered) {
   const fs::RigidPose body{{0.3, -1.0, 2.0}, fs::axis_angle({0.2, 1.0, -0.4}, 0.7)};
-  const fs::Vec3 hub{1.0, 0.5, -0.2}, axis{0.0, 0.6, 0.8};
+  const flightsim::Vec3 hub{1.0, 0.5, -0.2}, axis{0.0, 0.6, 0.8};
   for (const double phi : {0.0, 0.3, -2.5, 3.1}) {
     const fs::RigidPose zone = fs::turned_about(body, hub, axis, phi);
     EXPECT_NEAR(fs::relative_turn(body, zone, axis), phi, 1e-14);
     // The hub and the axis stay where the body puts them.
-    const fs::Vec3 h = zone.translation + fs::apply(fs::rotation_of(zone.attitude), hub);
-    const fs::Vec3 hb = body.translation + fs::apply(fs::rotation_of(body.attitude), hub);
-    EXPECT_LT(fs::norm(h - hb), 1e-14);
+    const flightsim::Vec3 h = zone.translation + fs::apply(fs::rotation_of(zone.attitude), hub);
+    const flightsim::Vec3 hb = body.translation + fs::apply(fs::rotation_of(body.attitude), hub);
+    EXPECT_LT(flightsim::norm(h - hb), 1e-14);
   }
 }
 
@@ -155,10 +155,10 @@ VortexRun turn_zone_a_through_its_vortex(bool turned_start, int max_inner) {
   // u_theta = U (r/c) exp((1 - r^2/c^2)/2) about A's axis, in radial balance: p = p_inf - U^2 e^(1 - r^2/c^2) / 2.
   const double U = 0.1, c = 0.5;
   solver.set_state([&](double x, double y, double z) {
-    const fs::Vec3 d = fs::Vec3{x, y, z} - a.hub;
-    const fs::Vec3 radial = d - fs::dot(d, a.axis) * a.axis;
-    const double s = fs::dot(radial, radial) / (c * c);
-    const fs::Vec3 u = (U / c * std::exp(0.5 * (1.0 - s))) * fs::cross(a.axis, radial);
+    const flightsim::Vec3 d = flightsim::Vec3{x, y, z} - a.hub;
+    const flightsim::Vec3 radial = d - flightsim::dot(d, a.axis) * a.axis;
+    const double s = flightsim::dot(radial, radial) / (c * c);
+    const flightsim::Vec3 u = (U / c * std::exp(0.5 * (1.0 - s))) * flightsim::cross(a.axis, radial);
     return fs::Primitive{1.0, u.x, u.y, u.z, still.p - 0.5 * U * U * std::exp(1.0 - s)};
   });
   VortexRun run;

@@ -31,7 +31,7 @@ namespace {
 
 // Rotor T: hub 0.6 m ahead of the pivot line (the z axis through the origin, turning the
 // thrust forwards for a positive tilt), thrust axis up.
-const fs::Vec3 hub{0.6, 0.1, 0.0}, axis{0.0, 1.0, 0.0}, pivot{0.0, 0.0, 0.0}, tilt_axis{0.0, 0.0, -1.0};
+const flightsim::Vec3 hub{0.6, 0.1, 0.0}, axis{0.0, 1.0, 0.0}, pivot{0.0, 0.0, 0.0}, tilt_axis{0.0, 0.0, -1.0};
 
 flightsim::scenario::RotorSpec tilting_rotor() {
   flightsim::scenario::RotorSpec r;
@@ -109,11 +109,11 @@ TEST(TiltingZone, PosesComposeBodyTiltSpin) {
   const auto [hub_now, axis_now] = rotors.hub_and_axis(0);
   EXPECT_NEAR(axis_now.x, std::sin(tilt), 1e-15);
   EXPECT_NEAR(axis_now.y, std::cos(tilt), 1e-15);
-  const fs::Vec3 expect_hub{hub.x * std::cos(tilt) + hub.y * std::sin(tilt), -hub.x * std::sin(tilt) + hub.y * std::cos(tilt), 0.0};
-  EXPECT_LT(fs::norm(hub_now - expect_hub), 1e-15);
-  const fs::Vec3 world = rotor.translation + fs::apply(fs::rotation_of(rotor.attitude), hub);
-  const fs::Vec3 want = body.translation + fs::apply(fs::rotation_of(body.attitude), expect_hub);
-  EXPECT_LT(fs::norm(world - want), 1e-14);
+  const flightsim::Vec3 expect_hub{hub.x * std::cos(tilt) + hub.y * std::sin(tilt), -hub.x * std::sin(tilt) + hub.y * std::cos(tilt), 0.0};
+  EXPECT_LT(flightsim::norm(hub_now - expect_hub), 1e-15);
+  const flightsim::Vec3 world = rotor.translation + fs::apply(fs::rotation_of(rotor.attitude), hub);
+  const flightsim::Vec3 want = body.translation + fs::apply(fs::rotation_of(body.attitude), expect_hub);
+  EXPECT_LT(flightsim::norm(world - want), 1e-14);
 }
 
 // Ghost states sample the other side where each face is now, on both interfaces at once: a

@@ -2,7 +2,7 @@
 #include "mesh/gmsh_reader.hpp"
 #include "mesh/mesh_builder.hpp"
 #include "mesh/rcm.hpp"
-#include "numerics/vec3.hpp"
+#include "geometry/vec3.hpp"
 #include "support/test_meshes.hpp"
 
 #include <gtest/gtest.h>
@@ -17,14 +17,14 @@ namespace {
 
 // max over cells of |sum_f S_f| (outward); and total volume.
 double max_closure_error(const fs::Mesh& m) {
-  std::vector<fs::Vec3> s(m.n_cells());
+  std::vector<flightsim::Vec3> s(m.n_cells());
   for (fs::FaceIdx f = 0; f < m.n_faces(); ++f) {
-    const fs::Vec3 a = m.faces.area[f] * fs::Vec3{m.faces.nx[f], m.faces.ny[f], m.faces.nz[f]};
+    const flightsim::Vec3 a = m.faces.area[f] * flightsim::Vec3{m.faces.nx[f], m.faces.ny[f], m.faces.nz[f]};
     s[m.faces.owner[f]] += a;
     if (f < m.faces.n_interior) s[m.faces.neighbour[f]] -= a;
   }
   double e = 0.0;
-  for (const auto& v : s) e = std::max(e, fs::norm(v));
+  for (const auto& v : s) e = std::max(e, flightsim::norm(v));
   return e;
 }
 
@@ -37,8 +37,8 @@ void expect_face_invariants(const fs::Mesh& m) {
   // Normals point out of the owner: from the owner's centroid toward the face centroid.
   for (fs::FaceIdx f = 0; f < m.n_faces(); ++f) {
     const auto o = m.faces.owner[f];
-    const fs::Vec3 d{m.faces.cx[f] - m.cells.cx[o], m.faces.cy[f] - m.cells.cy[o], m.faces.cz[f] - m.cells.cz[o]};
-    ASSERT_GT(fs::dot(d, {m.faces.nx[f], m.faces.ny[f], m.faces.nz[f]}), 0.0) << "face " << f;
+    const flightsim::Vec3 d{m.faces.cx[f] - m.cells.cx[o], m.faces.cy[f] - m.cells.cy[o], m.faces.cz[f] - m.cells.cz[o]};
+    ASSERT_GT(flightsim::dot(d, {m.faces.nx[f], m.faces.ny[f], m.faces.nz[f]}), 0.0) << "face " << f;
   }
   // Patches tile the boundary faces contiguously after the interior faces.
   fs::FaceIdx next = m.faces.n_interior;

@@ -4,7 +4,7 @@
 #include "mesh/gmsh_reader.hpp"
 #include "mesh/mesh_builder.hpp"
 #include "mesh/wall_surface.hpp"
-#include "numerics/vec3.hpp"
+#include "geometry/vec3.hpp"
 #include "support/test_meshes.hpp"
 
 #include <gtest/gtest.h>
@@ -18,7 +18,7 @@ namespace ft = flightsim::solver::testing;
 
 namespace {
 
-fs::Vec3 vertex(const fs::WallSurface& s, std::uint32_t v) {
+flightsim::Vec3 vertex(const fs::WallSurface& s, std::uint32_t v) {
   return {s.vertices[3 * v], s.vertices[3 * v + 1], s.vertices[3 * v + 2]};
 }
 
@@ -29,10 +29,10 @@ struct Totals {
 Totals totals(const fs::WallSurface& s) {
   Totals t;
   for (std::size_t k = 0; k < s.triangle_count(); ++k) {
-    const fs::Vec3 a = vertex(s, s.triangles[3 * k]), b = vertex(s, s.triangles[3 * k + 1]), c = vertex(s, s.triangles[3 * k + 2]);
-    const fs::Vec3 twice_area = fs::cross(b - a, c - a);
-    t.area += 0.5 * fs::norm(twice_area);
-    t.volume += fs::dot(a, twice_area) / 6.0;
+    const flightsim::Vec3 a = vertex(s, s.triangles[3 * k]), b = vertex(s, s.triangles[3 * k + 1]), c = vertex(s, s.triangles[3 * k + 2]);
+    const flightsim::Vec3 twice_area = flightsim::cross(b - a, c - a);
+    t.area += 0.5 * flightsim::norm(twice_area);
+    t.volume += flightsim::dot(a, twice_area) / 6.0;
   }
   return t;
 }
@@ -68,7 +68,7 @@ TEST(WallSurface, SphereIsClosedWoundOutwardAndHasTheWallsArea) {
     ASSERT_EQ(edges.count({edge.second, edge.first}), 1u) << edge.first << "-" << edge.second;
   }
   // Only the vertices of the sphere are kept (not the far field's).
-  for (std::size_t v = 0; v < s.vertices.size() / 3; ++v) EXPECT_NEAR(fs::norm(vertex(s, static_cast<std::uint32_t>(v))), r, 1e-6);
+  for (std::size_t v = 0; v < s.vertices.size() / 3; ++v) EXPECT_NEAR(flightsim::norm(vertex(s, static_cast<std::uint32_t>(v))), r, 1e-6);
 }
 
 TEST(WallSurface, QuadrilateralWallFacesBecomeTwoTrianglesEach) {

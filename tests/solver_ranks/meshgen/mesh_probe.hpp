@@ -3,7 +3,7 @@
 // Independent checks of a generated .msh, straight from the Gmsh API (not from meshgen's own
 // inventory): per-zone tetrahedra, their boundary, volumes by the divergence theorem, blade
 // sections cut by a plane, and the solver's reader applied zone by zone.
-#include <meshgen/vec3.hpp>
+#include "geometry/vec3.hpp"
 
 #include <cstddef>
 #include <filesystem>

@@ -19,7 +19,6 @@
 namespace mg = flightsim::meshgen;
 
 TEST(MeshgenBodySurface, OctorotorCoarseArmsAreRoundNotPrisms) {
-  using namespace flightsim::meshgen;  // Vec3 operators (Vec3 is a std::array: no ADL)
   const auto aircraft = mg::load_aircraft_file(std::filesystem::path(FLIGHTSIM_CONFIGS_DIR) / "aircraft/sd03_octorotor.yaml");
   const mg::MeshRequest req = mg::conformal(mg::aircraft_mesh_request(aircraft, mg::Preset::coarse, {.resolved = false}));
   const std::filesystem::path file =
@@ -36,17 +35,17 @@ TEST(MeshgenBodySurface, OctorotorCoarseArmsAreRoundNotPrisms) {
   }
   ASSERT_TRUE(lo && hi);
   const double y_arm = 0.5 * (lo->hub_m[1] + lo->zone_half_height_m + hi->hub_m[1] - hi->zone_half_height_m);
-  const mg::Vec3 root{0.0, y_arm, 0.0}, tip{hi->hub_m[0], y_arm, hi->hub_m[2]};
-  const mg::Vec3 along = mg::normalized(tip - root), middle = 0.5 * tip + 0.5 * root;
+  const flightsim::Vec3 root{0.0, y_arm, 0.0}, tip{hi->hub_m[0], y_arm, hi->hub_m[2]};
+  const flightsim::Vec3 along = flightsim::normalized(tip - root), middle = 0.5 * tip + 0.5 * root;
 
   // A plane across the arm halfway out cuts its wall in a ring. Every crossing lies on a
   // chord between two surface nodes, so its distance from the arm's axis is at least
   // r cos(pi / n) for n facets round: a prism (n = 3) gives 0.5, 8 facets 0.92.
   double r_min = 1e300, r_max = 0.0;
   std::size_t crossings = 0;
-  for (const mg::Vec3& p : mg::testing::plane_section(file, "wall_body", along, mg::dot(along, middle))) {
-    const mg::Vec3 d = p - middle;
-    const double r = mg::norm(d - mg::dot(d, along) * along);
+  for (const flightsim::Vec3& p : mg::testing::plane_section(file, "wall_body", along, flightsim::dot(along, middle))) {
+    const flightsim::Vec3 d = p - middle;
+    const double r = flightsim::norm(d - flightsim::dot(d, along) * along);
     if (r > 0.2) continue;  // the cabin, further along the plane
     r_min = std::min(r_min, r), r_max = std::max(r_max, r), ++crossings;
   }

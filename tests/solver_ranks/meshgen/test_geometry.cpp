@@ -12,7 +12,6 @@
 #include <numbers>
 
 namespace mg = flightsim::meshgen;
-using mg::operator+, mg::operator-, mg::operator*;  // std::array operands: no ADL into meshgen
 
 namespace {
 constexpr double deg = std::numbers::pi / 180.0;
@@ -54,20 +53,20 @@ TEST(MeshgenRotorGeometry, SectionsSitOnTheRadialLineWithLeadingEdgeForward) {
   const mg::BladeSpec b = sd03_blade();
   for (const int spin : {1, -1}) {
     const mg::RotorFrame f = mg::rotor_frame({1.2, 0.75, -1.2}, {0.0, 2.0, 0.0}, spin);
-    EXPECT_NEAR(mg::dot(mg::cross(f.e1, f.e2), f.axis), 1.0, 1e-15);
+    EXPECT_NEAR(flightsim::dot(flightsim::cross(f.e1, f.e2), f.axis), 1.0, 1e-15);
     for (int k = 0; k < 3; ++k) {
       const double r = 0.6;
-      const mg::Vec3 er = mg::blade_radial(f, b, k), t = mg::blade_tangent(f, b, k);
-      const mg::Vec3 qc = mg::blade_point(f, b, k, r, {0.25, 0.0});  // pitch axis
-      EXPECT_NEAR(mg::norm(qc - (f.hub + r * er)), 0.0, 1e-14);
-      const mg::Vec3 le = mg::blade_point(f, b, k, r, {0.0, 0.0}), te = mg::blade_point(f, b, k, r, {1.0, 0.0});
-      const mg::Vec3 d = le - te;
-      EXPECT_NEAR(mg::norm(d), mg::chord_at(b, r), 1e-14);
-      EXPECT_NEAR(std::atan2(mg::dot(d, f.axis), mg::dot(d, t)), mg::pitch_at(b, r), 1e-13);
-      EXPECT_NEAR(mg::dot(d, er), 0.0, 1e-14);
+      const flightsim::Vec3 er = mg::blade_radial(f, b, k), t = mg::blade_tangent(f, b, k);
+      const flightsim::Vec3 qc = mg::blade_point(f, b, k, r, {0.25, 0.0});  // pitch axis
+      EXPECT_NEAR(flightsim::norm(qc - (f.hub + r * er)), 0.0, 1e-14);
+      const flightsim::Vec3 le = mg::blade_point(f, b, k, r, {0.0, 0.0}), te = mg::blade_point(f, b, k, r, {1.0, 0.0});
+      const flightsim::Vec3 d = le - te;
+      EXPECT_NEAR(flightsim::norm(d), mg::chord_at(b, r), 1e-14);
+      EXPECT_NEAR(std::atan2(flightsim::dot(d, f.axis), flightsim::dot(d, t)), mg::pitch_at(b, r), 1e-13);
+      EXPECT_NEAR(flightsim::dot(d, er), 0.0, 1e-14);
       // The blade moves towards its leading edge: ω × r with ω = spin Ω axis.
-      const mg::Vec3 v = static_cast<double>(spin) * mg::cross(f.axis, er);
-      EXPECT_GT(mg::dot(v, d), 0.0);
+      const flightsim::Vec3 v = static_cast<double>(spin) * flightsim::cross(f.axis, er);
+      EXPECT_GT(flightsim::dot(v, d), 0.0);
     }
   }
 }

@@ -18,7 +18,6 @@
 #include <numbers>
 
 namespace mg = flightsim::meshgen;
-using mg::operator+, mg::operator-, mg::operator*;  // std::array operands: no ADL into meshgen
 
 namespace {
 
@@ -93,19 +92,19 @@ TEST_F(RotorZoneMesh, ZoneIsAClosedValidVolumeOfCylinderMinusBlades) {
 TEST_F(RotorZoneMesh, TwistAndCollectiveMeasuredOnTheBladeSurface) {
   const mg::RotorZoneSpec& z = request_->rotors.front();
   const mg::RotorFrame f = z.frame();
-  const mg::Vec3 er = mg::blade_radial(f, z.blade, 0), t = mg::blade_tangent(f, z.blade, 0);
+  const flightsim::Vec3 er = mg::blade_radial(f, z.blade, 0), t = mg::blade_tangent(f, z.blade, 0);
   const double R = z.blade.radius_m;
   auto measure = [&](double r_over_R, double& pitch, double& chord) {
-    const auto pts = mg::testing::plane_section(*file_, "wall_T", er, mg::dot(er, f.hub) + r_over_R * R);
+    const auto pts = mg::testing::plane_section(*file_, "wall_T", er, flightsim::dot(er, f.hub) + r_over_R * R);
     ASSERT_GT(pts.size(), 10u);
     // Chord line: the two section points farthest apart (leading and trailing edge).
     double best = 0.0;
-    mg::Vec3 a{}, b{};
+    flightsim::Vec3 a{}, b{};
     for (const auto& p : pts)
       for (const auto& q : pts)
-        if (const double d = mg::norm(p - q); d > best) best = d, a = p, b = q;
-    if (mg::dot(a - b, t) < 0.0) std::swap(a, b);  // a: leading edge, ahead along the motion
-    pitch = std::atan2(mg::dot(a - b, f.axis), mg::dot(a - b, t));
+        if (const double d = flightsim::norm(p - q); d > best) best = d, a = p, b = q;
+    if (flightsim::dot(a - b, t) < 0.0) std::swap(a, b);  // a: leading edge, ahead along the motion
+    pitch = std::atan2(flightsim::dot(a - b, f.axis), flightsim::dot(a - b, t));
     chord = best;
   };
   double th75 = 0, c75 = 0, th_in = 0, c_in = 0, th_out = 0, c_out = 0;

@@ -19,7 +19,7 @@ namespace {
 // Translation with acceleration, and a tumbling attitude: a precessing, nutating composition of
 // three rotations with non-constant rates.
 fs::RigidPose tumbling_pose(double t) {
-  const fs::Vec3 c{0.4 * t + 0.3 * t * t, -0.2 * t, 0.1 * std::sin(2.0 * t)};
+  const flightsim::Vec3 c{0.4 * t + 0.3 * t * t, -0.2 * t, 0.1 * std::sin(2.0 * t)};
   const fs::Quaternion q = fs::axis_angle({0, 1, 0}, 0.5 * t + 0.2 * t * t) *
                            fs::axis_angle({1, 0.3, 0}, 0.8 * std::sin(t)) * fs::axis_angle({0, 0, 1}, 1.1 * t);
   return {c, q};
@@ -37,11 +37,11 @@ const fs::Mesh& box_mesh() {
 }  // namespace
 
 TEST(SweptVolume, TranslatedQuadSweepsDisplacementDotAreaVector) {
-  const fs::Vec3 p[4] = {{0, 0, 0}, {1, 0, 0.1}, {1.2, 1, 0}, {0, 0.9, -0.1}};  // non-planar
-  const fs::Vec3 d{0.3, -0.2, 0.5};
+  const flightsim::Vec3 p[4] = {{0, 0, 0}, {1, 0, 0.1}, {1.2, 1, 0}, {0, 0.9, -0.1}};  // non-planar
+  const flightsim::Vec3 d{0.3, -0.2, 0.5};
   const auto pg = fs::polygon_geometry(4, [&](int k) { return p[k]; });
   const double v = fs::polygon_swept_volume(4, [&](int k) { return p[k]; }, [&](int k) { return p[k] + d; });
-  EXPECT_NEAR(v, fs::dot(d, pg.area_vector), 1e-15);
+  EXPECT_NEAR(v, flightsim::dot(d, pg.area_vector), 1e-15);
 }
 
 TEST(SweptVolume, EveryCellsSweptVolumesCloseUnderALargeRigidStep) {
@@ -63,10 +63,10 @@ TEST(SweptVolume, EveryCellsSweptVolumesCloseUnderALargeRigidStep) {
 TEST(SweptVolume, UniformTranslationGivesTheFaceNormalSpeed) {
   const fs::Mesh& m = box_mesh();
   fs::GridGeometry g = fs::make_static_geometry(m);
-  const fs::Vec3 u{0.3, -0.7, 0.2};
+  const flightsim::Vec3 u{0.3, -0.7, 0.2};
   fs::place_at_pose(m, {}, g);
   fs::move_to_pose(m, {0.1 * u, {}}, 0.1, fs::bdf1, g);
-  for (fs::FaceIdx f = 0; f < m.n_faces(); ++f) ASSERT_NEAR(g.vn_grid[f], fs::dot(u, {g.nx[f], g.ny[f], g.nz[f]}), 1e-13);
+  for (fs::FaceIdx f = 0; f < m.n_faces(); ++f) ASSERT_NEAR(g.vn_grid[f], flightsim::dot(u, {g.nx[f], g.ny[f], g.nz[f]}), 1e-13);
 }
 
 TEST(Freestream, PreservedOnATumblingAcceleratingGridAfter200Steps) {

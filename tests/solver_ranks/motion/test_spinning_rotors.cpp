@@ -84,7 +84,7 @@ TEST(SpinningRotors, RotorWithoutItsZoneIsNamed) {
 }
 
 TEST(SpinningRotors, BodyPoseBetweenTwoStatesForTheSubsteps) {
-  const fs::Vec3 axis{0.3, 1.0, -0.2};
+  const flightsim::Vec3 axis{0.3, 1.0, -0.2};
   const fs::RigidPose a{{1.0, 2.0, 3.0}, fs::axis_angle({1.0, 0.0, 0.5}, 0.4)};
   const double turn = 0.12;  // a flight step's rotation of the body, large for 20 ms
   fs::RigidPose b{{1.5, 1.0, 3.25}, fs::axis_angle(axis, turn) * a.attitude};

@@ -7,7 +7,7 @@
 namespace fs = flightsim::solver;
 
 namespace {
-fs::Vec3 unit(fs::Vec3 a) { return (1.0 / fs::norm(a)) * a; }
+flightsim::Vec3 unit(flightsim::Vec3 a) { return (1.0 / flightsim::norm(a)) * a; }
 }  // namespace
 
 TEST(SlipWall, MovingWallFluxCarriesNoMassAndOnlyPressureForces) {
@@ -17,16 +17,16 @@ TEST(SlipWall, MovingWallFluxCarriesNoMassAndOnlyPressureForces) {
   const auto flux = fs::roe_flux(in, ghost, face, {1.4, 0.1});
   EXPECT_NEAR(flux.f.rho, 0.0, 1e-15);
   // Momentum flux is normal to the wall (no shear from a slip wall).
-  const fs::Vec3 m{flux.f.rho_u, flux.f.rho_v, flux.f.rho_w};
-  const fs::Vec3 tangential = m - fs::dot(m, face.n) * face.n;
-  EXPECT_NEAR(fs::norm(tangential), 0.0, 1e-15);
+  const flightsim::Vec3 m{flux.f.rho_u, flux.f.rho_v, flux.f.rho_w};
+  const flightsim::Vec3 tangential = m - flightsim::dot(m, face.n) * face.n;
+  EXPECT_NEAR(flightsim::norm(tangential), 0.0, 1e-15);
   // Energy flux is the wall pressure's work p_w vn A.
-  EXPECT_NEAR(flux.f.rho_E, fs::dot(m, face.n) * face.vn_grid, 1e-15);
+  EXPECT_NEAR(flux.f.rho_E, flightsim::dot(m, face.n) * face.vn_grid, 1e-15);
 }
 
 TEST(SlipWall, FlowAlreadyTangentToTheMovingWallIsUnchanged) {
   const fs::FaceFrame face{unit({0.0, 1.0, 1.0}), 1.0, 0.2};
-  const fs::Vec3 u = 0.2 * face.n + fs::Vec3{0.5, 0.0, 0.0};
+  const flightsim::Vec3 u = 0.2 * face.n + flightsim::Vec3{0.5, 0.0, 0.0};
   const fs::Primitive in{1.0, u.x, u.y, u.z, 0.7};
   const auto g = fs::slip_wall_ghost(in, face);
   EXPECT_NEAR(g.u, in.u, 1e-16);
@@ -36,7 +36,7 @@ TEST(SlipWall, FlowAlreadyTangentToTheMovingWallIsUnchanged) {
 
 TEST(FarField, FreestreamInsideReturnsTheFreestreamBitForBitOnAMovingFace) {
   const fs::Primitive inf{1.0, 0.3, 0.05, -0.1, 1.0 / 1.4};
-  for (const fs::Vec3 dir : {fs::Vec3{1, 0, 0}, fs::Vec3{-1, 0.2, 0}, fs::Vec3{0.1, -0.3, 1}}) {
+  for (const flightsim::Vec3 dir : {flightsim::Vec3{1, 0, 0}, flightsim::Vec3{-1, 0.2, 0}, flightsim::Vec3{0.1, -0.3, 1}}) {
     const fs::FaceFrame face{unit(dir), 1.0, 0.17};
     const auto g = fs::farfield_ghost(inf, inf, face, {1.4});
     EXPECT_EQ(g.rho, inf.rho);

@@ -29,10 +29,10 @@ TEST(Limiter, FaceRatioLimitsOvershootsOnly) {
 TEST(Muscl, LinearFieldIsReconstructedExactlyAtASkewedFace) {
   const fs::PrimitiveGradient g{{0.3, -0.2, 0.5}, {0.1, 0, 0}, {0, 0.2, 0}, {0, 0, -0.1}, {0.05, 0.05, 0.05}};
   const fs::Primitive qi{1.0, 0.2, 0.1, 0.0, 0.7};
-  const fs::Vec3 dx{0.45, 0.3, -0.05};
+  const flightsim::Vec3 dx{0.45, 0.3, -0.05};
   const auto q = fs::muscl_face_state(qi, g, dx);
-  EXPECT_NEAR(q.rho, 1.0 + fs::dot(g.rho, dx), 1e-15);
-  EXPECT_NEAR(q.p, 0.7 + fs::dot(g.p, dx), 1e-15);
+  EXPECT_NEAR(q.rho, 1.0 + flightsim::dot(g.rho, dx), 1e-15);
+  EXPECT_NEAR(q.p, 0.7 + flightsim::dot(g.p, dx), 1e-15);
   EXPECT_NEAR(fs::centred_share({0.5, 0.2, 0.0}, {1.0, 0.0, 0.0}), 0.5, 1e-15);
 }
 

@@ -14,7 +14,7 @@ constexpr fs::RoeParams prm{1.4, 0.1};
 
 std::array<double, 5> as_array(const fs::Conserved& c) { return {c.rho, c.rho_u, c.rho_v, c.rho_w, c.rho_E}; }
 
-fs::Vec3 unit(fs::Vec3 a) { return (1.0 / fs::norm(a)) * a; }
+flightsim::Vec3 unit(flightsim::Vec3 a) { return (1.0 / flightsim::norm(a)) * a; }
 
 void expect_near(const fs::Conserved& a, const fs::Conserved& b, double tol) {
   const auto x = as_array(a), y = as_array(b);
@@ -44,10 +44,10 @@ TEST(RoeFlux, SwappingSidesAndNormalNegatesTheFlux) {
 TEST(RoeFlux, StationaryContactAndShearAreExactOnASkewedMovingFace) {
   // Density and tangential velocity jump, same pressure and same normal velocity, and the face
   // moves with that normal velocity: the exact flux is pure pressure work, no mass crosses.
-  const fs::Vec3 n = unit({0.6, -0.3, 0.74});
+  const flightsim::Vec3 n = unit({0.6, -0.3, 0.74});
   const double vn = 0.23;
-  const fs::Vec3 t = unit(fs::cross(n, {0.0, 0.0, 1.0}));
-  const fs::Vec3 ul = vn * n + 0.4 * t, ur = vn * n - 0.9 * t;
+  const flightsim::Vec3 t = unit(flightsim::cross(n, {0.0, 0.0, 1.0}));
+  const flightsim::Vec3 ul = vn * n + 0.4 * t, ur = vn * n - 0.9 * t;
   const fs::Primitive l{1.0, ul.x, ul.y, ul.z, 0.8};
   const fs::Primitive r{0.125, ur.x, ur.y, ur.z, 0.8};
   const auto flux = fs::roe_flux(l, r, {n, 1.7, vn}, prm);
@@ -57,8 +57,8 @@ TEST(RoeFlux, StationaryContactAndShearAreExactOnASkewedMovingFace) {
 
 TEST(RoeFlux, UniformFlowThroughAFaceMovingWithItCarriesNoMass) {
   const fs::Primitive q{1.0, 0.3, -0.4, 0.5, 1.0 / 1.4};
-  const fs::Vec3 n = unit({-0.2, 0.9, 0.4});
-  const double vn = fs::dot(fs::velocity(q), n);
+  const flightsim::Vec3 n = unit({-0.2, 0.9, 0.4});
+  const double vn = flightsim::dot(fs::velocity(q), n);
   const auto flux = fs::roe_flux(q, q, {n, 3.0, vn}, prm);
   EXPECT_NEAR(flux.f.rho, 0.0, 1e-15);
   EXPECT_NEAR(flux.f.rho_u, 3.0 * q.p * n.x, 1e-15);
@@ -66,7 +66,7 @@ TEST(RoeFlux, UniformFlowThroughAFaceMovingWithItCarriesNoMass) {
 }
 
 TEST(RoeFlux, SupersonicRelativeFlowTakesTheUpwindFlux) {
-  const fs::Vec3 n = unit({1.0, 1.0, 0.0});
+  const flightsim::Vec3 n = unit({1.0, 1.0, 0.0});
   const fs::Primitive l{1.0, 1.2, 1.1, 0.1, 0.6};   // un ~ 1.63, c ~ 0.92
   const fs::Primitive r{0.5, 0.1, -0.3, 0.2, 0.2};
   const auto f = fs::roe_flux(l, r, {n, 1.0, -0.4}, prm);  // face moving against the flow

@@ -48,12 +48,12 @@ constexpr int steps = 6;
 constexpr double dt = 0.02;
 
 template <class Solver>
-void run(Solver& s, std::vector<fs::Vec3>& forces) {
+void run(Solver& s, std::vector<flightsim::Vec3>& forces) {
   s.set_pose(pose_at(0.0));
   s.set_state(initial);
   for (int n = 0; n < steps; ++n) {
     const auto f = s.wall_forces({0.5, 0.4, 0.3});
-    fs::Vec3 total{};
+    flightsim::Vec3 total{};
     for (const auto& p : f) total += p.force_inertial + p.moment_inertial;
     forces.push_back(total);
     (void)s.advance(dt, pose_at(dt * (n + 1)));
@@ -95,7 +95,7 @@ TEST(Partition, RanksGiveTheSerialFieldAndForcesTo1e12) {
   fs::RankMesh rm = fs::distribute_mesh(g, MPI_COMM_WORLD);
   const fs::BoundaryData bc{{1.0, 0.1, 0.0, 0.0, 1.0 / 1.4}};
   fs::FlowSolver par(rm.mesh, {}, time_params, bc, rm.exchange.get());
-  std::vector<fs::Vec3> f_par;
+  std::vector<flightsim::Vec3> f_par;
   run(par, f_par);
   // Partial forces summed over the ranks.
   std::vector<double> flat;
@@ -105,7 +105,7 @@ TEST(Partition, RanksGiveTheSerialFieldAndForcesTo1e12) {
   if (world_rank() != 0) return;
 
   fs::FlowSolver ser(g, {}, time_params, bc);
-  std::vector<fs::Vec3> f_ser;
+  std::vector<flightsim::Vec3> f_ser;
   run(ser, f_ser);
   double scale = 0.0, diff = 0.0, change = 0.0;
   for (fs::CellIdx c = 0; c < g.n_cells(); ++c)
@@ -125,8 +125,8 @@ TEST(Partition, RanksGiveTheSerialFieldAndForcesTo1e12) {
   // Forces (a wall on each z side: mostly cancelling) against their largest value in the run.
   double f_scale = 0.0, f_diff = 0.0;
   for (int n = 0; n < steps; ++n) {
-    f_scale = std::max(f_scale, fs::norm(f_ser[n]));
-    f_diff = std::max(f_diff, fs::norm(fs::Vec3{flat[3 * n], flat[3 * n + 1], flat[3 * n + 2]} - f_ser[n]));
+    f_scale = std::max(f_scale, flightsim::norm(f_ser[n]));
+    f_diff = std::max(f_diff, flightsim::norm(flightsim::Vec3{flat[3 * n], flat[3 * n + 1], flat[3 * n + 2]} - f_ser[n]));
   }
   std::printf("ranks %d: forces max diff / max |F| = %.3e (max |F| %.3e)\n", world_size(), f_diff / f_scale, f_scale);
   EXPECT_GT(f_scale, 1e-3);

@@ -58,8 +58,8 @@ fs::DiskRotor tilting_rotor() {
 }
 
 // v turned right-handed about the unit vector k by angle t (Rodrigues), independent of the solver's poses.
-fs::Vec3 rodrigues(const fs::Vec3& v, const fs::Vec3& k, double t) {
-  return std::cos(t) * v + std::sin(t) * fs::cross(k, v) + (1.0 - std::cos(t)) * fs::dot(k, v) * k;
+flightsim::Vec3 rodrigues(const flightsim::Vec3& v, const flightsim::Vec3& k, double t) {
+  return std::cos(t) * v + std::sin(t) * flightsim::cross(k, v) + (1.0 - std::cos(t)) * flightsim::dot(k, v) * k;
 }
 
 // Air at rest with uniform density and pressure: every station's section load is the same.
@@ -85,19 +85,19 @@ TEST(ActuatorDisk, SourcesCarryTheReactionOfTheLoads) {
   const fs::Field5 q = flow(m, 1.0);
   const fs::RotorLoad load = disk.evaluate(command, q, fs::GasParams{}, motion, src);
   ASSERT_GT(disk.global_cells(), 50u);
-  fs::Vec3 sum{};
+  flightsim::Vec3 sum{};
   double energy = 0.0, power = 0.0;
   for (const fs::CellSource& s : src) {
     sum += s.momentum;
     energy += s.energy;
     const fs::Primitive w = fs::to_primitive(fs::gather_conserved(q, s.cell), fs::GasParams{});
-    power += fs::dot(s.momentum, fs::Vec3{w.u, w.v, w.w});
+    power += flightsim::dot(s.momentum, flightsim::Vec3{w.u, w.v, w.w});
   }
-  const fs::Vec3 reaction = -1.0 * fs::apply(fs::rotation_of(motion.pose.attitude), load.force_body);
-  EXPECT_LE(fs::norm(sum - reaction), 1e-14 * fs::norm(reaction));
+  const flightsim::Vec3 reaction = -1.0 * fs::apply(fs::rotation_of(motion.pose.attitude), load.force_body);
+  EXPECT_LE(flightsim::norm(sum - reaction), 1e-14 * flightsim::norm(reaction));
   EXPECT_NEAR(energy, power, 1e-15);
   EXPECT_GT(load.thrust, 0.0);
-  EXPECT_NEAR(load.thrust, fs::dot(load.force_body, (1.0 / fs::norm(rotor().axis)) * rotor().axis), 1e-14);
+  EXPECT_NEAR(load.thrust, flightsim::dot(load.force_body, (1.0 / flightsim::norm(rotor().axis)) * rotor().axis), 1e-14);
   EXPECT_GT(load.torque, 0.0);
   std::printf("%d x %d stations, %d borrowed, slab %.4f, %zu cells, thrust %.5f torque %.6f\n", disk.radial_stations(),
               disk.azimuthal_stations(), disk.borrowed_stations(), disk.thickness(), disk.global_cells(), load.thrust,
@@ -137,26 +137,26 @@ TEST(ActuatorDisk, ATiltedNacelleTurnsTheDiskItsCellsAndItsThrustAboutTheTiltLin
   const fs::RotorLoad load = disk.evaluate(c, still, {}, {}, src);
   const std::size_t cells30 = disk.global_cells();
   // Hub and axis turned about the line (pivot, -z) by 30 degrees.
-  const fs::Vec3 k{0.0, 0.0, -1.0}, pivot = r.tilt->pivot, a0 = (1.0 / fs::norm(r.axis)) * r.axis;
-  const fs::Vec3 hub = pivot + rodrigues(r.hub - pivot, k, c.tilt), axis = rodrigues(a0, k, c.tilt);
-  EXPECT_LE(fs::norm(disk.hub() - hub), 1e-15);
-  EXPECT_LE(fs::norm(disk.axis() - axis), 1e-15);
+  const flightsim::Vec3 k{0.0, 0.0, -1.0}, pivot = r.tilt->pivot, a0 = (1.0 / flightsim::norm(r.axis)) * r.axis;
+  const flightsim::Vec3 hub = pivot + rodrigues(r.hub - pivot, k, c.tilt), axis = rodrigues(a0, k, c.tilt);
+  EXPECT_LE(flightsim::norm(disk.hub() - hub), 1e-15);
+  EXPECT_LE(flightsim::norm(disk.axis() - axis), 1e-15);
   EXPECT_GT(axis.x, a0.x + 0.4);  // leans forwards
   EXPECT_EQ(disk.tilt(), c.tilt);
   // Uniform still air: the same thrust wherever the disk is, along the tilted axis.
   EXPECT_NEAR(load.thrust, t0, 1e-13 * t0);
-  EXPECT_LE(fs::norm(load.force_body - load.thrust * axis), 1e-12 * load.thrust);
+  EXPECT_LE(flightsim::norm(load.force_body - load.thrust * axis), 1e-12 * load.thrust);
   // The sources sit in the tilted slab, and are not the untilted disk's cells.
   ASSERT_GT(disk.global_cells(), 50u);
   std::size_t moved = 0;
   for (const fs::CellSource& s : src) {
-    const fs::Vec3 d = fs::Vec3{m.cells.cx[s.cell], m.cells.cy[s.cell], m.cells.cz[s.cell]} - hub;
-    const double along = fs::dot(d, axis), across = fs::norm(d - along * axis);
+    const flightsim::Vec3 d = flightsim::Vec3{m.cells.cx[s.cell], m.cells.cy[s.cell], m.cells.cz[s.cell]} - hub;
+    const double along = flightsim::dot(d, axis), across = flightsim::norm(d - along * axis);
     EXPECT_LE(std::abs(along), 0.5 * disk.thickness() + 1e-14);
     EXPECT_GE(across, r.root_cutout * r.radius - 1e-14);
     EXPECT_LT(across, r.radius);
-    const fs::Vec3 d0 = fs::Vec3{m.cells.cx[s.cell], m.cells.cy[s.cell], m.cells.cz[s.cell]} - r.hub;
-    if (std::abs(fs::dot(d0, a0)) > 0.5 * disk.thickness()) ++moved;
+    const flightsim::Vec3 d0 = flightsim::Vec3{m.cells.cx[s.cell], m.cells.cy[s.cell], m.cells.cz[s.cell]} - r.hub;
+    if (std::abs(flightsim::dot(d0, a0)) > 0.5 * disk.thickness()) ++moved;
   }
   EXPECT_GT(moved, src.size() / 4) << "of " << src.size();
   // Back at zero tilt: bit for bit the disk as built, in a swirling flow and a moving body.
@@ -168,11 +168,11 @@ TEST(ActuatorDisk, ATiltedNacelleTurnsTheDiskItsCellsAndItsThrustAboutTheTiltLin
   EXPECT_EQ(disk.global_cells(), cells0);
   EXPECT_EQ(back.thrust, built.thrust);
   EXPECT_EQ(back.torque, built.torque);
-  EXPECT_EQ(fs::norm(back.force_body - built.force_body), 0.0);
+  EXPECT_EQ(flightsim::norm(back.force_body - built.force_body), 0.0);
   ASSERT_EQ(a_src.size(), b_src.size());
   for (std::size_t i = 0; i < a_src.size(); ++i) {
     EXPECT_EQ(a_src[i].cell, b_src[i].cell);
-    EXPECT_EQ(fs::norm(a_src[i].momentum - b_src[i].momentum), 0.0);
+    EXPECT_EQ(flightsim::norm(a_src[i].momentum - b_src[i].momentum), 0.0);
   }
   std::printf("tilted 30 deg: %zu cells (%zu at zero tilt, %zu outside its slab), thrust %.6f\n", cells30, cells0,
               moved, load.thrust);
@@ -195,24 +195,24 @@ TEST(ActuatorDisk, AGimballedHubLeansItsThrustWithTheCyclicAndPassesOnOnlyTheTor
   const fs::RotorLoad leaned = gimballed.evaluate(command, still, {}, {}, src);
   // The expected plane: psi 0 aft (-x projected on the disk), e2 = axis x e1, the tip raised
   // by g . e_r with g = -theta_1s e1 + spin theta_1c e2.
-  const fs::Vec3 a = (1.0 / fs::norm(r.axis)) * r.axis, aft{-1.0, 0.0, 0.0};
-  const fs::Vec3 e1 = (1.0 / fs::norm(aft - fs::dot(aft, a) * a)) * (aft - fs::dot(aft, a) * a), e2 = fs::cross(a, e1);
-  const fs::Vec3 g = -command.cyclic_longitudinal * e1 + r.spin * command.cyclic_lateral * e2;
-  const fs::Vec3 tpp = rodrigues(a, (1.0 / fs::norm(fs::cross(g, a))) * fs::cross(g, a), fs::norm(g));
-  EXPECT_NEAR(fs::dot(tpp, a), std::cos(fs::norm(g)), 1e-15);
-  EXPECT_LT(fs::dot(tpp, g), 0.0);  // away from the raised tips
+  const flightsim::Vec3 a = (1.0 / flightsim::norm(r.axis)) * r.axis, aft{-1.0, 0.0, 0.0};
+  const flightsim::Vec3 e1 = (1.0 / flightsim::norm(aft - flightsim::dot(aft, a) * a)) * (aft - flightsim::dot(aft, a) * a), e2 = flightsim::cross(a, e1);
+  const flightsim::Vec3 g = -command.cyclic_longitudinal * e1 + r.spin * command.cyclic_lateral * e2;
+  const flightsim::Vec3 tpp = rodrigues(a, (1.0 / flightsim::norm(flightsim::cross(g, a))) * flightsim::cross(g, a), flightsim::norm(g));
+  EXPECT_NEAR(flightsim::dot(tpp, a), std::cos(flightsim::norm(g)), 1e-15);
+  EXPECT_LT(flightsim::dot(tpp, g), 0.0);  // away from the raised tips
   // Still, uniform air: the same thrust as without cyclic, along the tip-path plane's normal.
   EXPECT_NEAR(leaned.thrust, level.thrust, 1e-13 * level.thrust);
-  EXPECT_LE(fs::norm(leaned.force_body - leaned.thrust * tpp), 1e-12 * leaned.thrust);
+  EXPECT_LE(flightsim::norm(leaned.force_body - leaned.thrust * tpp), 1e-12 * leaned.thrust);
   // About the hub only the torque, along the plane's normal.
-  const fs::Vec3 hub_moment = leaned.moment_body - fs::cross(r.hub, leaned.force_body);
-  EXPECT_LE(fs::norm(hub_moment - fs::dot(hub_moment, tpp) * tpp), 1e-13 * leaned.thrust * r.radius);
-  EXPECT_NEAR(-fs::dot(hub_moment, tpp) * r.spin, leaned.torque, 1e-12 * leaned.torque);
+  const flightsim::Vec3 hub_moment = leaned.moment_body - flightsim::cross(r.hub, leaned.force_body);
+  EXPECT_LE(flightsim::norm(hub_moment - flightsim::dot(hub_moment, tpp) * tpp), 1e-13 * leaned.thrust * r.radius);
+  EXPECT_NEAR(-flightsim::dot(hub_moment, tpp) * r.spin, leaned.torque, 1e-12 * leaned.torque);
   // Rigid blades: the thrust stays on the shaft, the uneven lift is a hub moment across it.
   const fs::RotorLoad stiff = rigid.evaluate(command, still, {}, {}, src);
-  const fs::Vec3 stiff_moment = stiff.moment_body - fs::cross(r.hub, stiff.force_body);
-  EXPECT_LT(fs::norm(stiff.force_body - fs::dot(stiff.force_body, a) * a), 0.2 * fs::norm(leaned.force_body - leaned.thrust * a));
-  EXPECT_GT(fs::norm(stiff_moment - fs::dot(stiff_moment, a) * a), 0.01 * stiff.thrust * r.radius);
+  const flightsim::Vec3 stiff_moment = stiff.moment_body - flightsim::cross(r.hub, stiff.force_body);
+  EXPECT_LT(flightsim::norm(stiff.force_body - flightsim::dot(stiff.force_body, a) * a), 0.2 * flightsim::norm(leaned.force_body - leaned.thrust * a));
+  EXPECT_GT(flightsim::norm(stiff_moment - flightsim::dot(stiff_moment, a) * a), 0.01 * stiff.thrust * r.radius);
   // A shaft along +y and theta_1s > 0 alone: the thrust leans aft, by theta_1s.
   fs::DiskRotor upright = r;
   upright.axis = {0.0, 1.0, 0.0};
@@ -247,7 +247,7 @@ void expect_ranks_give_the_serial_disk(const fs::DiskRotor& r, const fs::DiskCom
   const fs::RotorLoad lp = par.evaluate(cmd, flow(rm.mesh, 1.0), {}, motion, src);
   std::vector<double> sums{lp.force_body.x, lp.force_body.y, lp.force_body.z, lp.moment_body.x, lp.moment_body.y,
                            lp.moment_body.z, static_cast<double>(src.size())};
-  fs::Vec3 f_src{};
+  flightsim::Vec3 f_src{};
   for (const fs::CellSource& s : src) f_src += s.momentum;
   sums.insert(sums.end(), {f_src.x, f_src.y, f_src.z});
   rm.exchange->sum(sums);
@@ -255,7 +255,7 @@ void expect_ranks_give_the_serial_disk(const fs::DiskRotor& r, const fs::DiskCom
   fs::ActuatorDisk ser(r, {}, g, nullptr);
   std::vector<fs::CellSource> src1;
   const fs::RotorLoad l1 = ser.evaluate(cmd, flow(g, 1.0), {}, motion, src1);
-  const double f = fs::norm(l1.force_body), mo = fs::norm(l1.moment_body);
+  const double f = flightsim::norm(l1.force_body), mo = flightsim::norm(l1.moment_body);
   EXPECT_NEAR(sums[0], l1.force_body.x, 1e-12 * f);
   EXPECT_NEAR(sums[1], l1.force_body.y, 1e-12 * f);
   EXPECT_NEAR(sums[2], l1.force_body.z, 1e-12 * f);
@@ -265,8 +265,8 @@ void expect_ranks_give_the_serial_disk(const fs::DiskRotor& r, const fs::DiskCom
   EXPECT_EQ(sums[6], static_cast<double>(src1.size()));
   EXPECT_NEAR(lp.thrust, l1.thrust, 1e-12 * std::abs(l1.thrust));  // whole-rotor figures on every rank
   EXPECT_NEAR(lp.torque, l1.torque, 1e-12 * std::abs(l1.torque));
-  const fs::Vec3 reaction = -1.0 * fs::apply(fs::rotation_of(motion.pose.attitude), l1.force_body);
-  EXPECT_LE(fs::norm(fs::Vec3{sums[7], sums[8], sums[9]} - reaction), 1e-12 * f);
+  const flightsim::Vec3 reaction = -1.0 * fs::apply(fs::rotation_of(motion.pose.attitude), l1.force_body);
+  EXPECT_LE(flightsim::norm(flightsim::Vec3{sums[7], sums[8], sums[9]} - reaction), 1e-12 * f);
 }
 }  // namespace
 

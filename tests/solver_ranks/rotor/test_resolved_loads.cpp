@@ -24,7 +24,7 @@ namespace mg = flightsim::meshgen;
 namespace {
 
 constexpr double deg = std::numbers::pi / 180.0;
-const fs::Vec3 hub{0.3, 0.2, -0.1};
+const flightsim::Vec3 hub{0.3, 0.2, -0.1};
 
 const fs::Mesh& rotor_mesh() {
   static const fs::Mesh mesh = [] {
@@ -56,18 +56,18 @@ TEST(ResolvedRotorLoads, SumsTheRotorsWallsAndSplitsThrustTorqueAndInPlaneForce)
   forces[1].force_body = {1.0, 40.0, -2.0}, forces[1].moment_body = {0.5, -3.0, 0.25};
   forces[2].force_body = {0.5, 2.0, 1.0}, forces[2].moment_body = {0.0, -1.0, 0.0};
   forces[3].force_body = {7, 7, 7};  // wall_TX belongs to a rotor named TX
-  const fs::Vec3 axis{0.0, 0.6, 0.8};
+  const flightsim::Vec3 axis{0.0, 0.6, 0.8};
   const std::vector<fs::ResolvedRotor> rotors{{"T", hub, axis, -1}};
   const fs::RotorLoad load = fs::resolved_rotor_loads(mesh, forces, rotors).front();
-  const fs::Vec3 f{1.5, 42.0, -1.0}, m{0.5, -4.0, 0.25};
+  const flightsim::Vec3 f{1.5, 42.0, -1.0}, m{0.5, -4.0, 0.25};
   EXPECT_EQ(load.force_body.x, f.x);
   EXPECT_EQ(load.force_body.y, f.y);
   EXPECT_EQ(load.force_body.z, f.z);
-  EXPECT_DOUBLE_EQ(load.thrust, fs::dot(f, axis));
+  EXPECT_DOUBLE_EQ(load.thrust, flightsim::dot(f, axis));
   // Shaft torque: the air's moment about the hub, against the turning (spin -1: left-handed).
-  EXPECT_DOUBLE_EQ(load.torque, fs::dot(m - fs::cross(hub, f), axis));
-  EXPECT_LT(std::abs(fs::dot(load.inplane_body, axis)), 1e-14);
-  EXPECT_LT(fs::norm(load.inplane_body + load.thrust * axis - f), 1e-13);
+  EXPECT_DOUBLE_EQ(load.torque, flightsim::dot(m - flightsim::cross(hub, f), axis));
+  EXPECT_LT(std::abs(flightsim::dot(load.inplane_body, axis)), 1e-14);
+  EXPECT_LT(flightsim::norm(load.inplane_body + load.thrust * axis - f), 1e-13);
   const std::vector<fs::ResolvedRotor> missing{{"X", hub, axis, 1}};
   EXPECT_THROW((void)fs::resolved_rotor_loads(mesh, forces, missing), fs::MeshError);
 }
@@ -87,7 +87,7 @@ TEST(ResolvedRotorLoads, ClosedBladesAtUniformPressureCarryNoLoad) {
   const fs::RotorLoad load = fs::resolved_rotor_loads(mesh, forces, std::vector<fs::ResolvedRotor>{{"T", hub, {0, 1, 0}, -1}}).front();
   const double scale = blade_area / 1.4;  // p A
   std::printf("blades: area %.4f m^2; |F| / (p A) = %.2e, thrust / (p A) = %.2e, torque / (p A R) = %.2e\n", blade_area,
-              fs::norm(load.force_body) / scale, load.thrust / scale, load.torque / (scale * 0.8));
-  EXPECT_LT(fs::norm(load.force_body), 1e-12 * scale);
+              flightsim::norm(load.force_body) / scale, load.thrust / scale, load.torque / (scale * 0.8));
+  EXPECT_LT(flightsim::norm(load.force_body), 1e-12 * scale);
   EXPECT_LT(std::abs(load.torque), 1e-12 * scale * 0.8);
 }

@@ -63,7 +63,7 @@ TEST(LatticeSampler, PointsTakeTheNearestCellAndLinearFlowHasExactQ) {
     for (int j = 0; j < lattice.dims[1]; ++j)
       for (int i = 0; i < lattice.dims[0]; ++i) {
         const std::size_t p = (static_cast<std::size_t>(k) * lattice.dims[1] + j) * lattice.dims[0] + i;
-        const fs::Vec3 x{lattice.origin.x + i * lattice.spacing.x, lattice.origin.y + j * lattice.spacing.y,
+        const flightsim::Vec3 x{lattice.origin.x + i * lattice.spacing.x, lattice.origin.y + j * lattice.spacing.y,
                          lattice.origin.z + k * lattice.spacing.z};
         double best = 1e300;
         fs::CellIdx c = 0;
@@ -72,8 +72,8 @@ TEST(LatticeSampler, PointsTakeTheNearestCellAndLinearFlowHasExactQ) {
           if (d < best) best = d, c = e;
         }
         const fs::Primitive w = linear(m.cells.cx[c], m.cells.cy[c], m.cells.cz[c]);
-        const fs::Vec3 u{w.u, w.v, w.w};
-        ASSERT_NEAR(v[p], fs::norm(u), 1e-14) << p;
+        const flightsim::Vec3 u{w.u, w.v, w.w};
+        ASSERT_NEAR(v[p], flightsim::norm(u), 1e-14) << p;
         ASSERT_NEAR(v[1 * n + p], r.r0.x * u.x + r.r1.x * u.y + r.r2.x * u.z, 1e-14);  // body axes
         ASSERT_NEAR(v[4 * n + p], w.p, 1e-14);
         const bool inside = m.cells.cx[c] > 0.15 && m.cells.cx[c] < 0.85 && m.cells.cy[c] > 0.15 && m.cells.cy[c] < 0.65 &&

@@ -24,7 +24,7 @@ double field(double x, double, double z) { return 1.0 + 0.1 * std::sin(3.0 * x +
 // Points in rotor A's thin disk zone (|y| < 0.045 there) and round it.
 const fs::LatticeGeometry lattice{{-2.4, -0.03, -1.1}, {0.1, 0.03, 0.1}, {23, 3, 23}};
 constexpr double turn = 0.8;
-const fs::Vec3 hub_a{-1.3, 0.0, 0.0};
+const flightsim::Vec3 hub_a{-1.3, 0.0, 0.0};
 
 // The lattice with the zone turned, each cell's pressure holding the field at its place in its
 // own zone's frame (so the field turns with the zone).

@@ -41,9 +41,9 @@ TEST(Galilean, MovingBodyInStillAirFeelsTheForceOfTheFixedBodyInAStream) {
   }
   std::size_t wall = 0;
   while (mesh.patches[wall].kind != fs::BoundaryKind::wall) ++wall;
-  const fs::Vec3 f_fixed = fixed.wall_forces({0, 0, 0})[wall].force_inertial;
-  const fs::Vec3 f_moving = moving.wall_forces({u * steps * dt, 0, 0})[wall].force_inertial;
-  const double diff = fs::norm(f_fixed - f_moving) / fs::norm(f_fixed);
+  const flightsim::Vec3 f_fixed = fixed.wall_forces({0, 0, 0})[wall].force_inertial;
+  const flightsim::Vec3 f_moving = moving.wall_forces({u * steps * dt, 0, 0})[wall].force_inertial;
+  const double diff = flightsim::norm(f_fixed - f_moving) / flightsim::norm(f_fixed);
   std::printf("galilean: %u cells, force fixed (%.6f, %.2e, %.2e), moving (%.6f, %.2e, %.2e), rel. diff %.2e\n",
               mesh.n_cells(), f_fixed.x, f_fixed.y, f_fixed.z, f_moving.x, f_moving.y, f_moving.z, diff);
   EXPECT_LT(f_fixed.x, 0.0);  // drag pushes the sphere downstream (-x): impulsive start transient

@@ -3,7 +3,7 @@
 
 #include "meshgen/gmsh_scope.hpp"
 #include "meshgen/model_tools.hpp"
-#include "meshgen/vec3.hpp"
+#include "geometry/vec3.hpp"
 
 #include <gmsh.h>
 

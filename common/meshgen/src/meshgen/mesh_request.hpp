@@ -4,7 +4,7 @@
 // (scenario::Aircraft) or a single rotor (scenario::RotorSpec); the CAD and meshing code and
 // the cache key see only this.
 #include "meshgen/rotor_geometry.hpp"
-#include "meshgen/vec3.hpp"
+#include "geometry/vec3.hpp"
 
 #include <scenario/scenario.hpp>
 

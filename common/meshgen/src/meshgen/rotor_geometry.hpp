@@ -10,7 +10,7 @@
 // leading edge points along t. Pitch θ > 0 lifts the leading edge towards +axis; sections turn
 // about the quarter chord (the pitch axis).
 #include "meshgen/naca4.hpp"
-#include "meshgen/vec3.hpp"
+#include "geometry/vec3.hpp"
 
 namespace flightsim::meshgen {
 

@@ -11,7 +11,7 @@
 namespace flightsim::solver {
 
 namespace {
-Vec3 vec(const scenario::Vec3& v, double scale = 1.0) { return {scale * v[0], scale * v[1], scale * v[2]}; }
+Vec3 vec(const flightsim::Vec3& v, double scale = 1.0) { return {scale * v[0], scale * v[1], scale * v[2]}; }
 }  // namespace
 
 ActuatorDiskSet make_actuator_disk_set(const scenario::Scenario& s, const ReferenceScales& scales,

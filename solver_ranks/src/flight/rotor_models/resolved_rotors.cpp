@@ -16,7 +16,7 @@ namespace flightsim::solver {
 
 namespace {
 
-Vec3 vec(const scenario::Vec3& v, double scale = 1.0) { return {scale * v[0], scale * v[1], scale * v[2]}; }
+Vec3 vec(const flightsim::Vec3& v, double scale = 1.0) { return {scale * v[0], scale * v[1], scale * v[2]}; }
 Vec3 unit(const Vec3& v) { return (1.0 / norm(v)) * v; }
 
 std::vector<ResolvedRotor> resolved_rotors(std::span<const RotorTurn> turns) {

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
 // A layering test's input (not built): the mesh layer reaching up into time.
 #pragma once
-#include "numerics/vec3.hpp"
+#include "geometry/vec3.hpp"
 #include "time/flow_solver.hpp"
