@@ -28,7 +28,7 @@ set(outside_motion mesh_naming)
 set(outside_assembly mesh_naming)
 set(outside_rotor mesh_naming)
 set(outside_time solver_params)
-set(outside_flight scenario mesh_naming)
+set(outside_flight scenario mesh_naming util)
 set(outside_fixture scenario)
 set(outside_bridge scenario bus service util flightsim)
 

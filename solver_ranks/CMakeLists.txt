@@ -65,7 +65,7 @@ add_library(flightsim_solver_flight STATIC
 add_library(flightsim::solver_flight ALIAS flightsim_solver_flight)
 # The project's airfoil tables, the last place a polar is looked for.
 target_compile_definitions(flightsim_solver_flight PRIVATE FLIGHTSIM_AIRFOIL_DIR="${PROJECT_SOURCE_DIR}/configs/airfoils")
-target_link_libraries(flightsim_solver_flight PUBLIC flightsim::solver flightsim::scenario spdlog::spdlog PRIVATE flightsim::warnings)
+target_link_libraries(flightsim_solver_flight PUBLIC flightsim::solver flightsim::scenario spdlog::spdlog PRIVATE flightsim::util flightsim::warnings)
 
 # The rank's DDS adapter (conversions between samples and the flight's types) and the
 # solver_ranks process (launched through mpirun by flightsim).

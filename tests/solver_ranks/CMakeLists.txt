@@ -207,3 +207,10 @@ set_tests_properties(solver_layers_refuse_an_upward_include PROPERTIES LABELS un
 add_test(NAME solver_layers_hold_in_the_tree
   COMMAND ${CMAKE_COMMAND} -DSRC=${PROJECT_SOURCE_DIR}/solver_ranks/src -P ${PROJECT_SOURCE_DIR}/cmake/check_layers.cmake)
 set_tests_properties(solver_layers_hold_in_the_tree PROPERTIES LABELS unit)
+
+# A flight resumed from its checkpoint goes on bit for bit (issue 22), 1 and 2 ranks.
+if(TARGET flightsim::meshgen)
+  flightsim_solver_mpi_test(test_solver_flight_resume SOURCES flight/test_flight_resume.cpp RANKS 1 2)
+  target_link_libraries(test_solver_flight_resume PRIVATE flightsim::solver_flight flightsim::meshgen)
+  target_compile_definitions(test_solver_flight_resume PRIVATE FLIGHTSIM_TEST_DIR="${PROJECT_SOURCE_DIR}/tests/integration")
+endif()

@@ -12,12 +12,14 @@ int fly(StepPort& port, FlightModel& model, const FlightDriverOptions& options) 
   using clock = std::chrono::steady_clock;
   double bus_s = 0.0;
   const auto waited = [&](clock::time_point since) { bus_s += std::chrono::duration<double>(clock::now() - since).count(); };
-  port.beat("waiting", -1, "for state of step 0");
+  const std::int64_t first = options.resume_at >= 0 ? options.resume_at : 0;
+  port.beat("waiting", -1, "for state of step " + std::to_string(first));
   auto t = clock::now();
-  BodyState now = port.wait_state(0);
+  BodyState now = port.wait_state(first);
   waited(t);
-  model.start(now);
-  for (std::int64_t n = 0; n < options.steps; ++n) {
+  if (options.resume_at >= 0) model.resume(now);
+  else model.start(now);
+  for (std::int64_t n = first; n < options.steps; ++n) {
     port.beat("running", n);
     const std::vector<PartLoad> parts = model.loads(now);
     port.publish_loads(n, now.time_s, parts);

@@ -15,6 +15,8 @@ struct FlightDriverOptions {
   // Also the loads of the last state (a captive run reads them; on the bus nobody waits for them).
   bool loads_after_last_step = false;
   bool log_steps = false;  // one line per step (rank 0)
+  // Go on from the checkpoint of this step (FlightModel::resume) instead of starting at 0.
+  std::int64_t resume_at = -1;
 };
 
 // Returns the process exit code: 0, or 3 after a StepFailure (reported as "failed" on the port).

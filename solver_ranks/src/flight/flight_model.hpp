@@ -34,6 +34,9 @@ class FlightModel {
   virtual ~FlightModel() = default;
   // The body as the first state has it, before any load.
   virtual void start(const BodyState& first) = 0;
+  // Instead of start(): the flight goes on from its checkpoint of step `at.step` (the state it
+  // reached). Throws CheckpointError when there is none or it does not fit this flight.
+  virtual void resume(const BodyState& at) = 0;
   // The loads of the current step's flow (step `now.step`), this rank's share per part.
   [[nodiscard]] virtual std::vector<PartLoad> loads(const BodyState& now) = 0;
   // After the loads are out: what else is taken from this step's flow (field lattices).

@@ -5,6 +5,8 @@
 #include "flight/part_loads.hpp"
 #include "flight/rotor_commands.hpp"
 
+#include "util/step_csv.hpp"
+
 #include <spdlog/spdlog.h>
 
 #include <chrono>
@@ -66,9 +68,42 @@ void FlowFlight::start(const BodyState& first) {
   if (n > 0 && rank_ == 0 && !setup_.rotor_loads_csv.empty())
     csv_.emplace(setup_.rotor_loads_csv, setup_.rotor_names, rotors_->samples_inflow());
   if (setup_.output_every > 0) run_.write_output(t_);
+  open_lattices();
+}
+
+void FlowFlight::resume(const BodyState& at) {
+  if (setup_.checkpoint_dir.empty()) throw CheckpointError("this flight keeps no checkpoints (no output folder)");
+  const std::filesystem::path dir = checkpoint_step_dir(setup_.checkpoint_dir, at.step);
+  FlowSolver& solver = run_.solver();
+  const RigidPose pose = pose_of(at, setup_.scales);
+  solver.set_pose(pose);
+  rotors_ = setup_.make_rotors(run_, pose);
+  if (rank_ == 0) spdlog::info("{}", rotors_->describe());
+  std::vector<double> state;
+  t_ = run_.read_checkpoint(dir, &state);
+  // The solver counts substeps; the time and the pose say whether this is the state resumed at.
+  if (t_ != setup_.scales.time_to_nondim(at.time_s) || solver.pose().translation != pose.translation)
+    throw CheckpointError("checkpoint " + dir.string() + " holds t = " + std::to_string(setup_.scales.time_to_si(t_)) +
+                          " s, not the state of step " + std::to_string(at.step) + " (t = " + std::to_string(at.time_s) +
+                          " s) the flight resumes at");
+  StateReader in{state};
+  rotors_->restore_state(in, pose);
+  if (!in.done()) throw CheckpointError("checkpoint " + dir.string() + ": the rotor model's state is longer than this model's");
+  first_command_ = false;
+  const std::size_t n = setup_.rotor_names.size();
+  angles_.assign(n, 0.0), tilts_.assign(n, 0.0);
+  if (n > 0 && rank_ == 0 && !setup_.rotor_loads_csv.empty()) {
+    util::cut_step_csv(setup_.rotor_loads_csv, at.step);
+    csv_.emplace(setup_.rotor_loads_csv, setup_.rotor_names, rotors_->samples_inflow(), RotorLoadsCsv::Mode::append);
+  }
+  open_lattices();
+  if (rank_ == 0) spdlog::info("resumed from {} (step {}, t = {:.6g} s)", dir.string(), at.step, at.time_s);
+}
+
+void FlowFlight::open_lattices() {
   if (const auto& f = setup_.fields) {
-    sampler_.emplace(run_.mesh(), f->volume, solver.exchange());
-    for (const LatticeGeometry& p : f->planes) plane_samplers_.emplace_back(run_.mesh(), p, solver.exchange());
+    sampler_.emplace(run_.mesh(), f->volume, run_.solver().exchange());
+    for (const LatticeGeometry& p : f->planes) plane_samplers_.emplace_back(run_.mesh(), p, run_.solver().exchange());
   }
 }
 
@@ -134,7 +169,15 @@ void FlowFlight::stepped(const BodyState& now) {
   const std::int64_t n = now.step;
   if (setup_.output_every > 0 && (n % setup_.output_every == 0 || n == setup_.output_also_at)) run_.write_output(t_);
   if (setup_.checkpoint_every > 0 && n % setup_.checkpoint_every == 0 && !setup_.checkpoint_dir.empty())
-    run_.write_checkpoint(setup_.checkpoint_dir, t_);
+    write_checkpoint(n);
+}
+
+void FlowFlight::write_checkpoint(std::int64_t step) {
+  std::vector<double> state;
+  StateWriter out{state};
+  rotors_->save_state(out);
+  run_.write_checkpoint(checkpoint_step_dir(setup_.checkpoint_dir, step), t_, state);  // all ranks have written after it
+  if (rank_ == 0) prune_checkpoints(setup_.checkpoint_dir, 2);
 }
 
 void FlowFlight::finish(double bus_wait_s_per_step) {

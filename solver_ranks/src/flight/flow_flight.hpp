@@ -3,7 +3,8 @@
 // The flight model of the Euler solver: the flow on this rank's cells, moved with the body from
 // state to state, its rotors acting through a rotor model (flight/rotor_model.hpp). Per step:
 // the loads of q^n as named parts, the field lattices (the viewer's) on their cadence, VTU and
-// checkpoints on theirs, a row of rotor_loads.csv (rank 0); at the end, where a step's time
+// checkpoints on theirs (the flow and the rotor model's state: resume() goes on from one bit for
+// bit), a row of rotor_loads.csv (rank 0); at the end, where a step's time
 // went (solver_timing.json). No DDS: the field slices go to a sink the caller gives.
 #include "flight/flight_model.hpp"
 #include "flight/rotor_loads_csv.hpp"
@@ -41,8 +42,8 @@ struct FlowFlightSetup {
   std::vector<std::string> rotor_names{};                  // the aircraft's, in order
   int output_every = 0;                                    // VTU every K steps (0: none)
   std::int64_t output_also_at = -1;                        // and at this step (a captive run's last)
-  int checkpoint_every = 0;
-  std::filesystem::path checkpoint_dir{};                  // empty: no checkpoints
+  int checkpoint_every = 0;                                // steps (0: none)
+  std::filesystem::path checkpoint_dir{};                  // step_<n>/rank_<r>.ckpt, the last two kept; empty: none
   std::filesystem::path rotor_loads_csv{};                 // rank 0; empty: none
   std::filesystem::path timing_json{};                     // rank 0; empty: none
   std::optional<FieldLattices> fields{};
@@ -53,6 +54,7 @@ class FlowFlight final : public FlightModel {
   FlowFlight(FlowRun& run, FlowFlightSetup setup);
 
   void start(const BodyState& first) override;
+  void resume(const BodyState& at) override;
   [[nodiscard]] std::vector<PartLoad> loads(const BodyState& now) override;
   void observe(const BodyState& now) override;
   void command(const BodyState& now, std::span<const RotorCommand> commands) override;
@@ -72,6 +74,9 @@ class FlowFlight final : public FlightModel {
     double solver_s = 0.0, sources_s = 0.0, imbalance_s = 0.0, field_s = 0.0;
     long steps = 0, inner_iterations = 0;
   };
+
+  void write_checkpoint(std::int64_t step);
+  void open_lattices();
 
   FlowRun& run_;
   FlowFlightSetup setup_;

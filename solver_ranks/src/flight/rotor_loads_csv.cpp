@@ -8,9 +8,11 @@
 
 namespace flightsim::solver {
 
-RotorLoadsCsv::RotorLoadsCsv(const std::filesystem::path& file, const std::vector<std::string>& rotors, bool with_inflow)
-    : out_(file), with_inflow_(with_inflow) {
+RotorLoadsCsv::RotorLoadsCsv(const std::filesystem::path& file, const std::vector<std::string>& rotors, bool with_inflow,
+                             Mode mode)
+    : out_(file, mode == Mode::append ? std::ios::app : std::ios::trunc), with_inflow_(with_inflow) {
   if (!out_) throw std::runtime_error("cannot write " + file.string());
+  if (mode == Mode::append) return;
   out_ << "step,time_s";
   for (const std::string& r : rotors)
     out_ << ',' << r << "_angle_deg," << r << "_tilt_deg," << r << "_thrust_n," << r << "_torque_nm," << r << "_fx_body_n," << r

@@ -20,7 +20,10 @@ namespace flightsim::solver {
 
 class RotorLoadsCsv {
  public:
-  RotorLoadsCsv(const std::filesystem::path& file, const std::vector<std::string>& rotors, bool with_inflow);
+  // append: go on with a file cut back to a checkpoint (util/step_csv.hpp), header and all.
+  enum class Mode { create, append };
+  RotorLoadsCsv(const std::filesystem::path& file, const std::vector<std::string>& rotors, bool with_inflow,
+                Mode mode = Mode::create);
   void write(std::int64_t step, double time_s, std::span<const double> angle_rad, std::span<const double> tilt_rad,
              std::span<const RotorLoad> loads, const ReferenceScales& scales);
 

@@ -7,6 +7,7 @@
 // one line in rotor_model_registry.cpp. All in solver units; collective over the ranks.
 #include "assembly/wall_forces.hpp"
 #include "flight/flight_model.hpp"
+#include "flight/model_state.hpp"
 #include "rotor/actuator_disk.hpp"
 #include "run/flow_run.hpp"
 
@@ -46,6 +47,11 @@ class RotorModel {
   [[nodiscard]] virtual bool rotor_scalars_per_rank() const = 0;
   // Whether RotorLoad::mean_inflow is sampled (rotor_loads.csv's inflow columns).
   [[nodiscard]] virtual bool samples_inflow() const { return false; }
+  // For a checkpoint at a step boundary (after advance): what the model carries from step to
+  // step besides the flow (angles turned, the last commands). restore_state puts it back into a
+  // model freshly made for the restored flow, body at `body`, so the flight goes on bit for bit.
+  virtual void save_state(StateWriter& out) const = 0;
+  virtual void restore_state(StateReader& in, const RigidPose& body) = 0;
 };
 
 // What a rotor model is built from: the scenario, the flow and the body's first pose.

@@ -1,16 +1,19 @@
 // SPDX-License-Identifier: MIT
 #include "io/checkpoint.hpp"
 
+#include <algorithm>
 #include <array>
+#include <cstdio>
 #include <cstring>
 #include <fstream>
+#include <iterator>
 #include <sstream>
 
 namespace flightsim::solver {
 
 namespace {
 
-constexpr std::array<char, 8> magic{'F', 'S', 'C', 'K', 'P', 'T', '0', '1'};
+constexpr std::array<char, 8> magic{'F', 'S', 'C', 'K', 'P', 'T', '0', '2'};
 
 struct Header {
   std::array<char, 8> magic;
@@ -19,7 +22,8 @@ struct Header {
   std::uint64_t n_owned, n_faces;
   std::int64_t steps;
   double time;
-  double pose[7];  // translation, quaternion w x y z
+  std::uint64_t n_zone_poses;  // then 7 doubles each: translation, quaternion w x y z
+  std::uint64_t n_extra;
 };
 
 std::string hex(std::uint64_t v) {
@@ -28,34 +32,82 @@ std::string hex(std::uint64_t v) {
   return s.str();
 }
 
+void append(std::vector<char>& out, const void* data, std::size_t bytes) {
+  const char* c = static_cast<const char*>(data);
+  out.insert(out.end(), c, c + bytes);
+}
+
+// Reads what was appended, in order; false once the buffer runs short.
+struct Cursor {
+  std::span<const char> bytes;
+  std::size_t at = 0;
+  bool get(void* data, std::size_t n) {
+    if (at + n > bytes.size()) return false;
+    std::memcpy(data, bytes.data() + at, n);
+    at += n;
+    return true;
+  }
+};
+
 }  // namespace
+
+std::uint64_t fnv1a64(std::span<const char> bytes) noexcept {
+  std::uint64_t h = 0xcbf29ce484222325ull;
+  for (const char c : bytes) h = (h ^ static_cast<unsigned char>(c)) * 0x100000001b3ull;
+  return h;
+}
+
+std::filesystem::path checkpoint_step_dir(const std::filesystem::path& root, std::int64_t step) {
+  char name[32];
+  std::snprintf(name, sizeof name, "step_%010lld", static_cast<long long>(step));
+  return root / name;
+}
+
+void prune_checkpoints(const std::filesystem::path& root, int keep) {
+  std::vector<std::filesystem::path> steps;
+  std::error_code ec;
+  for (const auto& e : std::filesystem::directory_iterator(root, ec))
+    if (e.is_directory() && e.path().filename().string().starts_with("step_")) steps.push_back(e.path());
+  std::sort(steps.begin(), steps.end());
+  for (std::size_t i = 0; i + static_cast<std::size_t>(keep) < steps.size(); ++i) std::filesystem::remove_all(steps[i], ec);
+}
 
 std::filesystem::path checkpoint_file(const std::filesystem::path& dir, int rank) {
   return dir / ("rank_" + std::to_string(rank) + ".ckpt");
 }
 
 void write_checkpoint(const std::filesystem::path& dir, const CheckpointIdentity& id, const FlowSolver& solver,
-                      double time) {
+                      double time, std::span<const double> extra) {
   std::filesystem::create_directories(dir);
   const Mesh& m = solver.mesh();
-  const RigidPose& p = solver.pose();
-  Header h{magic, id.mesh_fingerprint, id.partition_hash, id.ranks, id.rank, m.n_owned, m.n_faces(), solver.steps(), time,
-           {p.translation.x, p.translation.y, p.translation.z, p.attitude.w, p.attitude.x, p.attitude.y, p.attitude.z}};
+  const std::span<const RigidPose> zones = solver.zone_poses();
+  const Header h{magic, id.mesh_fingerprint, id.partition_hash, id.ranks, id.rank, m.n_owned, m.n_faces(), solver.steps(), time,
+                 zones.size(), extra.size()};
+  std::vector<char> buf;
+  buf.reserve(sizeof h + 8 * (7 * zones.size() + 10 * m.n_owned + m.n_faces() + extra.size() + 1));
+  append(buf, &h, sizeof h);
+  for (const RigidPose& p : zones) {
+    const double v[7] = {p.translation.x, p.translation.y, p.translation.z, p.attitude.w, p.attitude.x, p.attitude.y, p.attitude.z};
+    append(buf, v, sizeof v);
+  }
+  for (int k = 0; k < 5; ++k) append(buf, solver.conserved().c[k].data(), 8 * m.n_owned);
+  for (int k = 0; k < 5; ++k) append(buf, solver.previous().c[k].data(), 8 * m.n_owned);
+  append(buf, solver.swept_volumes().data(), 8 * m.n_faces());
+  append(buf, extra.data(), 8 * extra.size());
+  const std::uint64_t sum = fnv1a64(buf);
+  append(buf, &sum, sizeof sum);
   const std::filesystem::path file = checkpoint_file(dir, id.rank), tmp = file.string() + ".tmp";
   {
     std::ofstream f(tmp, std::ios::binary);
     if (!f) throw CheckpointError("cannot write checkpoint " + tmp.string());
-    f.write(reinterpret_cast<const char*>(&h), sizeof h);
-    auto put = [&](const double* d, std::size_t n) { f.write(reinterpret_cast<const char*>(d), std::streamsize(n * 8)); };
-    for (int k = 0; k < 5; ++k) put(solver.conserved().c[k].data(), m.n_owned);
-    for (int k = 0; k < 5; ++k) put(solver.previous().c[k].data(), m.n_owned);
-    put(solver.swept_volumes().data(), m.n_faces());
+    f.write(buf.data(), static_cast<std::streamsize>(buf.size()));
+    f.flush();
     if (!f) throw CheckpointError("failed writing checkpoint " + tmp.string());
   }
   std::filesystem::rename(tmp, file);
 }
 
-double read_checkpoint(const std::filesystem::path& dir, const CheckpointIdentity& id, FlowSolver& solver) {
+CheckpointData load_checkpoint(const std::filesystem::path& dir, const CheckpointIdentity& id, const Mesh& m) {
   const std::filesystem::path file = checkpoint_file(dir, id.rank);
   std::ifstream f(file, std::ios::binary);
   if (!f) {
@@ -63,10 +115,18 @@ double read_checkpoint(const std::filesystem::path& dir, const CheckpointIdentit
                           file.filename().string() + " missing: was it written by fewer than " +
                           std::to_string(id.ranks) + " ranks?)");
   }
+  const std::vector<char> buf{std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>()};
   Header h{};
-  f.read(reinterpret_cast<char*>(&h), sizeof h);
-  if (!f || h.magic != magic) throw CheckpointError(file.string() + " is not a flightsim checkpoint");
-  const Mesh& m = solver.mesh();
+  Cursor in{buf};
+  if (!in.get(&h, sizeof h) || h.magic != magic) throw CheckpointError(file.string() + " is not a flightsim checkpoint (version 02)");
+  const std::size_t expected = sizeof h + 8 * (7 * h.n_zone_poses + 10 * h.n_owned + h.n_faces + h.n_extra) + 8;
+  if (buf.size() != expected)
+    throw CheckpointError("checkpoint " + file.string() + " is truncated or damaged (" + std::to_string(buf.size()) +
+                          " bytes, its header says " + std::to_string(expected) + ")");
+  std::uint64_t sum = 0;
+  std::memcpy(&sum, buf.data() + buf.size() - 8, 8);
+  if (sum != fnv1a64(std::span<const char>(buf).first(buf.size() - 8)))
+    throw CheckpointError("checkpoint " + file.string() + " is damaged (its checksum does not match)");
   if (h.mesh_fingerprint != id.mesh_fingerprint)
     throw CheckpointError("checkpoint " + file.string() + " is from another mesh (fingerprint " + hex(h.mesh_fingerprint) +
                           ", this mesh " + hex(id.mesh_fingerprint) + ")");
@@ -75,16 +135,27 @@ double read_checkpoint(const std::filesystem::path& dir, const CheckpointIdentit
                           " ranks; this run has " + std::to_string(id.ranks) + " (restart with the same rank count)");
   if (h.rank != id.rank || h.partition_hash != id.partition_hash || h.n_owned != m.n_owned || h.n_faces != m.n_faces())
     throw CheckpointError("checkpoint " + file.string() + " is from another decomposition of this mesh");
-  Field5 q(m.n_cells()), q_prev(m.n_cells());
-  std::vector<double> swept(m.n_faces());
-  auto get = [&](double* d, std::size_t n) { f.read(reinterpret_cast<char*>(d), std::streamsize(n * 8)); };
-  for (int k = 0; k < 5; ++k) get(q.c[k].data(), m.n_owned);
-  for (int k = 0; k < 5; ++k) get(q_prev.c[k].data(), m.n_owned);
-  get(swept.data(), m.n_faces());
-  if (!f) throw CheckpointError("checkpoint " + file.string() + " is truncated");
-  const RigidPose pose{{h.pose[0], h.pose[1], h.pose[2]}, {h.pose[3], h.pose[4], h.pose[5], h.pose[6]}};
-  solver.restore(pose, h.steps, q, q_prev, swept);
-  return h.time;
+  CheckpointData d{.zone_poses = std::vector<RigidPose>(h.n_zone_poses), .steps = h.steps, .time = h.time,
+                   .q = Field5(m.n_cells()), .q_prev = Field5(m.n_cells()), .swept = std::vector<double>(m.n_faces()),
+                   .extra = std::vector<double>(h.n_extra)};
+  for (RigidPose& p : d.zone_poses) {
+    double v[7];
+    (void)in.get(v, sizeof v);
+    p = {{v[0], v[1], v[2]}, {v[3], v[4], v[5], v[6]}};
+  }
+  for (int k = 0; k < 5; ++k) (void)in.get(d.q.c[k].data(), 8 * m.n_owned);
+  for (int k = 0; k < 5; ++k) (void)in.get(d.q_prev.c[k].data(), 8 * m.n_owned);
+  (void)in.get(d.swept.data(), 8 * m.n_faces());
+  (void)in.get(d.extra.data(), 8 * h.n_extra);
+  return d;
+}
+
+double read_checkpoint(const std::filesystem::path& dir, const CheckpointIdentity& id, FlowSolver& solver,
+                       std::vector<double>* extra) {
+  CheckpointData d = load_checkpoint(dir, id, solver.mesh());
+  solver.restore(d.zone_poses, d.steps, d.q, d.q_prev, d.swept);
+  if (extra) *extra = std::move(d.extra);
+  return d.time;
 }
 
 }  // namespace flightsim::solver

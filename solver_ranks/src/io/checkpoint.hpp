@@ -2,10 +2,14 @@
 #pragma once
 // Checkpoint of one rank: a header that identifies the mesh (fingerprint), the decomposition
 // (rank count, rank, partition hash, owned cells, local faces), then the solver's restart data
-// (FlowSolver::restore) as raw doubles, so a restart continues bit for bit.
+// (FlowSolver::restore) as raw doubles, so a restart continues bit for bit, then the caller's
+// own state (the flight's rotor model: angles, last commands), and last a 64-bit FNV-1a
+// checksum of everything before it, so a truncated file or a flipped bit is refused.
 #include "time/flow_solver.hpp"
 
 #include <filesystem>
+#include <span>
+#include <vector>
 #include <stdexcept>
 #include <string>
 
@@ -27,10 +31,32 @@ struct CheckpointIdentity {
 [[nodiscard]] std::filesystem::path checkpoint_file(const std::filesystem::path& dir, int rank);
 
 void write_checkpoint(const std::filesystem::path& dir, const CheckpointIdentity& id, const FlowSolver& solver,
-                      double time);
+                      double time, std::span<const double> extra = {});
 
-// Restores `solver` and returns the physical time stored. Throws CheckpointError saying what
-// differs (another mesh, rank count or decomposition; a missing or truncated file).
-double read_checkpoint(const std::filesystem::path& dir, const CheckpointIdentity& id, FlowSolver& solver);
+// A rank's checkpoint as read and checked, not yet applied (applying it is collective: the
+// sliding interfaces are coupled anew for the zones' poses).
+struct CheckpointData {
+  std::vector<RigidPose> zone_poses;
+  long steps = 0;
+  double time = 0.0;
+  Field5 q, q_prev;
+  std::vector<double> swept, extra;
+};
+// Not collective. Throws CheckpointError as read_checkpoint does.
+[[nodiscard]] CheckpointData load_checkpoint(const std::filesystem::path& dir, const CheckpointIdentity& id, const Mesh& mesh);
+
+// load_checkpoint, then restores `solver` and returns the physical time stored; `extra`, when given, receives the
+// caller's state. Throws CheckpointError saying what differs (another mesh, rank count or
+// decomposition; a missing, truncated or damaged file), naming the file.
+double read_checkpoint(const std::filesystem::path& dir, const CheckpointIdentity& id, FlowSolver& solver,
+                       std::vector<double>* extra = nullptr);
+
+// A run's checkpoints: <root>/step_<n>/ (n zero-padded to 10 digits, so names sort by step).
+[[nodiscard]] std::filesystem::path checkpoint_step_dir(const std::filesystem::path& root, std::int64_t step);
+// Removes all but the newest `keep` step folders under root.
+void prune_checkpoints(const std::filesystem::path& root, int keep);
+
+// 64-bit FNV-1a of bytes (the checkpoints' checksum).
+[[nodiscard]] std::uint64_t fnv1a64(std::span<const char> bytes) noexcept;
 
 }  // namespace flightsim::solver

@@ -64,6 +64,11 @@ class SpinningRotors {
     for (std::size_t i = 0; i < rotors_.size() && i < omega.size(); ++i) angle_[i] += omega[i] * dt;
   }
 
+  // Sets the angles turned (a restart from a checkpoint).
+  void set_angles(std::span<const double> angle) noexcept {
+    for (std::size_t i = 0; i < rotors_.size() && i < angle.size(); ++i) angle_[i] = angle[i];
+  }
+
   // Sets the nacelle tilts (rad, about each tilt line; ignored for rotors that do not tilt).
   void set_tilt(std::span<const double> tilt) noexcept {
     for (std::size_t i = 0; i < rotors_.size() && i < tilt.size(); ++i)
@@ -120,6 +125,7 @@ class SpinningRotors {
   // Rotor i's angle turned since the start, in its own spin sense (rad), and its tilt (rad).
   [[nodiscard]] double angle(std::size_t i) const noexcept { return angle_[i]; }
   [[nodiscard]] double tilt(std::size_t i) const noexcept { return tilt_[i]; }
+  [[nodiscard]] const PitchCommand& pitch(std::size_t i) const noexcept { return pitch_[i]; }
   [[nodiscard]] std::size_t size() const noexcept { return rotors_.size(); }
 
  private:

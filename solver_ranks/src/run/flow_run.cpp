@@ -79,22 +79,25 @@ void FlowRun::write_output(double t) {
   ++outputs_;
 }
 
-void FlowRun::write_checkpoint(const std::filesystem::path& dir, double t) {
-  solver::write_checkpoint(dir, identity(), solver_, t);
+void FlowRun::write_checkpoint(const std::filesystem::path& dir, double t, std::span<const double> extra) {
+  solver::write_checkpoint(dir, identity(), solver_, t, extra);
   MPI_Barrier(rank_mesh_.exchange->comm());
 }
 
-double FlowRun::read_checkpoint(const std::filesystem::path& dir) {
+double FlowRun::read_checkpoint(const std::filesystem::path& dir, std::vector<double>* extra) {
+  // Every rank checks its file before any applies it: applying is collective.
   std::string error;
-  double t = 0.0;
+  CheckpointData d;
   try {
-    t = solver::read_checkpoint(dir, identity(), solver_);
+    d = load_checkpoint(dir, identity(), solver_.mesh());
   } catch (const CheckpointError& e) {
     error = e.what();
   }
   if (rank_mesh_.exchange->any(!error.empty()))
     throw CheckpointError(error.empty() ? "checkpoint refused on another rank" : error);
-  return t;
+  solver_.restore(d.zone_poses, d.steps, d.q, d.q_prev, d.swept);
+  if (extra) *extra = std::move(d.extra);
+  return d.time;
 }
 
 }  // namespace flightsim::solver

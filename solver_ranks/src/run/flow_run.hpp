@@ -47,9 +47,9 @@ class FlowRun {
 
   // VTU piece of this rank, and (rank 0) the PVTU and the PVD entry for time t (non-dim).
   void write_output(double t);
-  void write_checkpoint(const std::filesystem::path& dir, double t);
+  void write_checkpoint(const std::filesystem::path& dir, double t, std::span<const double> extra = {});
   // Restores the solver; returns the stored time. CheckpointError on every rank if any fails.
-  double read_checkpoint(const std::filesystem::path& dir);
+  double read_checkpoint(const std::filesystem::path& dir, std::vector<double>* extra = nullptr);
 
  private:
   void write_vtu(const std::filesystem::path& dir, const std::string& name, double t, bool with_q);

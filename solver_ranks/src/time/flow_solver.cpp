@@ -95,9 +95,9 @@ void FlowSolver::set_zone_poses(std::span<const RigidPose> zone_poses) {
 
 void FlowSolver::set_pose(const RigidPose& pose) { set_zone_poses(std::span<const RigidPose>(&pose, 1)); }
 
-void FlowSolver::restore(const RigidPose& pose, long steps, const Field5& q_n, const Field5& q_nm1,
+void FlowSolver::restore(std::span<const RigidPose> zone_poses, long steps, const Field5& q_n, const Field5& q_nm1,
                          std::span<const double> swept) {
-  set_pose(pose);
+  set_zone_poses(zone_poses);
   q_ = q_n, q_n_ = q_n, q_nm1_ = q_nm1;
   std::copy(swept.begin(), swept.end(), geo_.swept.begin());
   steps_ = steps;

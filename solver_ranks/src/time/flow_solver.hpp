@@ -103,11 +103,13 @@ class FlowSolver {
   const GradientField& state_gradients();
 
   // Everything a restart needs besides the mesh and parameters: q^{n-1} (q^n is conserved()),
-  // the faces' last swept volumes (BDF2 GCL), the pose and the step count. restore() after
+  // the faces' last swept volumes (BDF2 GCL), the zones' poses and the step count. restore() after
   // construction continues bit for bit as if the run had not stopped.
   [[nodiscard]] const Field5& previous() const noexcept { return q_nm1_; }
   [[nodiscard]] std::span<const double> swept_volumes() const noexcept { return geo_.swept; }
-  void restore(const RigidPose& pose, long steps, const Field5& q_n, const Field5& q_nm1, std::span<const double> swept);
+  // zone_poses: one (the body's) or one per mesh zone, as set_zone_poses takes them.
+  void restore(std::span<const RigidPose> zone_poses, long steps, const Field5& q_n, const Field5& q_nm1,
+               std::span<const double> swept);
 
  private:
   // prim_ of owned cells from q (recording the first bad cell), then starts the halo exchange.

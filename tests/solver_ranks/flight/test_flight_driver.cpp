@@ -49,6 +49,7 @@ class RecordingModel final : public fs::FlightModel {
  public:
   RecordingModel(Log& log, std::int64_t fail_at = -1) : log_(log), fail_at_(fail_at) {}
   void start(const fs::BodyState& s) override { log_.push_back("start " + std::to_string(s.step)); }
+  void resume(const fs::BodyState& s) override { log_.push_back("resume " + std::to_string(s.step)); }
   std::vector<fs::PartLoad> loads(const fs::BodyState& s) override {
     log_.push_back("loads " + std::to_string(s.step));
     std::string part = "p";
@@ -86,6 +87,18 @@ TEST(FlightDriver, EachStepPublishesTheLoadsOfItsStateThenWaitsItsCommandAndTheN
                         "beat running 1", "loads 1", "publish 1 p1", "observe 1", "commands 1", "command 1 rpm 100",
                         "state 2", "advance 1->2", "stepped 2",
                         "beat done 2", "port finish", "model finish"};
+  EXPECT_EQ(log, expected);
+}
+
+TEST(FlightDriver, AResumedFlightWaitsTheStateOfItsCheckpointAndGoesOnFromThere) {
+  Log log;
+  RecordingPort port(log);
+  RecordingModel model(log);
+  ASSERT_EQ(fs::fly(port, model, {.steps = 3, .resume_at = 2}), 0);
+  const Log expected = {"beat waiting -1 for state of step 2", "state 2", "resume 2",
+                        "beat running 2", "loads 2", "publish 2 p2", "observe 2", "commands 2", "command 2 rpm 200",
+                        "state 3", "advance 2->3", "stepped 3",
+                        "beat done 3", "port finish", "model finish"};
   EXPECT_EQ(log, expected);
 }
 

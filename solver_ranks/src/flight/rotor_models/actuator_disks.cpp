@@ -76,4 +76,23 @@ void ActuatorDisks::rotor_angles(std::span<double> angle, std::span<double> tilt
     angle[i] = angle_[i], tilt[i] = disks_.disks()[i].tilt();
 }
 
+// The angles turned and the last commands (the loads of the next state use them, 000 §2.3's
+// weak coupling: the disks act with the command of the step before until the next arrives).
+void ActuatorDisks::save_state(StateWriter& out) const {
+  out.put(static_cast<double>(commands_.size()));
+  for (const DiskCommand& c : commands_)
+    out.put(std::initializer_list<double>{c.omega, c.collective, c.cyclic_lateral, c.cyclic_longitudinal, c.tilt,
+                                          c.stopped ? 1.0 : 0.0});
+  out.put(angle_);
+}
+
+void ActuatorDisks::restore_state(StateReader& in, const RigidPose& /*body*/) {
+  commands_.resize(static_cast<std::size_t>(in.next()));
+  for (DiskCommand& c : commands_) {
+    c.omega = in.next(), c.collective = in.next(), c.cyclic_lateral = in.next();
+    c.cyclic_longitudinal = in.next(), c.tilt = in.next(), c.stopped = in.next() != 0.0;
+  }
+  in.take(angle_);
+}
+
 }  // namespace flightsim::solver

@@ -19,6 +19,8 @@ class BodyOnly final : public RotorModel {
     return run_.advance(dt, to, t_to);
   }
   void rotor_angles(std::span<double>, std::span<double>) const override {}
+  void save_state(StateWriter&) const override {}
+  void restore_state(StateReader&, const RigidPose&) override {}
   [[nodiscard]] bool rotor_scalars_per_rank() const override { return false; }
 
  private:

@@ -165,6 +165,42 @@ void ResolvedRotors::rotor_angles(std::span<double> angle, std::span<double> til
     angle[i] = spinning_.angle(i), tilt[i] = spinning_.tilt(i);
 }
 
+// The zones' angles, tilts and pitch laws, the last command, and the walls' mean over the last
+// step's substeps (the loads of the state it reached).
+void ResolvedRotors::save_state(StateWriter& out) const {
+  out.put(static_cast<double>(spinning_.size()));
+  for (std::size_t i = 0; i < spinning_.size(); ++i) {
+    const SpinningRotors::PitchCommand& p = spinning_.pitch(i);
+    out.put(std::initializer_list<double>{spinning_.angle(i), spinning_.tilt(i), p.collective, p.lateral, p.longitudinal});
+  }
+  out.put(omega_), out.put(tilt_);
+  for (const SpinningRotors::PitchCommand& p : pitch_) out.put(std::initializer_list<double>{p.collective, p.lateral, p.longitudinal});
+  out.put(have_mean_ ? 1.0 : 0.0);
+  out.put(static_cast<double>(mean_.size()));
+  for (const PatchForce& f : mean_) out.put(f.force_inertial), out.put(f.moment_inertial), out.put(f.force_body), out.put(f.moment_body);
+}
+
+void ResolvedRotors::restore_state(StateReader& in, const RigidPose& body) {
+  const auto n = static_cast<std::size_t>(in.next());
+  if (n != spinning_.size())
+    throw CheckpointError("the checkpoint has " + std::to_string(n) + " resolved rotors; this flight has " +
+                          std::to_string(spinning_.size()));
+  std::vector<double> angle(n), tilt(n);
+  std::vector<SpinningRotors::PitchCommand> pitch(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    angle[i] = in.next(), tilt[i] = in.next();
+    pitch[i].collective = in.next(), pitch[i].lateral = in.next(), pitch[i].longitudinal = in.next();
+  }
+  spinning_.set_angles(angle), spinning_.set_tilt(tilt), spinning_.set_pitch(pitch);
+  in.take(omega_), in.take(tilt_);
+  for (SpinningRotors::PitchCommand& p : pitch_) p.collective = in.next(), p.lateral = in.next(), p.longitudinal = in.next();
+  have_mean_ = in.next() != 0.0;
+  if (static_cast<std::size_t>(in.next()) != mean_.size())
+    throw CheckpointError("the checkpoint's resolved rotors have another number of wall patches than this mesh");
+  for (PatchForce& f : mean_) f = {in.vec3(), in.vec3(), in.vec3(), in.vec3()};
+  (void)body;  // the zones' poses come back with the flow (io/checkpoint.hpp)
+}
+
 std::vector<RotorLoad> ResolvedRotors::rotor_loads() const {
   std::vector<ResolvedRotor> now(rotors_);
   for (std::size_t i = 0; i < now.size(); ++i) std::tie(now[i].hub, now[i].axis) = spinning_.hub_and_axis(i);
