@@ -61,14 +61,9 @@ void FlowFlight::start(const BodyState& first) {
   solver.set_pose(pose);
   solver.set_state(setup_.initial_flow);
   t_ = setup_.scales.time_to_nondim(first.time_s);
-  rotors_ = setup_.make_rotors(run_, pose);
-  if (rank_ == 0) spdlog::info("{}", rotors_->describe());
-  const std::size_t n = setup_.rotor_names.size();
-  angles_.assign(n, 0.0), tilts_.assign(n, 0.0);
-  if (n > 0 && rank_ == 0 && !setup_.rotor_loads_csv.empty())
-    csv_.emplace(setup_.rotor_loads_csv, setup_.rotor_names, rotors_->samples_inflow());
+  make_rotor_model(pose);
+  open_outputs(RotorLoadsCsv::Mode::create);
   if (setup_.output_every > 0) run_.write_output(t_);
-  open_lattices();
 }
 
 void FlowFlight::resume(const BodyState& at) {
@@ -77,8 +72,7 @@ void FlowFlight::resume(const BodyState& at) {
   FlowSolver& solver = run_.solver();
   const RigidPose pose = pose_of(at, setup_.scales);
   solver.set_pose(pose);
-  rotors_ = setup_.make_rotors(run_, pose);
-  if (rank_ == 0) spdlog::info("{}", rotors_->describe());
+  make_rotor_model(pose);
   std::vector<double> state;
   t_ = run_.read_checkpoint(dir, &state);
   // The solver counts substeps; the time and the pose say whether this is the state resumed at.
@@ -87,20 +81,26 @@ void FlowFlight::resume(const BodyState& at) {
                           " s, not the state of step " + std::to_string(at.step) + " (t = " + std::to_string(at.time_s) +
                           " s) the flight resumes at");
   StateReader in{state};
-  rotors_->restore_state(in, pose);
+  rotors_->restore_state(in);
   if (!in.done()) throw CheckpointError("checkpoint " + dir.string() + ": the rotor model's state is longer than this model's");
   first_command_ = false;
-  const std::size_t n = setup_.rotor_names.size();
-  angles_.assign(n, 0.0), tilts_.assign(n, 0.0);
-  if (n > 0 && rank_ == 0 && !setup_.rotor_loads_csv.empty()) {
-    util::cut_step_csv(setup_.rotor_loads_csv, at.step);
-    csv_.emplace(setup_.rotor_loads_csv, setup_.rotor_names, rotors_->samples_inflow(), RotorLoadsCsv::Mode::append);
-  }
-  open_lattices();
+  if (writes_rotor_loads()) util::cut_step_csv(setup_.rotor_loads_csv, at.step);
+  open_outputs(RotorLoadsCsv::Mode::append);
   if (rank_ == 0) spdlog::info("resumed from {} (step {}, t = {:.6g} s)", dir.string(), at.step, at.time_s);
 }
 
-void FlowFlight::open_lattices() {
+void FlowFlight::make_rotor_model(const RigidPose& pose) {
+  rotors_ = setup_.make_rotors(run_, pose);
+  if (rank_ == 0) spdlog::info("{}", rotors_->describe());
+}
+
+bool FlowFlight::writes_rotor_loads() const {
+  return !setup_.rotor_names.empty() && rank_ == 0 && !setup_.rotor_loads_csv.empty();
+}
+
+void FlowFlight::open_outputs(RotorLoadsCsv::Mode csv_mode) {
+  angles_.assign(setup_.rotor_names.size(), 0.0), tilts_.assign(setup_.rotor_names.size(), 0.0);
+  if (writes_rotor_loads()) csv_.emplace(setup_.rotor_loads_csv, setup_.rotor_names, rotors_->samples_inflow(), csv_mode);
   if (const auto& f = setup_.fields) {
     sampler_.emplace(run_.mesh(), f->volume, run_.solver().exchange());
     for (const LatticeGeometry& p : f->planes) plane_samplers_.emplace_back(run_.mesh(), p, run_.solver().exchange());

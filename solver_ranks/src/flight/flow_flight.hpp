@@ -76,7 +76,10 @@ class FlowFlight final : public FlightModel {
   };
 
   void write_checkpoint(std::int64_t step);
-  void open_lattices();
+  void make_rotor_model(const RigidPose& pose);
+  // rotor_loads.csv (rank 0), the rotor angle buffers and the field lattices.
+  void open_outputs(RotorLoadsCsv::Mode csv_mode);
+  [[nodiscard]] bool writes_rotor_loads() const;
 
   FlowRun& run_;
   FlowFlightSetup setup_;

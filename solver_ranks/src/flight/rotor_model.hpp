@@ -48,10 +48,10 @@ class RotorModel {
   // Whether RotorLoad::mean_inflow is sampled (rotor_loads.csv's inflow columns).
   [[nodiscard]] virtual bool samples_inflow() const { return false; }
   // For a checkpoint at a step boundary (after advance): what the model carries from step to
-  // step besides the flow (angles turned, the last commands). restore_state puts it back into a
-  // model freshly made for the restored flow, body at `body`, so the flight goes on bit for bit.
+  // step besides the flow and its zones' poses (angles turned, the last commands). restore_state
+  // puts it back into a model freshly made for the restored flow, so the flight goes on bit for bit.
   virtual void save_state(StateWriter& out) const = 0;
-  virtual void restore_state(StateReader& in, const RigidPose& body) = 0;
+  virtual void restore_state(StateReader& in) = 0;
 };
 
 // What a rotor model is built from: the scenario, the flow and the body's first pose.

@@ -139,7 +139,7 @@ CheckpointData load_checkpoint(const std::filesystem::path& dir, const Checkpoin
                    .q = Field5(m.n_cells()), .q_prev = Field5(m.n_cells()), .swept = std::vector<double>(m.n_faces()),
                    .extra = std::vector<double>(h.n_extra)};
   for (RigidPose& p : d.zone_poses) {
-    double v[7];
+    double v[7]{};
     (void)in.get(v, sizeof v);
     p = {{v[0], v[1], v[2]}, {v[3], v[4], v[5], v[6]}};
   }
@@ -148,14 +148,6 @@ CheckpointData load_checkpoint(const std::filesystem::path& dir, const Checkpoin
   (void)in.get(d.swept.data(), 8 * m.n_faces());
   (void)in.get(d.extra.data(), 8 * h.n_extra);
   return d;
-}
-
-double read_checkpoint(const std::filesystem::path& dir, const CheckpointIdentity& id, FlowSolver& solver,
-                       std::vector<double>* extra) {
-  CheckpointData d = load_checkpoint(dir, id, solver.mesh());
-  solver.restore(d.zone_poses, d.steps, d.q, d.q_prev, d.swept);
-  if (extra) *extra = std::move(d.extra);
-  return d.time;
 }
 
 }  // namespace flightsim::solver

@@ -42,14 +42,10 @@ struct CheckpointData {
   Field5 q, q_prev;
   std::vector<double> swept, extra;
 };
-// Not collective. Throws CheckpointError as read_checkpoint does.
+// Not collective. Throws CheckpointError saying what differs (another mesh, rank count or
+// decomposition; a missing, truncated or damaged file), naming the file. FlowRun::read_checkpoint
+// applies it once every rank has read its own.
 [[nodiscard]] CheckpointData load_checkpoint(const std::filesystem::path& dir, const CheckpointIdentity& id, const Mesh& mesh);
-
-// load_checkpoint, then restores `solver` and returns the physical time stored; `extra`, when given, receives the
-// caller's state. Throws CheckpointError saying what differs (another mesh, rank count or
-// decomposition; a missing, truncated or damaged file), naming the file.
-double read_checkpoint(const std::filesystem::path& dir, const CheckpointIdentity& id, FlowSolver& solver,
-                       std::vector<double>* extra = nullptr);
 
 // A run's checkpoints: <root>/step_<n>/ (n zero-padded to 10 digits, so names sort by step).
 [[nodiscard]] std::filesystem::path checkpoint_step_dir(const std::filesystem::path& root, std::int64_t step);

@@ -125,7 +125,6 @@ class SpinningRotors {
   // Rotor i's angle turned since the start, in its own spin sense (rad), and its tilt (rad).
   [[nodiscard]] double angle(std::size_t i) const noexcept { return angle_[i]; }
   [[nodiscard]] double tilt(std::size_t i) const noexcept { return tilt_[i]; }
-  [[nodiscard]] const PitchCommand& pitch(std::size_t i) const noexcept { return pitch_[i]; }
   [[nodiscard]] std::size_t size() const noexcept { return rotors_.size(); }
 
  private:

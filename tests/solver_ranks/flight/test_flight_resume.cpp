@@ -63,16 +63,6 @@ std::string read(const stdfs::path& p) {
   return s.str();
 }
 
-// A folder shared by all ranks (rank 0's pid, broadcast).
-stdfs::path shared_dir(const std::string& stem) {
-  long id = ft::world_rank() == 0 ? static_cast<long>(::getpid()) : 0;
-  MPI_Bcast(&id, 1, MPI_LONG, 0, MPI_COMM_WORLD);
-  const stdfs::path p = stdfs::temp_directory_path() / (stem + "_" + std::to_string(id));
-  if (ft::world_rank() == 0) stdfs::create_directories(p);
-  MPI_Barrier(MPI_COMM_WORLD);
-  return p;
-}
-
 struct Case {
   const char* rotor_model;
   bool resolved_mesh;
@@ -122,7 +112,10 @@ std::map<std::int64_t, std::vector<double>> fly(const flightsim::scenario::Scena
 }  // namespace
 
 TEST_P(FlightResume, GoesOnFromItsCheckpointBitForBit) {
-  const stdfs::path dir = shared_dir(std::string("flight_resume_") + GetParam().rotor_model);
+  const ft::SharedDir shared(std::string("flight_resume_") + GetParam().rotor_model);
+  const stdfs::path& dir = shared.path;
+  if (ft::world_rank() == 0) stdfs::create_directories(dir);
+  MPI_Barrier(MPI_COMM_WORLD);
   const auto s = scenario_for(GetParam(), dir);
   const auto straight = fly(s, dir / "straight");
   const auto first = fly(s, dir / "resumed");  // the run that will "crash" after step 6's checkpoint is gone
@@ -167,8 +160,6 @@ TEST_P(FlightResume, GoesOnFromItsCheckpointBitForBit) {
       EXPECT_NE(std::string(e.what()).find(ckpt.string()), std::string::npos) << e.what();
     }
   }
-  MPI_Barrier(MPI_COMM_WORLD);
-  if (ft::world_rank() == 0) stdfs::remove_all(dir);
 }
 
 INSTANTIATE_TEST_SUITE_P(RotorModels, FlightResume,

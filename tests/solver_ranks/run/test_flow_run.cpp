@@ -28,20 +28,7 @@ const fs::Mesh& global_mesh() {
   return m;
 }
 
-// A directory shared by all ranks (rank 0's name, broadcast), removed at the end.
-struct SharedDir {
-  stdfs::path path;
-  explicit SharedDir(const std::string& stem) {
-    long id = world_rank() == 0 ? static_cast<long>(::getpid()) : 0;
-    MPI_Bcast(&id, 1, MPI_LONG, 0, MPI_COMM_WORLD);
-    path = stdfs::temp_directory_path() / (stem + "_" + std::to_string(id));
-  }
-  ~SharedDir() {
-    MPI_Barrier(MPI_COMM_WORLD);
-    std::error_code ec;
-    if (world_rank() == 0) stdfs::remove_all(path, ec);
-  }
-};
+using ft::SharedDir;
 
 fs::RigidPose pose_at(double t) { return {{0.3 * t * t, 0.1 * t, 0.0}, fs::axis_angle({0, 1, 0.3}, 0.4 * t)}; }
 

@@ -10,10 +10,6 @@
 
 namespace flightsim::solver {
 
-namespace {
-Vec3 vec(const flightsim::Vec3& v, double scale = 1.0) { return {scale * v[0], scale * v[1], scale * v[2]}; }
-}  // namespace
-
 ActuatorDiskSet make_actuator_disk_set(const scenario::Scenario& s, const ReferenceScales& scales,
                                        const FlowSolver& solver) {
   const scenario::Aircraft& ac = s.aircraft;
@@ -27,11 +23,11 @@ ActuatorDiskSet make_actuator_disk_set(const scenario::Scenario& s, const Refere
           read_polar_csv(find_polar_file(r.airfoil, ac.source_file, {FLIGHTSIM_AIRFOIL_DIR}))));
       by_name[r.airfoil] = polars.back().get();
     }
-    rotors.push_back({.name = r.name, .hub = vec(r.hub_m, l), .axis = vec(r.axis), .spin = r.spin,
+    rotors.push_back({.name = r.name, .hub = l * r.hub_m, .axis = r.axis, .spin = r.spin,
                       .radius = l * r.radius_m, .root_cutout = r.root_cutout, .root_chord = l * r.root_chord_m,
                       .tip_chord = l * r.tip_chord_m, .twist = r.twist_rad, .blades = r.blades,
                       .gimballed = r.hub == scenario::HubType::gimballed, .polar = by_name[r.airfoil]});
-    if (r.tilt) rotors.back().tilt = TiltLine{vec(r.tilt->pivot_m, l), vec(r.tilt->axis)};
+    if (r.tilt) rotors.back().tilt = TiltLine{l * r.tilt->pivot_m, r.tilt->axis};
   }
   const scenario::ActuatorDiskConfig& d = s.solver.actuator_disk;
   return ActuatorDiskSet(rotors, std::move(polars),
@@ -86,7 +82,7 @@ void ActuatorDisks::save_state(StateWriter& out) const {
   out.put(angle_);
 }
 
-void ActuatorDisks::restore_state(StateReader& in, const RigidPose& /*body*/) {
+void ActuatorDisks::restore_state(StateReader& in) {
   commands_.resize(static_cast<std::size_t>(in.next()));
   for (DiskCommand& c : commands_) {
     c.omega = in.next(), c.collective = in.next(), c.cyclic_lateral = in.next();

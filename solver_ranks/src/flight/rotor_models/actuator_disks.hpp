@@ -27,7 +27,7 @@ class ActuatorDisks final : public RotorModel {
                                    const StepProgress& progress) override;
   void rotor_angles(std::span<double> angle, std::span<double> tilt) const override;
   void save_state(StateWriter& out) const override;
-  void restore_state(StateReader& in, const RigidPose& body) override;
+  void restore_state(StateReader& in) override;
   [[nodiscard]] bool rotor_scalars_per_rank() const override { return false; }
   [[nodiscard]] bool samples_inflow() const override { return true; }
 

@@ -20,7 +20,7 @@ class BodyOnly final : public RotorModel {
   }
   void rotor_angles(std::span<double>, std::span<double>) const override {}
   void save_state(StateWriter&) const override {}
-  void restore_state(StateReader&, const RigidPose&) override {}
+  void restore_state(StateReader&) override {}
   [[nodiscard]] bool rotor_scalars_per_rank() const override { return false; }
 
  private:

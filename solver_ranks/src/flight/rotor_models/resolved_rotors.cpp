@@ -16,7 +16,6 @@ namespace flightsim::solver {
 
 namespace {
 
-Vec3 vec(const flightsim::Vec3& v, double scale = 1.0) { return {scale * v[0], scale * v[1], scale * v[2]}; }
 Vec3 unit(const Vec3& v) { return (1.0 / norm(v)) * v; }
 
 std::vector<ResolvedRotor> resolved_rotors(std::span<const RotorTurn> turns) {
@@ -41,9 +40,9 @@ ResolvedRotorSetup resolved_rotor_setup(const scenario::Scenario& s, const Refer
   ResolvedRotorSetup setup{.substeps = resolved_substeps(s), .conservative = s.solver.resolved.conservative,
                            .blade_pitch = s.solver.resolved.blade_pitch};
   for (const scenario::RotorSpec& r : s.aircraft.rotors) {
-    setup.rotors.push_back({r.name, vec(r.hub_m, l), unit(vec(r.axis)), r.spin >= 0 ? 1 : -1, 0.0});
+    setup.rotors.push_back({r.name, l * r.hub_m, unit(r.axis), r.spin >= 0 ? 1 : -1, 0.0});
     setup.rotors.back().pitch = BladePitch{r.blades, r.collective_rad};
-    if (r.tilt) setup.rotors.back().tilt = TiltLine{vec(r.tilt->pivot_m, l), unit(vec(r.tilt->axis))};
+    if (r.tilt) setup.rotors.back().tilt = TiltLine{l * r.tilt->pivot_m, unit(r.tilt->axis)};
     if (r.hub == scenario::HubType::gimballed) setup.gimballed.push_back(r.name);
   }
   return setup;
@@ -165,14 +164,12 @@ void ResolvedRotors::rotor_angles(std::span<double> angle, std::span<double> til
     angle[i] = spinning_.angle(i), tilt[i] = spinning_.tilt(i);
 }
 
-// The zones' angles, tilts and pitch laws, the last command, and the walls' mean over the last
-// step's substeps (the loads of the state it reached).
+// The zones' angles and tilts, the last command (whose pitch law the zones follow: command()
+// sets it on them), and the walls' mean over the last step's substeps (the loads of the state it
+// reached).
 void ResolvedRotors::save_state(StateWriter& out) const {
   out.put(static_cast<double>(spinning_.size()));
-  for (std::size_t i = 0; i < spinning_.size(); ++i) {
-    const SpinningRotors::PitchCommand& p = spinning_.pitch(i);
-    out.put(std::initializer_list<double>{spinning_.angle(i), spinning_.tilt(i), p.collective, p.lateral, p.longitudinal});
-  }
+  for (std::size_t i = 0; i < spinning_.size(); ++i) out.put(spinning_.angle(i)), out.put(spinning_.tilt(i));
   out.put(omega_), out.put(tilt_);
   for (const SpinningRotors::PitchCommand& p : pitch_) out.put(std::initializer_list<double>{p.collective, p.lateral, p.longitudinal});
   out.put(have_mean_ ? 1.0 : 0.0);
@@ -180,25 +177,21 @@ void ResolvedRotors::save_state(StateWriter& out) const {
   for (const PatchForce& f : mean_) out.put(f.force_inertial), out.put(f.moment_inertial), out.put(f.force_body), out.put(f.moment_body);
 }
 
-void ResolvedRotors::restore_state(StateReader& in, const RigidPose& body) {
+void ResolvedRotors::restore_state(StateReader& in) {
   const auto n = static_cast<std::size_t>(in.next());
   if (n != spinning_.size())
     throw CheckpointError("the checkpoint has " + std::to_string(n) + " resolved rotors; this flight has " +
                           std::to_string(spinning_.size()));
   std::vector<double> angle(n), tilt(n);
-  std::vector<SpinningRotors::PitchCommand> pitch(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    angle[i] = in.next(), tilt[i] = in.next();
-    pitch[i].collective = in.next(), pitch[i].lateral = in.next(), pitch[i].longitudinal = in.next();
-  }
-  spinning_.set_angles(angle), spinning_.set_tilt(tilt), spinning_.set_pitch(pitch);
+  for (std::size_t i = 0; i < n; ++i) angle[i] = in.next(), tilt[i] = in.next();
+  spinning_.set_angles(angle), spinning_.set_tilt(tilt);
   in.take(omega_), in.take(tilt_);
   for (SpinningRotors::PitchCommand& p : pitch_) p.collective = in.next(), p.lateral = in.next(), p.longitudinal = in.next();
+  spinning_.set_pitch(pitch_);
   have_mean_ = in.next() != 0.0;
   if (static_cast<std::size_t>(in.next()) != mean_.size())
     throw CheckpointError("the checkpoint's resolved rotors have another number of wall patches than this mesh");
   for (PatchForce& f : mean_) f = {in.vec3(), in.vec3(), in.vec3(), in.vec3()};
-  (void)body;  // the zones' poses come back with the flow (io/checkpoint.hpp)
 }
 
 std::vector<RotorLoad> ResolvedRotors::rotor_loads() const {

@@ -46,7 +46,7 @@ class ResolvedRotors final : public RotorModel {
   void rotor_angles(std::span<double> angle, std::span<double> tilt) const override;
   [[nodiscard]] std::span<const int> patch_rotor() const override { return patch_rotor_; }
   void save_state(StateWriter& out) const override;
-  void restore_state(StateReader& in, const RigidPose& body) override;
+  void restore_state(StateReader& in) override;
   [[nodiscard]] bool rotor_scalars_per_rank() const override { return true; }
 
  private:
