@@ -46,7 +46,7 @@ add_library(flightsim_solver STATIC
 add_library(flightsim::solver ALIAS flightsim_solver)
 add_dependencies(flightsim_solver flightsim_solver_layers)
 target_include_directories(flightsim_solver PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(flightsim_solver PUBLIC flightsim::solver_numerics flightsim::solver_params flightsim::mesh_naming MPI::MPI_CXX PRIVATE Gmsh::gmsh METIS::metis flightsim::warnings)
+target_link_libraries(flightsim_solver PUBLIC flightsim::solver_numerics flightsim::solver_params flightsim::mesh_naming flightsim::util MPI::MPI_CXX PRIVATE Gmsh::gmsh METIS::metis flightsim::warnings)
 
 # Parametric aircraft and rotor geometry meshed with Gmsh (issue 4) is common/meshgen.
 

@@ -2,6 +2,7 @@
 #include "scenario/load_scenario.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cerrno>
 #include <cstdlib>
 #include <cstring>
@@ -126,7 +127,7 @@ void cross_check(const Scenario& s, const detail::ControlRefs& control, const de
 
 void read_scenario(const Field& root, Scenario& s, std::deque<SourceFile>& files, detail::Diagnostics& diagnostics) {
   const MapReader top(root, {"name", "description", "aircraft", "time", "solver", "bus", "initial", "dynamics",
-                             "control", "mission", "wind", "output", "viewer"});
+                             "control", "mission", "wind", "output", "viewer", "run"});
   if (!top.valid()) return;
   (void)top.text("name", s.name, true);
   (void)top.text("description", s.description);
@@ -151,6 +152,8 @@ void read_scenario(const Field& root, Scenario& s, std::deque<SourceFile>& files
   if (const auto f = top.get("output")) output = detail::read_output(*f, s.output);
   if (aircraft_ok) detail::fill_field_lattice(output, s.aircraft.reference_length_m, s.output);
   if (const auto f = top.get("viewer")) detail::read_viewer(*f, s.viewer);
+  if (const auto f = top.get("run")) detail::read_run(*f, s.run, s.time);
+  else detail::default_checkpoints(s.run, s.time);
   if (aircraft_ok) cross_check(s, control, mission);
 }
 
@@ -192,6 +195,11 @@ Scenario load_scenario_or_exit(const std::filesystem::path& file, const LoadOpti
               << file.string() << '\n';
     std::exit(2);
   }
+}
+
+std::int64_t checkpoint_every_steps(const RunConfig& run, const TimeConfig& time) noexcept {
+  if (run.checkpoint_every_s <= 0.0 || time.dt_s <= 0.0) return 0;
+  return std::max<std::int64_t>(1, std::llround(run.checkpoint_every_s / time.dt_s));
 }
 
 }  // namespace flightsim::scenario

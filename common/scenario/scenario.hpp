@@ -116,7 +116,6 @@ struct EulerConfig {
   // the file may set those three).
   solver::DualTimeParams dual_time{};
   int output_every = 0;             // VTU/PVTU every K steps (0: none)
-  int checkpoint_every = 0;         // checkpoint every K steps (0: none)
   // Instead of mesh_file: coarse | medium | fine. The launcher meshes the aircraft with that
   // preset (bladeless rotor zones for actuator disks; cached) and names the file in the run's
   // resolved scenario.
@@ -378,6 +377,19 @@ struct ViewerSettings {
   bool operator==(const ViewerSettings&) const = default;
 };
 
+// Whole-run checkpoints and restarts (run.*): every process saves its part at the same steps.
+struct RunConfig {
+  // A checkpoint every this much simulated time, rounded to whole steps (0: none). Not given:
+  // about ten per flight for flights of 200 steps or more, none for shorter ones.
+  double checkpoint_every_s = 0.0;
+  int restarts = 0;  // the launcher resumes by itself after a process dies, up to this many times
+
+  bool operator==(const RunConfig&) const = default;
+};
+
+// The steps between two checkpoints (0: none).
+[[nodiscard]] std::int64_t checkpoint_every_steps(const RunConfig& run, const TimeConfig& time) noexcept;
+
 struct Scenario {
   std::filesystem::path source_file;
   std::string name;
@@ -393,6 +405,7 @@ struct Scenario {
   WindConfig wind;
   OutputConfig output;
   ViewerSettings viewer;
+  RunConfig run;
 
   bool operator==(const Scenario&) const = default;
 };

@@ -217,7 +217,6 @@ std::string to_resolved_yaml(const Scenario& s) {
   out << YAML::Key << "max_inner" << YAML::Value << s.solver.euler.dual_time.max_inner;
   number(out, "tolerance", s.solver.euler.dual_time.tolerance);
   out << YAML::Key << "output_every" << YAML::Value << s.solver.euler.output_every;
-  out << YAML::Key << "checkpoint_every" << YAML::Value << s.solver.euler.checkpoint_every;
   if (!s.solver.euler.mesh_preset.empty()) text(out, "mesh_preset", s.solver.euler.mesh_preset);
   out << YAML::EndMap;
   out << YAML::Key << "actuator_disk" << YAML::Value << YAML::BeginMap;
@@ -337,6 +336,11 @@ std::string to_resolved_yaml(const Scenario& s) {
   number(out, "chart_window_s", v.chart_window_s);
   boolean(out, "hud", v.hud);
   out << YAML::Key << "live_port" << YAML::Value << v.live_port;
+  out << YAML::EndMap;
+
+  out << YAML::Key << "run" << YAML::Value << YAML::BeginMap;
+  number(out, "checkpoint_every_s", s.run.checkpoint_every_s);
+  out << YAML::Key << "restarts" << YAML::Value << s.run.restarts;
   out << YAML::EndMap;
 
   out << YAML::EndMap;

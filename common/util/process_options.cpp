@@ -16,6 +16,10 @@ void add_process_options(CLI::App& app, ProcessOptions& options) {
   app.add_option("--out", options.out_dir, "run folder for this process's outputs");
   app.add_option("--log-level", options.log_level, "trace, debug, info, warn or error (default: the scenario's)")
       ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error"}));
+  app.add_option("--resume-at", options.resume_at,
+                 "go on from the run's checkpoint of this step (<out>/checkpoints/step_<n>/; needs --out)")
+      ->check(CLI::NonNegativeNumber)
+      ->needs(app.get_option("--out"));
 }
 
 int parse_command_line(CLI::App& app, int argc, char** argv) {

@@ -16,9 +16,11 @@ struct ProcessOptions {
   int domain_id = -1;               // -1: take bus.domain_id from the scenario
   std::filesystem::path out_dir;    // where this process writes its outputs ("" = none)
   std::string log_level;            // "" = the scenario's output.log_level
+  // Go on from the run's checkpoint of this step (<out>/checkpoints/step_<n>/), -1: start.
+  long long resume_at = -1;
 };
 
-// Adds --scenario, --run-id, --domain, --out and --log-level to `app`.
+// Adds --scenario, --run-id, --domain, --out, --log-level and --resume-at to `app`.
 void add_process_options(CLI::App& app, ProcessOptions& options);
 
 // Parses the command line. Returns -1 to go on, or the status to exit with: 0 after

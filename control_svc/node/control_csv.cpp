@@ -18,7 +18,8 @@ std::string number(double x) {
 
 }  // namespace
 
-ControlCsv::ControlCsv(const std::filesystem::path& path) : out_(path) {
+ControlCsv::ControlCsv(const std::filesystem::path& path, bool append)
+    : out_(path, append ? std::ios::app : std::ios::trunc), header_written_(append) {
   if (!out_) throw std::runtime_error("cannot write " + path.string());
 }
 

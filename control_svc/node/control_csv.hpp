@@ -23,7 +23,8 @@ struct MeasuredLoad {
 
 class ControlCsv {
  public:
-  explicit ControlCsv(const std::filesystem::path& path);
+  // append: a resumed flight's, the file cut back to its checkpoint (the header is there).
+  ControlCsv(const std::filesystem::path& path, bool append);
   void close() { out_.close(); }
   // The header comes from the first row's channels (the same every step).
   void write(const VehicleState& s, const ControlOutput& out, const std::optional<MeasuredLoad>& load);

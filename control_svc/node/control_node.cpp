@@ -1,16 +1,21 @@
 // SPDX-License-Identifier: MIT
 #include "control_node.hpp"
 
+#include <functional>
 #include <memory>
 
 #include <spdlog/spdlog.h>
 
 #include "bus/eigen_conversions.hpp"
 #include "bus/heartbeat.hpp"
+#include "bus/run_stop.hpp"
 #include "bus/step_collector.hpp"
 #include "bus/step_timeouts.hpp"
 #include "bus/writer.hpp"
 #include "service/recording_gate.hpp"
+#include "util/checkpoint_file.hpp"
+#include "util/state_values.hpp"
+#include "util/step_csv.hpp"
 #include "control_csv.hpp"
 #include "flight_controller.hpp"
 #include "flight_plots.hpp"
@@ -96,17 +101,63 @@ MeasuredLoad sum_load(const std::vector<msg::Forces>& ranks) {
   return load;
 }
 
+// control_svc's part of the run's checkpoints (control.ckpt beside the others of step n): the
+// controller's state before it answers state(n); an open-loop law has none.
+class ControlCheckpoints {
+ public:
+  ControlCheckpoints(const scenario::Scenario& s, const NodeOptions& o)
+      : o_(o), keeps_(!o.out_dir.empty()), hash_(keeps_ ? util::file_hash(o.scenario_file) : 0),
+        every_(keeps_ ? scenario::checkpoint_every_steps(s.run, s.time) : 0), steps_(s.time.steps) {}
+
+  [[nodiscard]] std::int64_t first_step() const noexcept { return o_.resume_at >= 0 ? o_.resume_at : 0; }
+  [[nodiscard]] bool resuming() const noexcept { return o_.resume_at >= 0; }
+  // The state saved at the step resumed from (read before anything is written).
+  [[nodiscard]] std::vector<double> resumed_state() const {
+    return util::read_service_checkpoint(file(o_.resume_at), hash_, o_.resume_at).values;
+  }
+  // Before state(n) is answered: saves when n is a checkpoint step or the run stops at n.
+  void at_step(std::int64_t n, double time_s, bool stopping, const std::function<std::vector<double>()>& state) const {
+    if (!keeps_) return;
+    if (stopping || (every_ > 0 && n > 0 && n < steps_ && n % every_ == 0 && n != first_step()))
+      util::write_service_checkpoint(file(n), {hash_, n, time_s, state()});
+  }
+
+ private:
+  [[nodiscard]] std::filesystem::path file(std::int64_t n) const {
+    return util::checkpoint_step_dir(util::checkpoint_root(o_.out_dir), n) / "control.ckpt";
+  }
+  const NodeOptions& o_;
+  bool keeps_;
+  std::uint64_t hash_;
+  std::int64_t every_, steps_;
+};
+
+// The run stops at step n (bus/run_stop.hpp): its checkpoint is written, nothing of step n is sent.
+int stopped(bus::Heartbeat& heartbeat, bus::Writer<msg::RotorCmd>& writer, std::int64_t n) {
+  heartbeat.beat("stopped", n);
+  spdlog::info("stopped at step {} as the run asked, its checkpoint written", n);
+  writer.wait_for_acknowledgments(milliseconds(2000));
+  return 0;
+}
+
 int run_open_loop(const scenario::Scenario& s, const NodeOptions& options) {
   bus::Participant participant({options.domain_id, options.run_id, "control_svc"});
   bus::Writer<msg::RotorCmd> writer(participant);
   bus::Heartbeat heartbeat(participant);
   bus::StepCollector<msg::State> states(participant, {"dynamics_svc"}, [](const msg::State&) { return 0u; });
+  bus::StopListener stop(participant);
+  const ControlCheckpoints checkpoints(s, options);
+  if (checkpoints.resuming()) (void)checkpoints.resumed_state();  // there, whole and of this run
   const std::vector<RotorSetpoint> setpoints = open_loop_setpoints(s.aircraft, s.control);
-  const bus::StepTimeouts timeouts = bus::step_timeouts(s.bus.startup_timeout_s, s.bus.peer_timeout_s);
+  const bus::StepTimeouts timeouts =
+      bus::step_timeouts(s.bus.startup_timeout_s, s.bus.peer_timeout_s, checkpoints.first_step());
   service::wait_for_run_readers(writer, s);
-  for (std::int64_t n = 0; n <= s.time.steps; ++n) {
+  for (std::int64_t n = checkpoints.first_step(); n <= s.time.steps; ++n) {
     heartbeat.beat("running", n);
     const msg::State state = states.wait(n, timeouts.for_step(n)).front();
+    const bool stopping = stop.stops_at(n);
+    checkpoints.at_step(n, state.time_s(), stopping, [] { return std::vector<double>{}; });
+    if (stopping) return stopped(heartbeat, writer, n);
     writer.write(open_loop_msg(n, state.time_s(), setpoints));
   }
   heartbeat.beat("done", s.time.steps);
@@ -127,14 +178,35 @@ int run_closed_loop(const scenario::Scenario& s, const NodeOptions& options) {
   bus::StepCollector<msg::Forces> forces(participant, ranks, [rank_count](const msg::Forces& f) {
     return f.rank() >= 0 ? static_cast<std::size_t>(f.rank()) : rank_count;
   });
+  bus::StopListener stop(participant);
+  const ControlCheckpoints checkpoints(s, options);
+  if (checkpoints.resuming()) {  // read before anything is written: a bad checkpoint changes nothing
+    const std::vector<double> saved = checkpoints.resumed_state();
+    util::StateReader in{saved};
+    controller.restore_state(in);
+    if (!options.out_dir.empty()) util::cut_step_csv(options.out_dir / "control.csv", checkpoints.first_step());
+  }
   std::unique_ptr<ControlCsv> csv;
-  if (!options.out_dir.empty()) csv = std::make_unique<ControlCsv>(options.out_dir / "control.csv");
+  if (!options.out_dir.empty())
+    csv = std::make_unique<ControlCsv>(options.out_dir / "control.csv", checkpoints.resuming());
 
-  const bus::StepTimeouts timeouts = bus::step_timeouts(s.bus.startup_timeout_s, s.bus.peer_timeout_s);
+  const bus::StepTimeouts timeouts =
+      bus::step_timeouts(s.bus.startup_timeout_s, s.bus.peer_timeout_s, checkpoints.first_step());
   service::wait_for_run_readers(writer, s);
-  for (std::int64_t n = 0; n <= s.time.steps; ++n) {
+  for (std::int64_t n = checkpoints.first_step(); n <= s.time.steps; ++n) {
     heartbeat.beat("running", n);
     const msg::State state = states.wait(n, timeouts.for_step(n)).front();
+    const bool stopping = stop.stops_at(n);
+    checkpoints.at_step(n, state.time_s(), stopping, [&] {
+      std::vector<double> values;
+      util::StateWriter out{values};
+      controller.save_state(out);
+      return values;
+    });
+    if (stopping) {
+      events.wait_for_acknowledgments(milliseconds(2000));
+      return stopped(heartbeat, writer, n);
+    }
     VehicleState v = to_domain(state);
     std::optional<MeasuredLoad> load;
     if (n < s.time.steps) {  // the solver computes no forces from the final state

@@ -8,6 +8,7 @@
 // rotor stops go out as events.
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
 #include <string>
 
@@ -18,9 +19,14 @@ namespace flightsim::control {
 struct NodeOptions {
   int domain_id = 0;
   std::string run_id;
-  std::filesystem::path out_dir;  // control.csv goes here when set (closed-loop laws)
+  std::filesystem::path out_dir;  // control.csv (closed-loop laws) and the checkpoints' control.ckpt go here when set
+  std::filesystem::path scenario_file;  // its hash marks the checkpoints
+  std::int64_t resume_at = -1;          // go on from the checkpoint of this step (-1: from the start)
 };
 
+// Throws on bus errors and timeouts, and util::CheckpointError when the checkpoint to resume
+// from is missing, damaged or of another run. A stop on the bus (bus/run_stop.hpp) ends it,
+// status 0, at the step the run stops at, its checkpoint written.
 int run_control_node(const scenario::Scenario& s, const NodeOptions& options);
 
 }  // namespace flightsim::control

@@ -11,5 +11,5 @@ add_library(flightsim_control STATIC
   tiltrotor_law.cpp)
 add_library(flightsim::control ALIAS flightsim_control)
 target_include_directories(flightsim_control PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
-target_link_libraries(flightsim_control PUBLIC flightsim::scenario flightsim::frames Eigen3::Eigen
+target_link_libraries(flightsim_control PUBLIC flightsim::scenario flightsim::frames flightsim::util Eigen3::Eigen
                       PRIVATE flightsim::warnings)

@@ -66,3 +66,24 @@ ControlOutput FlightController::step(const VehicleState& s) {
 }
 
 }  // namespace flightsim::control
+
+namespace flightsim::control {
+
+void FlightController::save_state(util::StateWriter& out) const {
+  mission_.save_state(out);
+  if (octorotor_) octorotor_->save_state(out);
+  if (tiltrotor_) tiltrotor_->save_state(out);
+  out.put(trim_rpm_);
+  out.put(collective_scale_);
+}
+
+void FlightController::restore_state(util::StateReader& in) {
+  mission_.restore_state(in);
+  if (octorotor_) octorotor_->restore_state(in);
+  if (tiltrotor_) tiltrotor_->restore_state(in);
+  trim_rpm_ = in.next();
+  collective_scale_ = in.next();
+  if (!in.done()) throw util::CheckpointError("the control checkpoint holds more than this controller's state (another law?)");
+}
+
+}  // namespace flightsim::control

@@ -47,6 +47,11 @@ class FlightController {
   [[nodiscard]] double collective_scale() const noexcept { return collective_scale_; }
   [[nodiscard]] const Mission& mission() const noexcept { return mission_; }
 
+  // Everything carried from one step to the next (mission, law, trim), for a checkpoint: a
+  // controller restored from it answers the following states as the saved one would have.
+  void save_state(util::StateWriter& out) const;
+  void restore_state(util::StateReader& in);
+
  private:
   void trim(const PhaseCommand& cmd, std::optional<double> lift_n);
 

@@ -188,3 +188,36 @@ PhaseCommand Mission::step(const VehicleState& s, std::optional<double> lift_n, 
 }
 
 }  // namespace flightsim::control
+
+namespace flightsim::control {
+
+void Mission::save_state(util::StateWriter& out) const {
+  out.put(started_ ? 1.0 : 0.0);
+  out.put(static_cast<double>(index_));
+  out.put(phase_start_s_);
+  out.put(start_altitude_m_);
+  out.put(yaw_target_rad_);
+  out.put(condition_since_s_ ? 1.0 : 0.0);
+  out.put(condition_since_s_.value_or(0.0));
+  out.put(static_cast<double>(stopped_.size()));
+  for (const bool b : stopped_) out.put(b ? 1.0 : 0.0);
+}
+
+void Mission::restore_state(util::StateReader& in) {
+  started_ = in.next() != 0.0;
+  index_ = static_cast<std::size_t>(in.next());
+  phase_start_s_ = in.next();
+  start_altitude_m_ = in.next();
+  yaw_target_rad_ = in.next();
+  const bool since = in.next() != 0.0;
+  const double since_s = in.next();
+  condition_since_s_ = since ? std::optional<double>(since_s) : std::nullopt;
+  stopped_.assign(static_cast<std::size_t>(in.next()), false);
+  for (std::size_t i = 0; i < stopped_.size(); ++i) stopped_[i] = in.next() != 0.0;
+  if (index_ >= phases_.size() || stopped_.size() != rotor_names_.size())
+    throw util::CheckpointError("the control checkpoint is of another mission or aircraft (phase " +
+                                std::to_string(index_) + " of " + std::to_string(phases_.size()) + ", " +
+                                std::to_string(stopped_.size()) + " rotors)");
+}
+
+}  // namespace flightsim::control

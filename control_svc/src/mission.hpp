@@ -20,6 +20,7 @@
 #include "flight_angles.hpp"
 #include "scenario/scenario.hpp"
 #include "setpoint.hpp"
+#include "util/state_values.hpp"
 #include "vehicle_state.hpp"
 
 namespace flightsim::control {
@@ -52,6 +53,10 @@ class Mission {
   [[nodiscard]] const scenario::MissionPhase& phase() const { return phases_.at(index_); }
   [[nodiscard]] std::size_t phase_index() const noexcept { return index_; }
   [[nodiscard]] std::size_t phase_count() const noexcept { return phases_.size(); }
+
+  // The phase, its start and timers, the turn's yaw and the stopped rotors, for a checkpoint.
+  void save_state(util::StateWriter& out) const;
+  void restore_state(util::StateReader& in);
 
  private:
   void enter(std::size_t index, const VehicleState& s, const FlightAngles& f, const std::string& why,

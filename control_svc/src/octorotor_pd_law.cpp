@@ -123,3 +123,26 @@ LawOutput OctorotorPdLaw::step(const VehicleState& s, const Setpoint& sp, double
 }
 
 }  // namespace flightsim::control
+
+namespace flightsim::control {
+
+void OctorotorPdLaw::save_state(util::StateWriter& out) const {
+  for (const PdLoop* l : {&roll_, &pitch_, &yaw_, &altitude_, &climb_rate_}) l->save_state(out);
+  out.put(static_cast<double>(last_vertical_));
+  out.put(static_cast<double>(allocated_for_.size()));
+  for (const bool b : allocated_for_) out.put(b ? 1.0 : 0.0);
+}
+
+void OctorotorPdLaw::restore_state(util::StateReader& in) {
+  for (PdLoop* l : {&roll_, &pitch_, &yaw_, &altitude_, &climb_rate_}) l->restore_state(in);
+  last_vertical_ = static_cast<VerticalMode>(static_cast<int>(in.next()));
+  std::vector<bool> stopped(static_cast<std::size_t>(in.next()));
+  for (std::size_t i = 0; i < stopped.size(); ++i) stopped[i] = in.next() != 0.0;
+  if (stopped.size() != aircraft_.rotors.size())
+    throw util::CheckpointError("the control checkpoint is of an aircraft with " + std::to_string(stopped.size()) +
+                                " rotors; this one has " + std::to_string(aircraft_.rotors.size()));
+  allocated_for_.clear();
+  update_allocation(stopped);
+}
+
+}  // namespace flightsim::control

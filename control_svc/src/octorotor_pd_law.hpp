@@ -34,6 +34,11 @@ class OctorotorPdLaw {
   // Vertical integrators restart when the vertical mode changes.
   void reset_vertical() noexcept;
 
+  // What the law carries from step to step (integrals, vertical mode, the stopped set), for a
+  // checkpoint; restoring solves the allocation for that set again (deterministic).
+  void save_state(util::StateWriter& out) const;
+  void restore_state(util::StateReader& in);
+
   [[nodiscard]] const Allocation& allocation() const noexcept { return allocation_; }
 
  private:

@@ -5,6 +5,7 @@
 #pragma once
 
 #include "scenario/scenario.hpp"
+#include "util/state_values.hpp"
 
 namespace flightsim::control {
 
@@ -27,6 +28,9 @@ class PdLoop {
     return gains_.kp * error + gains_.ki * integral_ - gains_.kd * rate;
   }
   void reset() noexcept { integral_ = 0.0; }
+  // The integral, for a checkpoint.
+  void save_state(util::StateWriter& out) const { out.put(integral_); }
+  void restore_state(util::StateReader& in) { integral_ = in.next(); }
 
  private:
   scenario::PdGains gains_;

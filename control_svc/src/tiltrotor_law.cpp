@@ -85,3 +85,17 @@ LawOutput TiltrotorLaw::step(const VehicleState& s, const Setpoint& sp, const Ti
 }
 
 }  // namespace flightsim::control
+
+namespace flightsim::control {
+
+void TiltrotorLaw::save_state(util::StateWriter& out) const {
+  for (const PdLoop* l : {&descent_, &altitude_, &roll_, &pitch_, &yaw_}) l->save_state(out);
+  out.put(static_cast<double>(last_vertical_));
+}
+
+void TiltrotorLaw::restore_state(util::StateReader& in) {
+  for (PdLoop* l : {&descent_, &altitude_, &roll_, &pitch_, &yaw_}) l->restore_state(in);
+  last_vertical_ = static_cast<VerticalMode>(static_cast<int>(in.next()));
+}
+
+}  // namespace flightsim::control

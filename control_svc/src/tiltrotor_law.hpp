@@ -39,6 +39,10 @@ class TiltrotorLaw {
 
   [[nodiscard]] LawOutput step(const VehicleState& s, const Setpoint& sp, const TiltrotorTrim& trim, double dt_s);
 
+  // The integrals and the vertical mode, for a checkpoint.
+  void save_state(util::StateWriter& out) const;
+  void restore_state(util::StateReader& in);
+
  private:
   scenario::Aircraft aircraft_;
   scenario::ControlConfig control_;

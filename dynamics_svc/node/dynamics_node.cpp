@@ -9,10 +9,14 @@
 
 #include "bus/eigen_conversions.hpp"
 #include "bus/heartbeat.hpp"
+#include "bus/run_stop.hpp"
 #include "bus/step_collector.hpp"
 #include "bus/step_timeouts.hpp"
 #include "bus/writer.hpp"
 #include "service/recording_gate.hpp"
+#include "util/checkpoint_file.hpp"
+#include "util/state_values.hpp"
+#include "util/step_csv.hpp"
 #include "dof_constraints.hpp"
 #include "frames/euler_angles.hpp"
 #include "rigid_body_6dof.hpp"
@@ -75,8 +79,11 @@ msg::State to_msg(const BodyState& s) {
 // so two runs can be compared bit for bit).
 class TrajectoryFile {
  public:
-  explicit TrajectoryFile(const std::filesystem::path& path) : out_(path) {
+  // append: a resumed flight, the file already cut back to its checkpoint.
+  TrajectoryFile(const std::filesystem::path& path, bool append)
+      : out_(path, append ? std::ios::app : std::ios::trunc) {
     if (!out_) throw std::runtime_error("cannot write " + path.string());
+    if (append) return;
     out_ << "step,time_s,x_m,y_m,z_m,vx_m_s,vy_m_s,vz_m_s,qw,qx,qy,qz,p_rad_s,r_rad_s,q_rad_s,"
             "roll_deg,pitch_deg,yaw_deg\n";
   }
@@ -97,6 +104,35 @@ class TrajectoryFile {
  private:
   std::ofstream out_;
 };
+// dynamics_svc's part of a checkpoint: the state it reached (the integrator is one-step: the
+// state is its whole history; the DOF modes come with every rotor_cmd or from the scenario).
+std::vector<double> state_values(const BodyState& s) {
+  std::vector<double> v;
+  util::StateWriter out{v};
+  for (const Eigen::Vector3d* x : {&s.position_m, &s.velocity_m_s}) out.put(std::span<const double>(x->data(), 3));
+  out.put(std::span<const double>(s.attitude.coeffs().data(), 4));
+  for (const Eigen::Vector3d* x : {&s.body_rates_rad_s, &s.acceleration_m_s2, &s.angular_acceleration_rad_s2})
+    out.put(std::span<const double>(x->data(), 3));
+  return v;
+}
+
+BodyState state_of(const util::ServiceCheckpoint& c, const std::filesystem::path& file) {
+  BodyState s;
+  s.step = c.step;
+  s.time_s = c.time_s;
+  util::StateReader in{c.values};
+  for (Eigen::Vector3d* x : {&s.position_m, &s.velocity_m_s}) in.take(std::span<double>(x->data(), 3));
+  in.take(std::span<double>(s.attitude.coeffs().data(), 4));
+  for (Eigen::Vector3d* x : {&s.body_rates_rad_s, &s.acceleration_m_s2, &s.angular_acceleration_rad_s2})
+    in.take(std::span<double>(x->data(), 3));
+  if (!in.done()) throw util::CheckpointError("checkpoint " + file.string() + " holds more than a body state");
+  return s;
+}
+
+std::filesystem::path checkpoint_file(const NodeOptions& o, std::int64_t step) {
+  return util::checkpoint_step_dir(util::checkpoint_root(o.out_dir), step) / "dynamics.ckpt";
+}
+
 }  // namespace
 
 int run_dynamics_node(const scenario::Scenario& s, const NodeOptions& options) {
@@ -109,8 +145,24 @@ int run_dynamics_node(const scenario::Scenario& s, const NodeOptions& options) {
   bus::StepCollector<msg::Forces> forces(participant, ranks, [rank_count](const msg::Forces& f) {
     return f.rank() >= 0 ? static_cast<std::size_t>(f.rank()) : rank_count;
   });
+  bus::Writer<msg::Event> events(participant);
+  bus::StopListener stop(participant);
+  const bool keeps = !options.out_dir.empty();
+  const std::uint64_t scenario_hash = keeps ? util::file_hash(options.scenario_file) : 0;
+  const std::int64_t checkpoint_every = keeps ? scenario::checkpoint_every_steps(s.run, s.time) : 0;
+  const bool resuming = options.resume_at >= 0;
+  // Read before anything is written: a missing or damaged checkpoint changes nothing.
+  BodyState state = initial_state(s.initial);
+  if (resuming) {
+    const std::filesystem::path file = checkpoint_file(options, options.resume_at);
+    state = state_of(util::read_service_checkpoint(file, scenario_hash, options.resume_at), file);
+    util::cut_step_csv(options.out_dir / "trajectory.csv", options.resume_at + 1);  // its row of state(K) stays
+  }
   std::unique_ptr<TrajectoryFile> trajectory;
-  if (!options.out_dir.empty()) trajectory = std::make_unique<TrajectoryFile>(options.out_dir / "trajectory.csv");
+  if (keeps) trajectory = std::make_unique<TrajectoryFile>(options.out_dir / "trajectory.csv", resuming);
+  const auto save = [&](const BodyState& st) {
+    util::write_service_checkpoint(checkpoint_file(options, st.step), {scenario_hash, st.step, st.time_s, state_values(st)});
+  };
 
   // With a mission, control_svc decides the DOF modes per phase and sends them with
   // rotor_cmd(n), published as soon as it has state(n): waiting for it adds no cycle, and
@@ -122,16 +174,17 @@ int run_dynamics_node(const scenario::Scenario& s, const NodeOptions& options) {
   bus::StepCollector<msg::RotorCmd> commands(participant, {"control_svc"}, [](const msg::RotorCmd&) { return 0u; });
   const RigidBody6Dof body(mass_properties(s.aircraft), s.dynamics.gravity_m_s2);
   DofConstraints dofs = constraints(s.dynamics);
-  BodyState state = initial_state(s.initial);
   service::wait_for_run_readers(state_writer, s);
   state_writer.write(to_msg(state));
-  if (trajectory) trajectory->write(state);
-  spdlog::info("published state of step 0; waiting for forces from {} ranks", s.solver.ranks);
+  if (trajectory && !resuming) trajectory->write(state);
+  spdlog::info("published state of step {}; waiting for forces from {} ranks", state.step, s.solver.ranks);
 
-  const bus::StepTimeouts timeouts = bus::step_timeouts(s.bus.startup_timeout_s, s.bus.peer_timeout_s);
+  const bus::StepTimeouts timeouts = bus::step_timeouts(s.bus.startup_timeout_s, s.bus.peer_timeout_s, state.step);
   std::vector<Wrench> parts(rank_count);
-  for (std::int64_t n = 0; n < s.time.steps; ++n) {
+  for (std::int64_t n = state.step; n < s.time.steps; ++n) {
     heartbeat.beat("running", n);
+    // Asked to stop: the state this step produces is the last, announced before it goes out.
+    const bool stopping = n + 1 < s.time.steps && stop.requested();
     const std::vector<msg::Forces> received = forces.wait(n, timeouts.for_step(n));
     for (std::size_t r = 0; r < rank_count; ++r) {
       Wrench w{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
@@ -143,8 +196,18 @@ int run_dynamics_node(const scenario::Scenario& s, const NodeOptions& options) {
     }
     if (follow_mission) dofs = mission_constraints(commands.wait(n, timeouts.for_step(n)).front());
     state = body.step(state, sum_in_order(parts), s.time.dt_s, dofs);
+    if (stopping && !bus::announce_stop(events, state.step, state.time_s, timeouts.for_step(n)))
+      spdlog::warn("not every process acknowledged the stop at step {}", state.step);
     state_writer.write(to_msg(state));
     if (trajectory) trajectory->write(state);
+    if (keeps && (stopping || (checkpoint_every > 0 && state.step % checkpoint_every == 0 && state.step < s.time.steps)))
+      save(state);
+    if (stopping) {
+      heartbeat.beat("stopped", state.step);
+      spdlog::info("stopped at step {} (t = {:.6g} s) as asked, its checkpoint written", state.step, state.time_s);
+      state_writer.wait_for_acknowledgments(milliseconds(2000));
+      return 0;
+    }
     if (!follow_mission) commands.discard_before(n);
   }
   (void)commands.wait(s.time.steps, timeouts.for_step(s.time.steps));

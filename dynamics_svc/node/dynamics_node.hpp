@@ -3,6 +3,7 @@
 // sum to RigidBody6Dof and publishes state(n+1) (DESIGN §2, step 2). No physics here.
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
 #include <string>
 
@@ -13,10 +14,14 @@ namespace flightsim::dynamics {
 struct NodeOptions {
   int domain_id = 0;
   std::string run_id;
-  std::filesystem::path out_dir;   // trajectory.csv goes here when set
+  std::filesystem::path out_dir;   // trajectory.csv and the checkpoints' dynamics.ckpt go here when set
+  std::filesystem::path scenario_file;  // its hash marks the checkpoints
+  std::int64_t resume_at = -1;     // go on from the checkpoint of this step (-1: from the start)
 };
 
-// Runs the whole flight; returns the process exit code. Throws on bus errors and timeouts.
+// Runs the whole flight; returns the process exit code. Throws on bus errors and timeouts, and
+// util::CheckpointError when the checkpoint to resume from is missing, damaged or of another run.
+// A stop asked on the bus (bus/run_stop.hpp) ends it, status 0, at a step it checkpoints.
 int run_dynamics_node(const scenario::Scenario& s, const NodeOptions& options);
 
 }  // namespace flightsim::dynamics

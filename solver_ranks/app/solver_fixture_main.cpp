@@ -8,6 +8,7 @@
 #include "fixture/known_loads_flight.hpp"
 #include "flight/flight_driver.hpp"
 #include "service/mpi_rank_main.hpp"
+#include "util/checkpoint_file.hpp"
 
 int main(int argc, char** argv) {
   using namespace flightsim;
@@ -17,8 +18,14 @@ int main(int argc, char** argv) {
         solver::SolverBus bus(s, opt.domain_id >= 0 ? opt.domain_id : s.bus.domain_id, opt.run_id, rank, ranks);
         if (rank == 0) bus.publish_run_info(s, opt.run_id, 0, "fixture");
         bus.wait_for_run_readers(s);
-        fixture::KnownLoadsFlight flight(s, MPI_COMM_WORLD, rank, ranks);
+        if (opt.resume_at >= 0) bus.resume_from(opt.resume_at);
+        const bool keeps = !opt.out_dir.empty();
+        fixture::KnownLoadsFlight flight(s, MPI_COMM_WORLD, rank, ranks,
+                                         keeps ? util::checkpoint_root(opt.out_dir) : std::filesystem::path{},
+                                         keeps ? util::file_hash(opt.scenario) : 0);
         solver::BusStepPort port(bus, s.aircraft);
-        return solver::fly(port, flight, {.steps = s.time.steps});
+        return solver::fly(port, flight,
+                           {.steps = s.time.steps, .resume_at = opt.resume_at,
+                            .checkpoint_every = keeps ? scenario::checkpoint_every_steps(s.run, s.time) : 0});
       });
 }

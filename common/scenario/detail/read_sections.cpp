@@ -81,7 +81,7 @@ void read_solver(const Field& field, SolverConfig& solver) {
   }
   if (const auto f = map.get("euler")) {
     const MapReader euler(*f, {"mesh_file", "mesh_preset", "reconstruction", "gradients", "cfl", "max_inner", "tolerance",
-                                "output_every", "checkpoint_every"});
+                                "output_every"});
     (void)euler.enumeration("reconstruction", solver.euler.reconstruction);
     (void)euler.enumeration("gradients", solver.euler.gradients);
     std::string mesh;
@@ -94,7 +94,6 @@ void read_solver(const Field& field, SolverConfig& solver) {
     (void)euler.integer("max_inner", solver.euler.dual_time.max_inner, 1, 100000);
     (void)euler.number("tolerance", solver.euler.dual_time.tolerance, Range::positive());
     (void)euler.integer("output_every", solver.euler.output_every, 0, 1 << 30);
-    (void)euler.integer("checkpoint_every", solver.euler.checkpoint_every, 0, 1 << 30);
     if (euler.text("mesh_preset", solver.euler.mesh_preset) && solver.euler.mesh_preset != "coarse" &&
         solver.euler.mesh_preset != "medium" && solver.euler.mesh_preset != "fine")
       euler.get("mesh_preset")->report("one of coarse, medium, fine", "\"" + solver.euler.mesh_preset + "\"");
@@ -122,6 +121,16 @@ void read_bus(const Field& field, BusConfig& bus) {
   (void)map.integer("domain_id", bus.domain_id, 0, 232);  // the RTPS port mapping's range
   (void)map.number("peer_timeout_s", bus.peer_timeout_s, Range::positive());
   (void)map.number("startup_timeout_s", bus.startup_timeout_s, Range::positive());
+}
+
+void read_run(const Field& field, RunConfig& run, const TimeConfig& time) {
+  const MapReader map(field, {"checkpoint_every_s", "restarts"});
+  if (!map.number("checkpoint_every_s", run.checkpoint_every_s, Range::non_negative())) default_checkpoints(run, time);
+  (void)map.integer("restarts", run.restarts, 0, 1000);
+}
+
+void default_checkpoints(RunConfig& run, const TimeConfig& time) {
+  run.checkpoint_every_s = time.steps >= 200 ? static_cast<double>((time.steps + 9) / 10) * time.dt_s : 0.0;
 }
 
 void read_initial(const Field& field, InitialState& initial) {

@@ -14,6 +14,9 @@ namespace flightsim::scenario::detail {
 void read_time(const Field& field, TimeConfig& time);
 void read_solver(const Field& field, SolverConfig& solver);
 void read_bus(const Field& field, BusConfig& bus);
+// run.*; the time section read first (the default checkpoint interval follows the flight's length).
+void read_run(const Field& field, RunConfig& run, const TimeConfig& time);
+void default_checkpoints(RunConfig& run, const TimeConfig& time);
 void read_initial(const Field& field, InitialState& initial);
 void read_dynamics(const Field& field, DynamicsConfig& dynamics);
 void read_wind(const Field& field, WindConfig& wind);

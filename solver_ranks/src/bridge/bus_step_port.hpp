@@ -21,6 +21,7 @@ class BusStepPort final : public StepPort {
   void beat(std::string_view state, std::int64_t step, std::string_view detail) override {
     bus_.beat(std::string(state), step, std::string(detail));
   }
+  [[nodiscard]] bool stop_at(std::int64_t step) override { return bus_.stops_at(step); }
   void finish() override { bus_.flush(); }
 
  private:

@@ -51,13 +51,16 @@ int run_on_bus(const scenario::Scenario& s, const util::ProcessOptions& opt, int
     bus.publish_run_info(s, opt.run_id, surface.triangle_count(), rotor_model_name(s));
   }
   bus.wait_for_run_readers(s);
+  if (opt.resume_at >= 0) bus.resume_from(opt.resume_at);
   const FieldSink field_sink = [&](std::int64_t step, double time_s, const LatticeSampler& sampler,
                                    const std::string& lattice, int count) {
     bus.publish_field(step, time_s, sampler, scales, lattice, count);
   };
   FlowFlight flight(run, flow_flight_setup(s, opt.out_dir, field_sink));
   BusStepPort port(bus, s.aircraft);
-  return fly(port, flight, {.steps = s.time.steps, .log_steps = rank == 0});
+  return fly(port, flight,
+             {.steps = s.time.steps, .log_steps = rank == 0, .resume_at = opt.resume_at,
+              .checkpoint_every = opt.out_dir.empty() ? 0 : scenario::checkpoint_every_steps(s.run, s.time)});
 }
 
 }  // namespace flightsim::solver

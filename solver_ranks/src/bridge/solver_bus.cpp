@@ -29,6 +29,7 @@ SolverBus::SolverBus(const scenario::Scenario& s, int domain_id, const std::stri
       heartbeat_(participant_),
       states_(participant_, {"dynamics_svc"}, [](const msg::State&) { return 0u; }),
       commands_(participant_, {"control_svc"}, [](const msg::RotorCmd&) { return 0u; }),
+      stop_(participant_),
       timeouts_(bus::step_timeouts(s.bus.startup_timeout_s, s.bus.peer_timeout_s)) {
   // Announced with the others at start-up, so that readers (the viewer, the recorder) have
   // matched before the first slice, not while the lock-step topics are flowing. The fixture

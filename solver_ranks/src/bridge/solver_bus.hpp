@@ -6,6 +6,7 @@
 
 #include "flight/flight_types.hpp"
 #include "bus/heartbeat.hpp"
+#include "bus/run_stop.hpp"
 #include "bus/step_collector.hpp"
 #include "bus/step_timeouts.hpp"
 #include "bus/writer.hpp"
@@ -40,8 +41,12 @@ class SolverBus {
   // A recorded run: before the first forces, wait for the run's readers of them (the recorder
   // among them), as every lock-step writer does (service/recording_gate.hpp).
   void wait_for_run_readers(const scenario::Scenario& s);
+  // A flight resumed at `step`: its first two steps wait as long as a start's (peers are starting).
+  void resume_from(std::int64_t step) { timeouts_.first_step = step; }
   [[nodiscard]] msg::State wait_state(std::int64_t step);
   [[nodiscard]] msg::RotorCmd wait_rotor_cmd(std::int64_t step);
+  // Whether the run stops at this step (bus/run_stop.hpp); asked once state(step) has arrived.
+  [[nodiscard]] bool stops_at(std::int64_t step) { return stop_.stops_at(step); }
   void beat(const std::string& state, std::int64_t step, const std::string& detail = {});
   void flush();
 
@@ -53,6 +58,7 @@ class SolverBus {
   bus::Heartbeat heartbeat_;
   bus::StepCollector<msg::State> states_;
   bus::StepCollector<msg::RotorCmd> commands_;
+  bus::StopListener stop_;
   std::optional<bus::Writer<msg::RunInfo>> run_info_;
   std::optional<bus::Writer<msg::SurfaceMesh>> surface_;
   bus::StepTimeouts timeouts_;

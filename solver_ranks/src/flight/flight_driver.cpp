@@ -47,6 +47,15 @@ int fly(StepPort& port, FlightModel& model, const FlightDriverOptions& options) 
     }
     now = next;
     model.stepped(now);
+    const bool stop = now.step < options.steps && port.stop_at(now.step);
+    if (stop || (options.checkpoint_every > 0 && now.step % options.checkpoint_every == 0 && now.step < options.steps))
+      model.checkpoint(now);
+    if (stop) {
+      spdlog::info("stopped at step {} as the run asked, its checkpoint written", now.step);
+      port.beat("stopped", now.step);
+      port.finish();
+      return 0;
+    }
   }
   if (options.loads_after_last_step) port.publish_loads(options.steps, now.time_s, model.loads(now));
   port.beat("done", options.steps);

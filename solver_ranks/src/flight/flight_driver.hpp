@@ -17,9 +17,13 @@ struct FlightDriverOptions {
   bool log_steps = false;  // one line per step (rank 0)
   // Go on from the checkpoint of this step (FlightModel::resume) instead of starting at 0.
   std::int64_t resume_at = -1;
+  // A checkpoint (FlightModel::checkpoint) every this many steps (0: none), as every process of
+  // the run saves its part (run.checkpoint_every_s); and one wherever the port says the run stops.
+  std::int64_t checkpoint_every = 0;
 };
 
-// Returns the process exit code: 0, or 3 after a StepFailure (reported as "failed" on the port).
+// Returns the process exit code: 0 (also after a stop the port asked for, once the checkpoint of
+// that step is written), or 3 after a StepFailure (reported as "failed" on the port).
 // Port errors (timeouts, protocol) propagate.
 int fly(StepPort& port, FlightModel& model, const FlightDriverOptions& options);
 

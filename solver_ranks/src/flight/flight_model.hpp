@@ -45,8 +45,10 @@ class FlightModel {
   virtual void command(const BodyState& now, std::span<const RotorCommand> commands) = 0;
   // From `now` to `next`. Throws StepFailure.
   [[nodiscard]] virtual StepReport advance(const BodyState& now, const BodyState& next, const StepProgress& progress) = 0;
-  // After a step has reached `now`: output on its cadence (VTU, checkpoints).
+  // After a step has reached `now`: output on its cadence (VTU).
   virtual void stepped(const BodyState& /*now*/) {}
+  // This rank's part of the run's checkpoint of step `now.step` (resume() reads it back).
+  virtual void checkpoint(const BodyState& now) = 0;
   // After the last step; bus_wait_s_per_step is the driver's own measure.
   virtual void finish(double /*bus_wait_s_per_step*/) {}
 };

@@ -168,11 +168,11 @@ StepReport FlowFlight::advance(const BodyState& /*now*/, const BodyState& next, 
 void FlowFlight::stepped(const BodyState& now) {
   const std::int64_t n = now.step;
   if (setup_.output_every > 0 && (n % setup_.output_every == 0 || n == setup_.output_also_at)) run_.write_output(t_);
-  if (setup_.checkpoint_every > 0 && n % setup_.checkpoint_every == 0 && !setup_.checkpoint_dir.empty())
-    write_checkpoint(n);
 }
 
-void FlowFlight::write_checkpoint(std::int64_t step) {
+void FlowFlight::checkpoint(const BodyState& now) {
+  if (setup_.checkpoint_dir.empty()) return;
+  const std::int64_t step = now.step;
   std::vector<double> state;
   StateWriter out{state};
   rotors_->save_state(out);

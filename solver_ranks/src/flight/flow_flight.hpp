@@ -42,7 +42,6 @@ struct FlowFlightSetup {
   std::vector<std::string> rotor_names{};                  // the aircraft's, in order
   int output_every = 0;                                    // VTU every K steps (0: none)
   std::int64_t output_also_at = -1;                        // and at this step (a captive run's last)
-  int checkpoint_every = 0;                                // steps (0: none)
   std::filesystem::path checkpoint_dir{};                  // step_<n>/rank_<r>.ckpt, the last two kept; empty: none
   std::filesystem::path rotor_loads_csv{};                 // rank 0; empty: none
   std::filesystem::path timing_json{};                     // rank 0; empty: none
@@ -60,6 +59,7 @@ class FlowFlight final : public FlightModel {
   void command(const BodyState& now, std::span<const RotorCommand> commands) override;
   [[nodiscard]] StepReport advance(const BodyState& now, const BodyState& next, const StepProgress& progress) override;
   void stepped(const BodyState& now) override;
+  void checkpoint(const BodyState& now) override;
   void finish(double bus_wait_s_per_step) override;
 
   // Each rotor's whole load (summed over the ranks) from the last loads(), solver units.
@@ -75,7 +75,6 @@ class FlowFlight final : public FlightModel {
     long steps = 0, inner_iterations = 0;
   };
 
-  void write_checkpoint(std::int64_t step);
   void make_rotor_model(const RigidPose& pose);
   // rotor_loads.csv (rank 0), the rotor angle buffers and the field lattices.
   void open_outputs(RotorLoadsCsv::Mode csv_mode);

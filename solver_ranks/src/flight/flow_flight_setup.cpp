@@ -31,7 +31,6 @@ FlowFlightSetup flow_flight_setup(const scenario::Scenario& s, const std::filesy
   };
   for (const scenario::RotorSpec& r : s.aircraft.rotors) setup.rotor_names.push_back(r.name);
   setup.output_every = e.output_every;
-  setup.checkpoint_every = e.checkpoint_every;
   if (!out_dir.empty()) {
     setup.checkpoint_dir = out_dir / "checkpoints";  // the whole run's: step_<n>/, every process its part
     setup.rotor_loads_csv = out_dir / "rotor_loads.csv";

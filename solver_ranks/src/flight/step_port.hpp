@@ -21,6 +21,9 @@ class StepPort {
   virtual void publish_loads(std::int64_t step, double time_s, std::span<const PartLoad> parts) = 0;
   // Liveness: "waiting", "running", "computing", "failed", "done".
   virtual void beat(std::string_view state, std::int64_t step, std::string_view detail = {}) = 0;
+  // Whether the run stops at this step (after its state, before its loads), every process saving
+  // its checkpoint of it. Asked once state(step) has arrived; the same answer on every rank.
+  [[nodiscard]] virtual bool stop_at(std::int64_t /*step*/) { return false; }
   // After the last step: what is still in flight is delivered.
   virtual void finish() {}
 };

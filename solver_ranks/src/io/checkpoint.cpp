@@ -51,27 +51,6 @@ struct Cursor {
 
 }  // namespace
 
-std::uint64_t fnv1a64(std::span<const char> bytes) noexcept {
-  std::uint64_t h = 0xcbf29ce484222325ull;
-  for (const char c : bytes) h = (h ^ static_cast<unsigned char>(c)) * 0x100000001b3ull;
-  return h;
-}
-
-std::filesystem::path checkpoint_step_dir(const std::filesystem::path& root, std::int64_t step) {
-  char name[32];
-  std::snprintf(name, sizeof name, "step_%010lld", static_cast<long long>(step));
-  return root / name;
-}
-
-void prune_checkpoints(const std::filesystem::path& root, int keep) {
-  std::vector<std::filesystem::path> steps;
-  std::error_code ec;
-  for (const auto& e : std::filesystem::directory_iterator(root, ec))
-    if (e.is_directory() && e.path().filename().string().starts_with("step_")) steps.push_back(e.path());
-  std::sort(steps.begin(), steps.end());
-  for (std::size_t i = 0; i + static_cast<std::size_t>(keep) < steps.size(); ++i) std::filesystem::remove_all(steps[i], ec);
-}
-
 std::filesystem::path checkpoint_file(const std::filesystem::path& dir, int rank) {
   return dir / ("rank_" + std::to_string(rank) + ".ckpt");
 }
@@ -94,7 +73,7 @@ void write_checkpoint(const std::filesystem::path& dir, const CheckpointIdentity
   for (int k = 0; k < 5; ++k) append(buf, solver.previous().c[k].data(), 8 * m.n_owned);
   append(buf, solver.swept_volumes().data(), 8 * m.n_faces());
   append(buf, extra.data(), 8 * extra.size());
-  const std::uint64_t sum = fnv1a64(buf);
+  const std::uint64_t sum = util::fnv1a64(buf);
   append(buf, &sum, sizeof sum);
   const std::filesystem::path file = checkpoint_file(dir, id.rank), tmp = file.string() + ".tmp";
   {
@@ -125,7 +104,7 @@ CheckpointData load_checkpoint(const std::filesystem::path& dir, const Checkpoin
                           " bytes, its header says " + std::to_string(expected) + ")");
   std::uint64_t sum = 0;
   std::memcpy(&sum, buf.data() + buf.size() - 8, 8);
-  if (sum != fnv1a64(std::span<const char>(buf).first(buf.size() - 8)))
+  if (sum != util::fnv1a64(std::span<const char>(buf).first(buf.size() - 8)))
     throw CheckpointError("checkpoint " + file.string() + " is damaged (its checksum does not match)");
   if (h.mesh_fingerprint != id.mesh_fingerprint)
     throw CheckpointError("checkpoint " + file.string() + " is from another mesh (fingerprint " + hex(h.mesh_fingerprint) +

@@ -6,6 +6,7 @@
 // own state (the flight's rotor model: angles, last commands), and last a 64-bit FNV-1a
 // checksum of everything before it, so a truncated file or a flipped bit is refused.
 #include "time/flow_solver.hpp"
+#include "util/checkpoint_file.hpp"
 
 #include <filesystem>
 #include <span>
@@ -15,10 +16,7 @@
 
 namespace flightsim::solver {
 
-class CheckpointError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
+using CheckpointError = util::CheckpointError;
 
 struct CheckpointIdentity {
   std::uint64_t mesh_fingerprint = 0;
@@ -47,12 +45,8 @@ struct CheckpointData {
 // applies it once every rank has read its own.
 [[nodiscard]] CheckpointData load_checkpoint(const std::filesystem::path& dir, const CheckpointIdentity& id, const Mesh& mesh);
 
-// A run's checkpoints: <root>/step_<n>/ (n zero-padded to 10 digits, so names sort by step).
-[[nodiscard]] std::filesystem::path checkpoint_step_dir(const std::filesystem::path& root, std::int64_t step);
-// Removes all but the newest `keep` step folders under root.
-void prune_checkpoints(const std::filesystem::path& root, int keep);
-
-// 64-bit FNV-1a of bytes (the checkpoints' checksum).
-[[nodiscard]] std::uint64_t fnv1a64(std::span<const char> bytes) noexcept;
+// A run's checkpoint folders (util/checkpoint_file.hpp): <root>/step_<n>/.
+using util::checkpoint_step_dir;
+using util::prune_checkpoints;
 
 }  // namespace flightsim::solver

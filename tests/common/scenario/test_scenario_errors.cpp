@@ -38,7 +38,7 @@ TEST_F(ScenarioErrors, UnknownKeyFarFromEveryValidKeyListsThemWithoutAGuess) {
   ASSERT_EQ(found.size(), 1u);
   EXPECT_EQ(found[0], at(4, 1, "colour", "a known key", "'colour'",
                          "valid keys: [name, description, aircraft, time, solver, bus, initial, dynamics, control, "
-                         "mission, wind, output, viewer]"));
+                         "mission, wind, output, viewer, run]"));
 }
 
 TEST_F(ScenarioErrors, EnumListsTheValidValues) {

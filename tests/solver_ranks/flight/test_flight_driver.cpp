@@ -20,7 +20,7 @@ using Log = std::vector<std::string>;
 
 class RecordingPort final : public fs::StepPort {
  public:
-  explicit RecordingPort(Log& log) : log_(log) {}
+  explicit RecordingPort(Log& log, std::int64_t stop_at = -1) : log_(log), stop_at_(stop_at) {}
   fs::BodyState wait_state(std::int64_t n) override {
     log_.push_back("state " + std::to_string(n));
     return {.step = n, .time_s = 0.5 * static_cast<double>(n)};
@@ -39,10 +39,12 @@ class RecordingPort final : public fs::StepPort {
     if (!detail.empty()) line.append(" ").append(detail);
     log_.push_back(line);
   }
+  bool stop_at(std::int64_t n) override { return n == stop_at_; }
   void finish() override { log_.push_back("port finish"); }
 
  private:
   Log& log_;
+  std::int64_t stop_at_;
 };
 
 class RecordingModel final : public fs::FlightModel {
@@ -67,6 +69,7 @@ class RecordingModel final : public fs::FlightModel {
     return {};
   }
   void stepped(const fs::BodyState& s) override { log_.push_back("stepped " + std::to_string(s.step)); }
+  void checkpoint(const fs::BodyState& s) override { log_.push_back("checkpoint " + std::to_string(s.step)); }
   void finish(double) override { log_.push_back("model finish"); }
 
  private:
@@ -100,6 +103,27 @@ TEST(FlightDriver, AResumedFlightWaitsTheStateOfItsCheckpointAndGoesOnFromThere)
                         "state 3", "advance 2->3", "stepped 3",
                         "beat done 3", "port finish", "model finish"};
   EXPECT_EQ(log, expected);
+}
+
+TEST(FlightDriver, CheckpointsComeOnTheirStepsButNotAtTheEnd) {
+  Log log;
+  RecordingPort port(log);
+  RecordingModel model(log);
+  ASSERT_EQ(fs::fly(port, model, {.steps = 6, .checkpoint_every = 2}), 0);
+  Log checkpoints;
+  for (const auto& line : log)
+    if (line.starts_with("checkpoint")) checkpoints.push_back(line);
+  EXPECT_EQ(checkpoints, (Log{"checkpoint 2", "checkpoint 4"}));
+  EXPECT_EQ(log[log.size() - 3], "beat done 6");
+}
+
+TEST(FlightDriver, AStopOnThePortCheckpointsThatStepAndEndsWithoutItsLoads) {
+  Log log;
+  RecordingPort port(log, 3);
+  RecordingModel model(log);
+  ASSERT_EQ(fs::fly(port, model, {.steps = 10, .checkpoint_every = 5}), 0);
+  const Log tail(log.end() - 5, log.end());
+  EXPECT_EQ(tail, (Log{"advance 2->3", "stepped 3", "checkpoint 3", "beat stopped 3", "port finish"}));
 }
 
 TEST(FlightDriver, AFailedStepIsReportedOnThePortAndExitsThree) {

@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: MIT
 // A flight on the Euler solver goes on from its checkpoint bit for bit (issue 22), at 1 and 2
 // ranks: one small rotor (tests/integration/resolved_rotor_aircraft.yaml, its mesh made here,
-// about 9 k cells) flies 6 steps through a scripted port (the body climbing and yawing, the
+// about 9 k cells) flies 7 steps through a scripted port (the body climbing and yawing, the
 // rpm and collective changing every step), checkpointing every 3; a second flight made afresh
-// resumes at step 3. Its loads of steps 3-5 equal the straight flight's to the bit, and so does
+// resumes at step 3 (the one of step 6 removed). Its loads of steps 3-6 equal the straight flight's to the bit, and so does
 // rotor_loads.csv byte for byte. Resolved blades (pitching) and actuator disks alike. A
 // flipped bit in a checkpoint is refused by its checksum, naming the file.
 #include "flight/flight_driver.hpp"
@@ -31,7 +31,7 @@ namespace stdfs = std::filesystem;
 
 namespace {
 
-constexpr int steps = 6, every = 3;
+constexpr int steps = 7, every = 3;
 constexpr double dt = 0.01;
 
 // States of a body climbing at a growing rate and yawing slowly; commands that change every step.
@@ -85,13 +85,13 @@ flightsim::scenario::Scenario scenario_for(const Case& c, const stdfs::path& dir
   MPI_Barrier(MPI_COMM_WORLD);
   const stdfs::path file = dir / "s.yaml";
   if (ft::world_rank() == 0)
-    std::ofstream(file) << "name: resume\naircraft: " << aircraft.string() << "\ntime: {dt_s: 0.01, steps: 6}\n"
+    std::ofstream(file) << "name: resume\naircraft: " << aircraft.string() << "\ntime: {dt_s: 0.01, steps: " << steps << "}\n"
                         << "solver:\n  model: euler\n  ranks: 1\n  rotor_model: " << c.rotor_model << "\n"
-                        << "  euler: {mesh_file: " << mesh.string() << ", max_inner: 3, tolerance: 1e-2, "
-                        << "checkpoint_every: " << every << "}\n"
+                        << "  euler: {mesh_file: " << mesh.string() << ", max_inner: 3, tolerance: 1e-2}\n"
                         << "  resolved: {substeps: 4, blade_pitch: true}\n"
                         << "control: {law: open_loop, open_loop: {rpm: 600}}\n"
-                        << "output: {record: false, video: false}\n";
+                        << "output: {record: false, video: false}\n"
+                        << "run: {checkpoint_every_s: " << every * 0.01 << "}\n";
   MPI_Barrier(MPI_COMM_WORLD);
   return flightsim::scenario::load_scenario(file);
 }
@@ -105,7 +105,10 @@ std::map<std::int64_t, std::vector<double>> fly(const flightsim::scenario::Scena
                   s.solver.euler.dual_time, fs::BoundaryData{{1.0, 0.0, 0.0, 0.0, 1.0 / 1.4}}, {});
   fs::FlowFlight flight(run, fs::flow_flight_setup(s, out, {}));
   ScriptedPort port;
-  EXPECT_EQ(fs::fly(port, flight, {.steps = steps, .resume_at = resume_at}), 0);
+  EXPECT_EQ(fs::fly(port, flight,
+                    {.steps = steps, .resume_at = resume_at,
+                     .checkpoint_every = flightsim::scenario::checkpoint_every_steps(s.run, s.time)}),
+            0);
   return port.loads;
 }
 
