@@ -34,6 +34,11 @@ class StopListener {
     drain();
     return stop_step_ && *stop_step_ == step;
   }
+  // The step the run stops at, once announced.
+  [[nodiscard]] std::optional<std::int64_t> stop_step() {
+    drain();
+    return stop_step_;
+  }
 
  private:
   void drain() {

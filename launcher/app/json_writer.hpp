@@ -24,6 +24,11 @@ class JsonObject {
   JsonObject& add(std::string_view key, int value) { return raw(key, std::to_string(value)); }
   JsonObject& add(std::string_view key, bool value) { return raw(key, value ? "true" : "false"); }
   JsonObject& add(std::string_view key, const JsonObject& value) { return raw(key, value.str()); }
+  JsonObject& add(std::string_view key, const std::vector<JsonObject>& values) {
+    std::string text = "[";
+    for (std::size_t i = 0; i < values.size(); ++i) text += (i ? ", " : "") + values[i].str();
+    return raw(key, text + "]");
+  }
   JsonObject& add(std::string_view key, const std::vector<std::string>& values) {
     std::string text = "[";
     for (std::size_t i = 0; i < values.size(); ++i) text += (i ? ", " : "") + quote(values[i]);

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
-// flightsim: the one command a user runs (DESIGN §1): `flightsim run`, `flightsim study`,
-// `flightsim bench`.
+// flightsim: the one command a user runs (DESIGN §1): `flightsim run`, `flightsim resume`,
+// `flightsim study`, `flightsim bench`.
 #include <CLI/CLI.hpp>
 
 #include "bench_command.hpp"
@@ -28,6 +28,18 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--set", run.load.sets, "override a scenario key, validated as the file is: key.path=value "
                                               "(repeatable; e.g. --set solver.ranks=2 --set time.duration_s=1)");
   run_cmd->add_flag("--oversubscribe", run.oversubscribe, "allow more solver ranks than this machine has cores");
+  int run_restarts = -1;
+  run_cmd->add_option("--restarts", run_restarts, "after a process dies, go on by itself from the newest checkpoint, "
+                                                  "up to N times (default: the scenario's run.restarts)")
+      ->check(CLI::NonNegativeNumber);
+
+  ResumeOptions resume;
+  int resume_restarts = -1;
+  CLI::App* resume_cmd = app.add_subcommand("resume", "go on with a run from its newest complete checkpoint");
+  resume_cmd->add_option("run_dir", resume.run_dir, "the run folder `flightsim run` made")->required();
+  resume_cmd->add_option("--restarts", resume_restarts, "as for run")->check(CLI::NonNegativeNumber);
+  resume_cmd->add_flag("--quiet", resume.quiet, "no progress line");
+  resume_cmd->add_flag("--oversubscribe", resume.oversubscribe, "allow more solver ranks than this machine has cores");
 
   StudyOptions study;
   CLI::App* study_cmd = app.add_subcommand(
@@ -52,7 +64,12 @@ int main(int argc, char** argv) {
   if (run_cmd->parsed()) {
     if (ranks != -1) run.ranks = ranks;
     if (domain >= 0) run.domain_id = domain;
+    if (run_restarts >= 0) run.restarts = run_restarts;
     return run_command(run);
+  }
+  if (resume_cmd->parsed()) {
+    if (resume_restarts >= 0) resume.restarts = resume_restarts;
+    return resume_command(resume);
   }
   if (study_cmd->parsed()) return study_command(study);
   return bench_command(bench);

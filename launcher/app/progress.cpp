@@ -18,7 +18,8 @@ std::string progress_line(const Progress& p) {
   std::snprintf(text, sizeof text, "step %lld/%lld (%3.0f%%)  t = %.3f s  %s steps/s  ETA %s",
                 static_cast<long long>(p.step), static_cast<long long>(p.steps), 100.0 * fraction,
                 static_cast<double>(p.step) * p.dt_s, rate, eta);
-  return p.detail.empty() ? std::string(text) : text + ("  " + p.detail);
+  std::string line = p.detail.empty() ? std::string(text) : text + ("  " + p.detail);
+  return p.note.empty() ? line : line + "  [" + p.note + "]";
 }
 
 }  // namespace flightsim::launcher

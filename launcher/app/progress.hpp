@@ -14,6 +14,7 @@ struct Progress {
   double dt_s = 0.0;
   double steps_per_s = 0.0;
   std::string detail{};  // e.g. "solver substep 12/58", empty between steps
+  std::string note{};    // shown throughout, e.g. "restart 1 from step 400"
 };
 
 // e.g. "step 420/1000 (42%)  t = 0.840 s  512 steps/s  ETA 0:01", or for a slow run

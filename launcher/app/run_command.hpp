@@ -22,13 +22,30 @@ struct RunOptions {
   bool no_record = false;            // no recording.mcap even if output.record is true
   bool oversubscribe = false;        // allow more solver ranks than this machine has cores
   scenario::LoadOptions load{};      // --tier, --set
+  std::optional<int> restarts;       // overrides run.restarts
+};
+
+struct ResumeOptions {
+  std::filesystem::path run_dir;
+  std::optional<int> restarts;       // overrides run.restarts
+  bool quiet = false;
+  bool oversubscribe = false;
 };
 
 // Why `ranks` solver ranks cannot run here (more than this machine's cores, unless
 // oversubscribed), or an empty string.
 [[nodiscard]] std::string rank_count_issue(int ranks, bool oversubscribe);
 
-// Exit status: 0 completed, 1 a process failed, 2 bad input, 130 interrupted.
+// Exit status: 0 completed, 1 a process failed, 2 bad input, 130 interrupted (after Ctrl-C or
+// SIGTERM the run stops at its next step with a checkpoint, unless a second signal comes).
+// With restarts (run.restarts, --restarts) a run whose process died goes on by itself from
+// its newest complete checkpoint (summary.json lists each restart).
 int run_command(const RunOptions& options);
+
+// `flightsim resume RUN_DIR`: goes on from the run folder's newest complete checkpoint with the
+// scenario.yaml it holds; the finished trajectory.csv, control.csv, rotor_loads.csv and
+// recording are those of an uninterrupted run. Exit 2, changing nothing, when there is no
+// usable checkpoint (none, damaged, or of another scenario or rank count).
+int resume_command(const ResumeOptions& options);
 
 }  // namespace flightsim::launcher

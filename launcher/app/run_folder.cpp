@@ -2,6 +2,8 @@
 #include "run_folder.hpp"
 
 #include <fstream>
+#include <iterator>
+#include <regex>
 #include <stdexcept>
 
 #include "json_writer.hpp"
@@ -52,6 +54,12 @@ void write_summary(const fs::path& dir, const RunSummary& s) {
     cpu.add(name, seconds);
     share.add(name, s.wall_s > 0.0 ? seconds / s.wall_s : 0.0);
   }
+  std::vector<JsonObject> restarts;
+  for (const auto& r : s.restarts) {
+    JsonObject o;
+    o.add("failed_at_step", r.failed_at_step).add("cause", r.cause).add("resumed_from", r.resumed_from);
+    restarts.push_back(o);
+  }
   JsonObject json;
   json.add("scenario", s.scenario)
       .add("run_id", s.run_id)
@@ -62,6 +70,8 @@ void write_summary(const fs::path& dir, const RunSummary& s) {
       .add("ranks", s.ranks)
       .add("cpu_s", cpu)
       .add("cpu_share_of_one_core", share)
+      .add("resumed_from", s.resumed_from)
+      .add("restarts", restarts)
       .add("files", files);
   const fs::path tmp = dir / "summary.json.tmp";
   {
@@ -70,6 +80,14 @@ void write_summary(const fs::path& dir, const RunSummary& s) {
     if (!out) throw std::runtime_error("cannot write " + tmp.string());
   }
   fs::rename(tmp, dir / "summary.json");
+}
+
+std::string summary_run_id(const fs::path& dir) {
+  std::ifstream in(dir / "summary.json");
+  const std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  std::smatch m;
+  static const std::regex run_id("\"run_id\": \"([A-Za-z0-9._-]+)\"");
+  return std::regex_search(text, m, run_id) ? m[1].str() : std::string{};
 }
 
 }  // namespace flightsim::launcher

@@ -26,7 +26,17 @@ struct RunSummary {
   int ranks = 0;
   std::map<std::string, std::vector<std::string>> files;  // by kind, paths relative to the folder
   std::map<std::string, double> cpu_s;  // by process (solver_ranks: mpirun and its ranks)
+  long long resumed_from = -1;     // `flightsim resume`: the checkpoint's step (-1: not resumed)
+  struct Restart {
+    long long failed_at_step = 0;
+    std::string cause;
+    long long resumed_from = -1;   // the checkpoint's step; -1: started again from the beginning
+  };
+  std::vector<Restart> restarts;   // --restarts: each automatic restart after a process died
 };
+
+// The run id summary.json names ("" when it has none): a resumed run keeps its partition.
+[[nodiscard]] std::string summary_run_id(const std::filesystem::path& dir);
 
 // Lists what the folder holds (logs, trajectory, recording, video, ...) by kind.
 [[nodiscard]] std::map<std::string, std::vector<std::string>> list_outputs(const std::filesystem::path& dir);

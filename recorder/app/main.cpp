@@ -66,6 +66,15 @@ int main(int argc, char** argv) {
   record->add_option("--scenario", scenario, "scenario file to store in the recording (provenance)")
       ->check(CLI::ExistingFile);
   record->add_option("--compression", compression, "chunk compression")->check(CLI::IsMember({"zstd", "none"}));
+  fs::path carry_from;
+  long long carry_before = -1;
+  auto* carry = record->add_option("--carry-from", carry_from,
+                                   "a resumed run: start with this recording's messages before --carry-before-step")
+                    ->check(CLI::ExistingFile);
+  record->add_option("--carry-before-step", carry_before, "the step the run resumes at")
+      ->check(CLI::NonNegativeNumber)
+      ->needs(carry);
+  carry->needs(record->get_option("--carry-before-step"));
 
   fs::path file;
   auto* info = app.add_subcommand("info", "topics, types, counts, rates, duration, size, damage");
@@ -123,6 +132,7 @@ int main(int argc, char** argv) {
       if (!scenario.empty()) rec.provenance["scenario"] = read_text(scenario);
       if (rec.partition.rfind("run/", 0) == 0) rec.provenance["run_id"] = rec.partition.substr(4);
       rec.mcap.compression = compression == "none" ? mcap::Compression::none : mcap::Compression::zstd;
+      if (!carry_from.empty()) rec.carry = recorder::CarryOver{carry_from, carry_before};
       return recorder::record_command(rec, duration_s);
     }
     if (info->parsed()) {

@@ -4,6 +4,7 @@ add_library(flightsim_recorder_node STATIC
   bus_player.cpp
   load_generator.cpp
   bus_recorder.cpp
+  carry_over.cpp
   csv_export.cpp
   project_schemas.cpp
   qos_metadata.cpp

@@ -9,6 +9,7 @@
 #include <mutex>
 #include <optional>
 #include <regex>
+#include <set>
 #include <sstream>
 #include <thread>
 #include <vector>
@@ -23,6 +24,8 @@
 #include <spdlog/spdlog.h>
 
 #include "bus/participant.hpp"
+#include "carry_over.hpp"
+#include "util/checkpoint_file.hpp"
 #include "project_schemas.hpp"
 #include "qos_metadata.hpp"
 #include "raw_type.hpp"
@@ -131,6 +134,7 @@ struct BusRecorder::Impl : dds::DomainParticipantListener {
   std::thread writer_thread;
   std::exception_ptr writer_error;
 
+  std::set<std::uint64_t> carried_once_only;  // write thread only, after the constructor
   std::atomic<std::uint64_t> received{0}, written{0}, received_bytes{0};
   bool stopped = false;
 
@@ -142,6 +146,13 @@ struct BusRecorder::Impl : dds::DomainParticipantListener {
                             opt.partition.rfind("run/", 0) == 0 ? opt.partition.substr(4) : "recorder-status",
                             "recorder"}) {
     if (!opt.provenance.empty()) mcap.write_metadata("recorder.provenance", opt.provenance);
+    if (opt.carry) {
+      CarryReport r = carry_over(*opt.carry, mcap, [this](const std::string& type) { return schema_for(type); });
+      spdlog::info("recorder: carried {} messages from {} (before step {}), left {} out{}", r.kept,
+                   opt.carry->from.string(), opt.carry->before_step, r.dropped,
+                   r.damage.empty() ? std::string{} : "; it was cut short: " + r.damage);
+      carried_once_only = std::move(r.once_only);
+    }
 
     auto* factory = dds::DomainParticipantFactory::get_instance();
     dds::DomainParticipantQos pqos;
@@ -367,6 +378,11 @@ struct BusRecorder::Impl : dds::DomainParticipantListener {
       for (Item& item : batch) {
         if (!writer_error) {
           try {
+            // A once-only sample carried from before a resume, published again by the resumed run.
+            if (!carried_once_only.empty() &&
+                carried_once_only.erase(
+                    util::fnv1a64({reinterpret_cast<const char*>(item.bytes.data()), item.bytes.size()})) > 0)
+              continue;
             mcap.write(item.channel, item.sequence, item.log_ns, item.publish_ns, item.bytes);
             written.fetch_add(1, std::memory_order_relaxed);
           } catch (...) {

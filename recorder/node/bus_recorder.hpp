@@ -16,8 +16,10 @@
 #include <filesystem>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 
+#include "carry_over.hpp"
 #include "mcap/mcap_writer.hpp"
 
 namespace flightsim::bus {
@@ -33,6 +35,7 @@ struct RecordOptions {
   std::filesystem::path out;
   mcap::WriterOptions mcap;
   mcap::StringMap provenance;   // written as Metadata "recorder.provenance" (scenario, run id ...)
+  std::optional<CarryOver> carry;  // a resumed run: the old recording's messages before its step first
 };
 
 struct TopicTally {

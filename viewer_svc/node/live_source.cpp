@@ -1,13 +1,16 @@
 // SPDX-License-Identifier: MIT
 #include "viewer_svc/node/live_source.hpp"
 
+#include <algorithm>
 #include <chrono>
+#include <optional>
 #include <thread>
 
 #include <spdlog/spdlog.h>
 
 #include "bus/heartbeat.hpp"
 #include "bus/reader.hpp"
+#include "bus/run_stop.hpp"
 #include "util/stop_flag.hpp"
 
 namespace flightsim::viewer {
@@ -22,6 +25,7 @@ int run_live(ViewerPipeline& pipeline, const LiveOptions& options) {
   bus::Reader<msg::RotorCmd> rotor_cmd(participant);
   bus::Reader<msg::FieldSlice> field(participant);
   bus::Heartbeat heartbeat(participant);
+  bus::StopListener stop(participant);
   const auto started = clock::now();
   auto last_sample = started;
   heartbeat.beat("waiting", -1, "for run_info");
@@ -46,15 +50,17 @@ int run_live(ViewerPipeline& pipeline, const LiveOptions& options) {
       continue;
     }
     const double quiet_s = std::chrono::duration<double>(now - last_sample).count();
-    // The last step's state is in: wait for its fields a moment (they come after it), then end.
-    if (pipeline.have_run_info() && pipeline.last_state_step() >= pipeline.run_steps() && quiet_s > 0.5) {
-      {
-        pipeline.finish();
-        spdlog::info("viewer: run complete at step {}; {} frames drawn, {} dropped, {:.0f} ms per frame", pipeline.last_state_step(),
-                     pipeline.stats().frames_rendered, pipeline.stats().frames_dropped, pipeline.stats().mean_frame_ms);
-        heartbeat.beat("done", pipeline.last_state_step());
-        return 0;
-      }
+    // The last step's state is in (the run's last, or the one it stops at with a checkpoint,
+    // bus/run_stop.hpp): wait for its fields a moment (they come after it), then end.
+    const std::optional<std::int64_t> stop_step = stop.stop_step();
+    const std::int64_t last = stop_step ? std::min(*stop_step, pipeline.run_steps()) : pipeline.run_steps();
+    if (pipeline.have_run_info() && pipeline.last_state_step() >= last && quiet_s > 0.5) {
+      pipeline.finish();
+      spdlog::info("viewer: run {} at step {}; {} frames drawn, {} dropped, {:.0f} ms per frame",
+                   last < pipeline.run_steps() ? "stopped" : "complete", pipeline.last_state_step(),
+                   pipeline.stats().frames_rendered, pipeline.stats().frames_dropped, pipeline.stats().mean_frame_ms);
+      heartbeat.beat("done", pipeline.last_state_step());
+      return 0;
     }
     if (!pipeline.have_run_info() && quiet_s > options.startup_timeout_s && last_sample == started) {
       pipeline.finish();

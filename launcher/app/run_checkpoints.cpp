@@ -1,0 +1,48 @@
+// SPDX-License-Identifier: MIT
+#include "run_checkpoints.hpp"
+
+#include "util/checkpoint_file.hpp"
+
+namespace flightsim::launcher {
+namespace fs = std::filesystem;
+
+CheckpointChoice newest_complete_checkpoint(const fs::path& run_dir, const fs::path& scenario_file, int ranks) {
+  CheckpointChoice choice;
+  const fs::path root = util::checkpoint_root(run_dir);
+  const std::vector<std::int64_t> steps = util::checkpoint_steps(root);
+  if (steps.empty()) {
+    choice.why_none = "no checkpoint in " + root.string() +
+                      " (a run keeps one every run.checkpoint_every_s, and on Ctrl-C or SIGTERM)";
+    return choice;
+  }
+  const std::uint64_t hash = util::file_hash(scenario_file);
+  std::string last_problem;
+  for (const std::int64_t step : steps) {
+    const fs::path dir = util::checkpoint_step_dir(root, step);
+    std::string problem;
+    std::vector<fs::path> parts{dir / "dynamics.ckpt", dir / "control.ckpt"};
+    for (int r = 0; r < ranks; ++r) parts.push_back(dir / ("rank_" + std::to_string(r) + ".ckpt"));
+    try {
+      for (std::size_t i = 0; i < parts.size(); ++i) {
+        if (!fs::exists(parts[i])) throw util::CheckpointError("incomplete: " + parts[i].string() + " is missing");
+        if (i < 2) (void)util::read_service_checkpoint(parts[i], hash, step);
+        else (void)util::read_checksummed(parts[i]);
+      }
+      if (fs::exists(dir / ("rank_" + std::to_string(ranks) + ".ckpt")))
+        throw util::CheckpointError(dir.string() + " was written by more than the scenario's " + std::to_string(ranks) +
+                                    " solver ranks");
+    } catch (const util::CheckpointError& e) {
+      problem = e.what();
+    }
+    if (problem.empty()) {
+      choice.step = step;
+      return choice;
+    }
+    choice.warnings.push_back(problem + "; trying the one before");
+    last_problem = problem;
+  }
+  choice.why_none = "no usable checkpoint in " + root.string() + " (the oldest: " + last_problem + ")";
+  return choice;
+}
+
+}  // namespace flightsim::launcher
