@@ -1,13 +1,40 @@
 // SPDX-License-Identifier: MIT
 #include "run_checkpoints.hpp"
 
+#include <algorithm>
+#include <set>
+
+#include "bus/cdr_step.hpp"
+#include "mcap/mcap_reader.hpp"
 #include "util/checkpoint_file.hpp"
 
 namespace flightsim::launcher {
 namespace fs = std::filesystem;
 
-CheckpointChoice newest_complete_checkpoint(const fs::path& run_dir, const fs::path& scenario_file, int ranks) {
+std::int64_t recording_covers_below(const fs::path& recording) {
+  if (!fs::exists(recording)) return -1;
+  std::int64_t last = -1;
+  try {
+    const mcap::McapReader in(recording, {.tolerate_truncation = true});
+    std::set<std::uint16_t> states;
+    for (const auto& [id, ch] : in.channels()) {
+      const auto type = ch.metadata.find("dds.type_name");
+      if (type != ch.metadata.end() && type->second == "flightsim::msg::dds_::State_") states.insert(id);
+    }
+    in.for_each_message([&](const mcap::MessageView& m) {
+      if (states.contains(m.channel_id)) last = std::max(last, bus::step_of(m.data));
+    });
+    if (in.is_complete() && last >= 0) ++last;
+  } catch (const mcap::McapError&) {
+    return -1;
+  }
+  return last;
+}
+
+CheckpointChoice newest_complete_checkpoint(const fs::path& run_dir, const fs::path& scenario_file, int ranks,
+                                            bool recorded) {
   CheckpointChoice choice;
+  const std::int64_t covered_below = recorded ? recording_covers_below(run_dir / "recording.mcap") : 0;
   const fs::path root = util::checkpoint_root(run_dir);
   const std::vector<std::int64_t> steps = util::checkpoint_steps(root);
   if (steps.empty()) {
@@ -20,6 +47,12 @@ CheckpointChoice newest_complete_checkpoint(const fs::path& run_dir, const fs::p
   for (const std::int64_t step : steps) {
     const fs::path dir = util::checkpoint_step_dir(root, step);
     std::string problem;
+    if (recorded && step >= covered_below) {
+      choice.warnings.push_back("recording.mcap holds every step below " + std::to_string(covered_below) +
+                                " only; the checkpoint of step " + std::to_string(step) + " is passed over");
+      last_problem = "newer than the recording";
+      continue;
+    }
     std::vector<fs::path> parts{dir / "dynamics.ckpt", dir / "control.ckpt"};
     for (int r = 0; r < ranks; ++r) parts.push_back(dir / ("rank_" + std::to_string(r) + ".ckpt"));
     try {

@@ -19,7 +19,17 @@ struct CheckpointChoice {
   std::string why_none;               // when step is -1: what was found instead
 };
 
+// recorded: the run keeps a recording.mcap, whose part of checkpoint K is every message of the
+// steps before K on disk: a newer checkpoint than the recording covers is passed over, so the
+// resumed recording misses no step.
 [[nodiscard]] CheckpointChoice newest_complete_checkpoint(const std::filesystem::path& run_dir,
-                                                          const std::filesystem::path& scenario_file, int ranks);
+                                                          const std::filesystem::path& scenario_file, int ranks,
+                                                          bool recorded = false);
+
+// The first step whose messages a recording may lack (-1: no readable recording). A closed file
+// holds everything through its last state L: L + 1. One cut short by a crash holds every
+// message of the steps before L - 1 (state(L) is published only after forces(L - 1), which
+// follow rotor_cmd(L - 2)), so a checkpoint K is covered when K < L: L.
+[[nodiscard]] std::int64_t recording_covers_below(const std::filesystem::path& recording);
 
 }  // namespace flightsim::launcher

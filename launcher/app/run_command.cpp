@@ -18,6 +18,7 @@
 #include "bus/writer.hpp"
 #include "prepare_mesh.hpp"
 #include "process_group.hpp"
+#include "process_probe.hpp"
 #include "program_lookup.hpp"
 #include "progress.hpp"
 #include "run_checkpoints.hpp"
@@ -98,6 +99,8 @@ ProcessSpec recorder_spec(const scenario::Scenario& s, const std::string& run_id
                    {}};
   if (!carry_from.empty())
     spec.argv.insert(spec.argv.end(), {"--carry-from", carry_from.string(), "--carry-before-step", std::to_string(resume_at)});
+  if (const std::int64_t every = scenario::checkpoint_every_steps(s.run, s.time); every > 0)
+    spec.argv.insert(spec.argv.end(), {"--checkpoint-every-steps", std::to_string(every)});
   return spec;
 }
 
@@ -353,6 +356,18 @@ void finish_video(const Flight& f, const std::vector<std::int64_t>& resumed_at, 
   }
 }
 
+// Before a restart: processes of the failed attempt still alive (MPI ranks whose mpirun was
+// killed live on in a process group of their own) would meet the new ones on the bus.
+void kill_leftovers(const std::string& run_id) {
+  std::vector<pid_t> left = live_processes_with_argument("--run-id", run_id);
+  if (left.empty()) return;
+  say("killing " + std::to_string(left.size()) + " process(es) of the failed attempt still running");
+  for (const pid_t pid : left) ::kill(pid, SIGKILL);
+  const auto deadline = Clock::now() + std::chrono::seconds(5);
+  while (!live_processes_with_argument("--run-id", run_id).empty() && Clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+}
+
 // Flies the run folder from `resume_at` (-1: the start), restarting from its newest complete
 // checkpoint after a process dies while restarts are left; then the video and summary.json.
 int supervise(Flight& f, std::int64_t resume_at, RunSummary summary, StopSignals& stop) {
@@ -368,7 +383,8 @@ int supervise(Flight& f, std::int64_t resume_at, RunSummary summary, StopSignals
     a = fly_attempt(f, resume_at, stop, summary, printer, note);
     viewer_failed = viewer_failed || a.viewer_failed;
     if (a.failure.empty() || !a.restartable || f.restarts <= 0 || stop.requested()) break;
-    const CheckpointChoice choice = newest_complete_checkpoint(f.out, f.out / "scenario.yaml", s.solver.ranks);
+    kill_leftovers(f.run_id);
+    const CheckpointChoice choice = newest_complete_checkpoint(f.out, f.out / "scenario.yaml", s.solver.ranks, f.record);
     for (const std::string& w : choice.warnings) say("warning: " + w);
     --f.restarts;
     const int number = static_cast<int>(summary.restarts.size()) + 1;
@@ -507,7 +523,7 @@ int resume_command(const ResumeOptions& options) {
     say(issue);
     return 2;
   }
-  const CheckpointChoice choice = newest_complete_checkpoint(out, scenario_file, s.solver.ranks);
+  const CheckpointChoice choice = newest_complete_checkpoint(out, scenario_file, s.solver.ranks, s.output.record);
   for (const std::string& w : choice.warnings) say("warning: " + w);
   if (choice.step < 0) {
     say("cannot resume " + out.string() + ": " + choice.why_none);

@@ -9,7 +9,10 @@
 #include <fstream>
 #include <optional>
 #include <string>
+#include <iterator>
 #include <system_error>
+
+#include <unistd.h>
 
 namespace flightsim::launcher {
 namespace {
@@ -65,6 +68,21 @@ std::vector<pid_t> live_group_members(pid_t pgid) {
     if (f && f->pgrp == pgid && runs(f->state)) members.push_back(static_cast<pid_t>(pid));
   }
   return members;
+}
+
+std::vector<pid_t> live_processes_with_argument(const std::string& option, const std::string& value) {
+  std::vector<pid_t> found;
+  const std::string needle = option + '\0' + value + '\0';
+  std::error_code ec;
+  for (const auto& entry : std::filesystem::directory_iterator("/proc", ec)) {
+    const std::string name = entry.path().filename().string();
+    pid_t pid = 0;
+    if (std::from_chars(name.data(), name.data() + name.size(), pid).ec != std::errc{} || pid == ::getpid()) continue;
+    std::ifstream in(entry.path() / "cmdline", std::ios::binary);
+    const std::string cmdline{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+    if (cmdline.find(needle) != std::string::npos && process_alive(pid)) found.push_back(pid);
+  }
+  return found;
 }
 
 }  // namespace flightsim::launcher

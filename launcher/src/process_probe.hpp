@@ -4,6 +4,7 @@
 
 #include <sys/types.h>
 
+#include <string>
 #include <vector>
 
 namespace flightsim::launcher {
@@ -14,5 +15,10 @@ namespace flightsim::launcher {
 
 // Live (non-zombie) members of process group `pgid`.
 [[nodiscard]] std::vector<pid_t> live_group_members(pid_t pgid);
+
+// Live processes (not this one) whose command line holds `option` followed by `value` as two
+// arguments, e.g. "--run-id" and a run's id: the run's processes wherever they went (MPI ranks
+// left behind by a killed mpirun are in a process group of their own).
+[[nodiscard]] std::vector<pid_t> live_processes_with_argument(const std::string& option, const std::string& value);
 
 }  // namespace flightsim::launcher

@@ -75,6 +75,9 @@ int main(int argc, char** argv) {
       ->check(CLI::NonNegativeNumber)
       ->needs(carry);
   carry->needs(record->get_option("--carry-before-step"));
+  record->add_option("--checkpoint-every-steps", rec.checkpoint_every_steps,
+                     "the run's checkpoint interval: the recording reaches the disk a step after each checkpoint")
+      ->check(CLI::NonNegativeNumber);
 
   fs::path file;
   auto* info = app.add_subcommand("info", "topics, types, counts, rates, duration, size, damage");

@@ -24,6 +24,7 @@
 #include <spdlog/spdlog.h>
 
 #include "bus/participant.hpp"
+#include "bus/cdr_step.hpp"
 #include "carry_over.hpp"
 #include "util/checkpoint_file.hpp"
 #include "project_schemas.hpp"
@@ -134,7 +135,8 @@ struct BusRecorder::Impl : dds::DomainParticipantListener {
   std::thread writer_thread;
   std::exception_ptr writer_error;
 
-  std::set<std::uint64_t> carried_once_only;  // write thread only, after the constructor
+  std::set<std::uint64_t> carried_once_only;
+  std::atomic<std::uint16_t> state_channel{0};  // the flightsim state topic's, once it is recorded  // write thread only, after the constructor
   std::atomic<std::uint64_t> received{0}, written{0}, received_bytes{0};
   bool stopped = false;
 
@@ -254,6 +256,7 @@ struct BusRecorder::Impl : dds::DomainParticipantListener {
       if (cit == channel_ids.end()) {
         const std::uint16_t schema = schema_for(d.qos.dds_type_name);
         cit = channel_ids.emplace(ckey, mcap.add_channel(d.topic, "cdr", schema, channel_metadata(d.qos))).first;
+        if (d.qos.dds_type_name == "flightsim::msg::dds_::State_") state_channel = cit->second;
         spdlog::info("recording {} ({}, {}, {}, partition '{}')", d.topic, d.qos.dds_type_name,
                      d.qos.reliable ? "reliable" : "best effort", d.qos.transient_local ? "transient local" : "volatile",
                      d.qos.partition);
@@ -385,6 +388,11 @@ struct BusRecorder::Impl : dds::DomainParticipantListener {
               continue;
             mcap.write(item.channel, item.sequence, item.log_ns, item.publish_ns, item.bytes);
             written.fetch_add(1, std::memory_order_relaxed);
+            // By state(K + 1) every message of the steps before checkpoint K has come (forces(K)
+            // and rotor_cmd(K - 1) precede it in the step protocol): they reach the disk now.
+            if (opt.checkpoint_every_steps > 0 && item.channel == state_channel.load() &&
+                bus::step_of(item.bytes) % opt.checkpoint_every_steps == 1)
+              mcap.end_chunk();
           } catch (...) {
             writer_error = std::current_exception();  // e.g. disk full: reported by stop()
           }

@@ -36,6 +36,9 @@ struct RecordOptions {
   mcap::WriterOptions mcap;
   mcap::StringMap provenance;   // written as Metadata "recorder.provenance" (scenario, run id ...)
   std::optional<CarryOver> carry;  // a resumed run: the old recording's messages before its step first
+  // The run's checkpoint interval in steps (0: none): on the state of each step after a
+  // checkpoint's, what is buffered goes to disk, so a crash keeps every message before it.
+  std::int64_t checkpoint_every_steps = 0;
 };
 
 struct TopicTally {

@@ -4,25 +4,16 @@
 #include <cstring>
 #include <limits>
 #include <map>
+#include <set>
 
+#include "bus/cdr_step.hpp"
 #include "mcap/mcap_reader.hpp"
 #include "util/checkpoint_file.hpp"
 
 namespace flightsim::recorder {
 
-bool has_step_field(const std::string& t) {
-  for (const char* name : {"State_", "Forces_", "RotorCmd_", "FieldSlice_", "Event_"})
-    if (t == std::string("flightsim::msg::dds_::") + name) return true;
-  return false;
-}
-
-std::int64_t step_of(std::span<const std::uint8_t> cdr) {
-  if (cdr.size() < 12) return std::numeric_limits<std::int64_t>::max();  // not a sample: after every step
-  std::uint64_t raw = 0;
-  std::memcpy(&raw, cdr.data() + 4, 8);
-  if (cdr[1] == 0x00) raw = __builtin_bswap64(raw);  // big-endian CDR
-  return static_cast<std::int64_t>(raw);
-}
+using bus::has_step_field;
+using bus::step_of;
 
 CarryReport carry_over(const CarryOver& c, mcap::McapWriter& out,
                        const std::function<std::uint16_t(const std::string&)>& schema_for) {
@@ -47,16 +38,20 @@ CarryReport carry_over(const CarryOver& c, mcap::McapWriter& out,
   in.for_each_message([&](const mcap::MessageView& m) {
     if (routes[m.channel_id].stepped && step_of(m.data) >= c.before_step) cut_ns = std::min(cut_ns, m.log_time_ns);
   });
+  // A sample recorded twice is carried once (seen after a killed mpirun: its ranks lived on,
+  // and their transient-local forces writers handed their history to the next attempt's readers).
+  std::set<std::pair<std::uint16_t, std::uint64_t>> seen;
   in.for_each_message([&](const mcap::MessageView& m) {
     const Route& r = routes[m.channel_id];
-    const bool keep = r.stepped ? step_of(m.data) < c.before_step : m.log_time_ns < cut_ns;
+    const std::uint64_t hash = util::fnv1a64({reinterpret_cast<const char*>(m.data.data()), m.data.size()});
+    const bool keep = r.stepped ? step_of(m.data) < c.before_step && seen.emplace(r.id, hash).second
+                                : m.log_time_ns < cut_ns;
     if (!keep) {
       ++report.dropped;
       return;
     }
     out.write(r.id, m.sequence, m.log_time_ns, m.publish_time_ns, m.data);
-    if (r.once_only)
-      report.once_only.insert(util::fnv1a64({reinterpret_cast<const char*>(m.data.data()), m.data.size()}));
+    if (r.once_only) report.once_only.insert(hash);
     ++report.kept;
   }, mcap::ReadOrder::log_time);
   return report;

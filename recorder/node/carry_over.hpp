@@ -6,7 +6,8 @@
 // their first field is the step) are kept below that step; the others (status, run_info,
 // surface_mesh) up to the first message of that step. The old file may be cut short (the crash
 // that made the resume necessary): it is read up to its last whole chunk. Channels are added
-// with the metadata the live recorder gives them, so the resumed run's messages join them.
+// with the metadata the live recorder gives them, so the resumed run's messages join them. A
+// lock-step sample recorded twice (the same bytes) is carried once.
 #include <cstdint>
 #include <filesystem>
 #include <functional>
@@ -34,9 +35,5 @@ struct CarryReport {
 // not MCAP at all.
 CarryReport carry_over(const CarryOver& c, mcap::McapWriter& out,
                        const std::function<std::uint16_t(const std::string&)>& schema_for);
-
-// The step of a lock-step sample (its first field, after the CDR header), when its type has one.
-[[nodiscard]] bool has_step_field(const std::string& dds_type_name);
-[[nodiscard]] std::int64_t step_of(std::span<const std::uint8_t> cdr);
 
 }  // namespace flightsim::recorder

@@ -100,13 +100,25 @@ TEST_P(KillOneProcess, LauncherStopsTheRestAndNamesIt) {
   EXPECT_NE(summary.find("\"outcome\": \"failed: "), std::string::npos) << summary;
 }
 
+// Ctrl-C stops the run at its next step with a checkpoint (test_restarts.cpp resumes one).
 TEST(Faults, CtrlCStopsEverythingWithStatus130) {
   const Started s = start_and_wait_for_steps("ctrl-c");
   ASSERT_GE(trajectory_lines(s.out), 50u) << read_file(s.launcher.output);
   ASSERT_EQ(kill(s.launcher.pid, SIGINT), 0);
   EXPECT_EQ(testing::wait_launcher(s.launcher, 15s), 130) << read_file(s.launcher.output);
   EXPECT_TRUE(testing::wait_gone(s.run_id, 5s).empty());
-  EXPECT_NE(read_file(s.out / "summary.json").find("interrupted"), std::string::npos);
+  EXPECT_NE(read_file(s.out / "summary.json").find("\"outcome\": \"stopped at step "), std::string::npos)
+      << read_file(s.out / "summary.json");
+}
+
+// A second Ctrl-C does not wait for the checkpoint.
+TEST(Faults, ASecondCtrlCStopsAtOnce) {
+  const Started s = start_and_wait_for_steps("ctrl-c-twice");
+  ASSERT_GE(trajectory_lines(s.out), 50u) << read_file(s.launcher.output);
+  ASSERT_EQ(kill(s.launcher.pid, SIGINT), 0);
+  ASSERT_EQ(kill(s.launcher.pid, SIGINT), 0);
+  EXPECT_EQ(testing::wait_launcher(s.launcher, 15s), 130) << read_file(s.launcher.output);
+  EXPECT_TRUE(testing::wait_gone(s.run_id, 5s).empty());
 }
 
 TEST(Faults, KillingTheLauncherLeavesNothingBehind) {

@@ -115,6 +115,13 @@ void McapWriter::write(std::uint16_t channel_id, std::uint32_t sequence, std::ui
   if (chunk_.size() >= options_.chunk_size) flush_chunk();
 }
 
+void McapWriter::end_chunk() {
+  const std::lock_guard lock(mutex_);
+  require_open();
+  flush_chunk();
+  if (std::fflush(file_) != 0) throw McapError("cannot write " + path_.string() + ": " + std::strerror(errno));
+}
+
 void McapWriter::flush_chunk() {
   if (chunk_.empty()) return;
   const std::string compression = options_.compression == Compression::zstd ? "zstd" : "";

@@ -47,6 +47,9 @@ class McapWriter {
   // O(data.size()); safe to call from several threads at once.
   void write(std::uint16_t channel_id, std::uint32_t sequence, std::uint64_t log_time_ns,
              std::uint64_t publish_time_ns, std::span<const std::uint8_t> data);
+  // Writes the messages buffered so far as a chunk and hands the file to the OS, so that a crash
+  // of this process from now on keeps them (a recording's checkpoint).
+  void end_chunk();
   // A Metadata record (provenance: scenario, resolved config, git revision ...), written at once.
   void write_metadata(std::string_view name, const StringMap& entries);
   // Writes the last chunk, Data End, summary, Summary Offsets, Footer and magic; idempotent.
