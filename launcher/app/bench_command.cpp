@@ -15,6 +15,7 @@
 #include "json_writer.hpp"
 #include "program_lookup.hpp"
 #include "run_command.hpp"
+#include "util/checkpoint_file.hpp"
 #include "util/process_options.hpp"
 
 namespace flightsim::launcher {
@@ -116,6 +117,15 @@ int bench_flight(bool quick) {
   const double solver = json_number(timing, "solver_s_per_step"), sources = json_number(timing, "sources_s_per_step"),
                bus = json_number(timing, "bus_wait_s_per_step"), ranks_wait = json_number(timing, "rank_wait_s_per_step");
   const double step = solver + sources + bus + ranks_wait;
+  // The run's default checkpoints (run.checkpoint_every_s not given: ten per flight): their
+  // size per cell (every rank's file of the newest) and their share of the flight's step time.
+  const double cells = json_number(timing, "cells");
+  double checkpoint_bytes = 0.0;
+  if (const auto steps_kept = util::checkpoint_steps(util::checkpoint_root(out)); !steps_kept.empty()) {
+    for (const auto& e : fs::directory_iterator(util::checkpoint_step_dir(util::checkpoint_root(out), steps_kept.front())))
+      if (e.path().filename().string().starts_with("rank_")) checkpoint_bytes += static_cast<double>(fs::file_size(e.path()));
+  }
+  const double checkpoint_per_step = json_number(timing, "checkpoint_s_per_step");
   JsonObject figures;
   figures.add("benchmark", "flight")
       .add("scenario", scenario.string())
@@ -132,7 +142,11 @@ int bench_flight(bool quick) {
       .add("solver_share", step > 0 ? solver / step : 0.0)
       .add("sources_share", step > 0 ? sources / step : 0.0)
       .add("bus_wait_share", step > 0 ? bus / step : 0.0)
-      .add("rank_wait_share", step > 0 ? ranks_wait / step : 0.0);
+      .add("rank_wait_share", step > 0 ? ranks_wait / step : 0.0)
+      .add("checkpoints", static_cast<long long>(json_number(timing, "checkpoints")))
+      .add("checkpoint_bytes_per_cell", cells > 0 ? checkpoint_bytes / cells : 0.0)
+      .add("checkpoint_write_s", json_number(timing, "checkpoint_write_s"))
+      .add("checkpoint_overhead_share", step > 0 ? checkpoint_per_step / (step + checkpoint_per_step) : 0.0);
   std::printf("%s\n", figures.str().c_str());
   fs::remove_all(out);
   return 0;

@@ -34,6 +34,7 @@ std::map<std::string, std::vector<std::string>> list_outputs(const fs::path& dir
     const std::string ext = rel.extension().string();
     std::string kind = "other";
     if (rel.begin()->string() == "logs") kind = "logs";
+    else if (rel.begin()->string() == "checkpoints") kind = "checkpoints";
     else if (ext == ".mcap") kind = "recording";
     else if (ext == ".mp4" || ext == ".mkv" || ext == ".avi") kind = "video";
     else if (ext == ".vtu" || ext == ".pvtu" || ext == ".pvd") kind = "flow";

@@ -74,7 +74,9 @@ void FlowFlight::resume(const BodyState& at) {
   solver.set_pose(pose);
   make_rotor_model(pose);
   std::vector<double> state;
+  const auto read_from = Clock::now();
   t_ = run_.read_checkpoint(dir, &state);
+  const double read_s = std::chrono::duration<double>(Clock::now() - read_from).count();
   // The solver counts substeps; the time and the pose say whether this is the state resumed at.
   if (t_ != setup_.scales.time_to_nondim(at.time_s) || solver.pose().translation != pose.translation)
     throw CheckpointError("checkpoint " + dir.string() + " holds t = " + std::to_string(setup_.scales.time_to_si(t_)) +
@@ -86,7 +88,9 @@ void FlowFlight::resume(const BodyState& at) {
   first_command_ = false;
   if (writes_rotor_loads()) util::cut_step_csv(setup_.rotor_loads_csv, at.step);
   open_outputs(RotorLoadsCsv::Mode::append);
-  if (rank_ == 0) spdlog::info("resumed from {} (step {}, t = {:.6g} s)", dir.string(), at.step, at.time_s);
+  if (rank_ == 0)
+    spdlog::info("resumed from {} (step {}, t = {:.6g} s), read and applied in {:.3f} s", dir.string(), at.step, at.time_s,
+                 read_s);
 }
 
 void FlowFlight::make_rotor_model(const RigidPose& pose) {
@@ -172,12 +176,15 @@ void FlowFlight::stepped(const BodyState& now) {
 
 void FlowFlight::checkpoint(const BodyState& now) {
   if (setup_.checkpoint_dir.empty()) return;
+  auto clock = Clock::now();
   const std::int64_t step = now.step;
   std::vector<double> state;
   StateWriter out{state};
   rotors_->save_state(out);
   run_.write_checkpoint(checkpoint_step_dir(setup_.checkpoint_dir, step), t_, state);  // all ranks have written after it
   if (rank_ == 0) prune_checkpoints(setup_.checkpoint_dir, 2);
+  add(timing_.checkpoint_s, clock);
+  ++timing_.checkpoints;
 }
 
 void FlowFlight::finish(double bus_wait_s_per_step) {
@@ -195,7 +202,10 @@ void FlowFlight::finish(double bus_wait_s_per_step) {
       << ", \"inner_iterations_per_step\": " << inner << ", \"solver_s_per_step\": " << per_step(t.solver_s)
       << ", \"sources_s_per_step\": " << per_step(t.sources_s) << ", \"bus_wait_s_per_step\": " << bus_wait_s_per_step
       << ", \"rank_wait_s_per_step\": " << per_step(t.imbalance_s)
-      << ", \"field_sampling_s_per_step\": " << per_step(t.field_s) << "}\n";
+      << ", \"field_sampling_s_per_step\": " << per_step(t.field_s)
+      << ", \"checkpoints\": " << t.checkpoints << ", \"checkpoint_s_per_step\": " << per_step(t.checkpoint_s)
+      << ", \"checkpoint_write_s\": " << (t.checkpoints ? t.checkpoint_s / static_cast<double>(t.checkpoints) : 0.0)
+      << "}\n";
 }
 
 }  // namespace flightsim::solver

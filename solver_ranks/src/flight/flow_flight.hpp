@@ -71,8 +71,8 @@ class FlowFlight final : public FlightModel {
  private:
   // Where a rank's step time goes (DESIGN §6: the flight benchmark reports the split).
   struct Timing {
-    double solver_s = 0.0, sources_s = 0.0, imbalance_s = 0.0, field_s = 0.0;
-    long steps = 0, inner_iterations = 0;
+    double solver_s = 0.0, sources_s = 0.0, imbalance_s = 0.0, field_s = 0.0, checkpoint_s = 0.0;
+    long steps = 0, inner_iterations = 0, checkpoints = 0;
   };
 
   void make_rotor_model(const RigidPose& pose);
