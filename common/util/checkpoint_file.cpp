@@ -22,13 +22,17 @@ struct PartHeader {
   std::uint64_t n_values;
 };
 
-std::vector<char> read_all(const std::filesystem::path& file, const char* what) {
-  std::ifstream f(file, std::ios::binary);
-  if (!f) throw CheckpointError(std::string(what) + " " + file.string() + " is missing or unreadable");
-  return {std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>()};
-}
-
 }  // namespace
+
+std::vector<char> read_file_bytes(const std::filesystem::path& file, const char* what) {
+  std::ifstream f(file, std::ios::binary | std::ios::ate);
+  if (!f) throw CheckpointError(std::string(what) + " " + file.string() + " is missing or unreadable");
+  std::vector<char> bytes(static_cast<std::size_t>(f.tellg()));
+  f.seekg(0);
+  if (!f.read(bytes.data(), static_cast<std::streamsize>(bytes.size())))
+    throw CheckpointError(std::string(what) + " " + file.string() + " could not be read whole");
+  return bytes;
+}
 
 std::uint64_t fnv1a64(std::span<const char> bytes) noexcept {
   std::uint64_t h = 0xcbf29ce484222325ull;
@@ -84,7 +88,7 @@ void write_checksummed(const std::filesystem::path& file, std::vector<char> byte
 }
 
 std::vector<char> read_checksummed(const std::filesystem::path& file) {
-  std::vector<char> buf = read_all(file, "checkpoint");
+  std::vector<char> buf = read_file_bytes(file, "checkpoint");
   if (buf.size() < 8) throw CheckpointError("checkpoint " + file.string() + " is truncated (" + std::to_string(buf.size()) + " bytes)");
   std::uint64_t sum = 0;
   std::memcpy(&sum, buf.data() + buf.size() - 8, 8);
@@ -122,6 +126,6 @@ ServiceCheckpoint read_service_checkpoint(const std::filesystem::path& file, std
   return c;
 }
 
-std::uint64_t file_hash(const std::filesystem::path& file) { return fnv1a64(read_all(file, "scenario")); }
+std::uint64_t file_hash(const std::filesystem::path& file) { return fnv1a64(read_file_bytes(file, "scenario")); }
 
 }  // namespace flightsim::util

@@ -50,6 +50,10 @@ void write_service_checkpoint(const std::filesystem::path& file, const ServiceCh
 [[nodiscard]] ServiceCheckpoint read_service_checkpoint(const std::filesystem::path& file, std::uint64_t scenario_hash,
                                                         std::int64_t step);
 
+// A whole file (one read). Throws CheckpointError naming it (`what`: "checkpoint", ...) when
+// it is missing or unreadable.
+[[nodiscard]] std::vector<char> read_file_bytes(const std::filesystem::path& file, const char* what);
+
 // FNV-1a of a file's bytes (the resolved scenario every process of a run reads). Throws
 // CheckpointError when it cannot be read.
 [[nodiscard]] std::uint64_t file_hash(const std::filesystem::path& file);

@@ -5,6 +5,7 @@
 // cell. Progress on stderr, one JSON line last on stdout. CPU time per rank is the clock: the
 // machine is shared, and time spent waiting in MPI is CPU time too, so it counts against
 // parallel efficiency.
+#include "io/checkpoint.hpp"
 #include "kuhn_box.hpp"
 #include "mesh/gmsh_reader.hpp"
 #include "mesh/mesh_builder.hpp"
@@ -78,6 +79,29 @@ struct Timing {
   double cpu = 0, wall = 0, updates = 0, rss = 0;
 };
 
+// One rank's checkpoint of the solver's state (io/checkpoint.hpp): written, then read back and
+// checked, in a temporary folder (the page cache warm, as a flight's own checkpoints find it).
+struct CheckpointTiming {
+  double bytes = 0, write_s = 0, read_s = 0;
+};
+
+CheckpointTiming time_checkpoint(const fs::FlowSolver& s, const fs::Mesh& mesh) {
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("flightsim-solver-bench-" + std::to_string(getpid()));
+  const fs::CheckpointIdentity id{.mesh_fingerprint = mesh.n_cells(), .partition_hash = 0, .ranks = 1, .rank = 0};
+  CheckpointTiming t;
+  const double w0 = wall_s();
+  fs::write_checkpoint(dir, id, s, 0.0);
+  t.write_s = wall_s() - w0;
+  t.bytes = static_cast<double>(std::filesystem::file_size(fs::checkpoint_file(dir, 0)));
+  const double r0 = wall_s();
+  const fs::CheckpointData d = fs::load_checkpoint(dir, id, mesh);
+  t.read_s = wall_s() - r0;
+  if (d.q.c[0].empty()) throw std::runtime_error("the checkpoint read back holds no flow");
+  std::filesystem::remove_all(dir);
+  return t;
+}
+
 Timing time_solver(fs::FlowSolver& s, const Options& o, std::uint64_t cells) {
   s.set_pose({});
   s.set_state(initial);
@@ -143,6 +167,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "solver_bench: building the mesh (%s)\n", o.mesh.empty() ? "Kuhn box" : o.mesh.c_str());
     const double rss0 = rss_bytes();
     Timing one;
+    CheckpointTiming checkpoint;
     std::uint64_t cells = 0;
     {
       const fs::Mesh mesh = make_mesh(o);
@@ -153,6 +178,7 @@ int main(int argc, char** argv) {
                    static_cast<unsigned long long>(cells), o.steps, o.inner);
       one = time_solver(s, o, cells);
       one.rss = rss_bytes() - rss0;
+      checkpoint = time_checkpoint(s, mesh);
     }
     const double rate1 = one.updates / one.cpu;
     std::fprintf(stderr, "solver_bench: 1 rank %.3g updates/s (cpu %.2f s, wall %.2f s); 2 ranks next\n", rate1, one.cpu,
@@ -182,9 +208,11 @@ int main(int argc, char** argv) {
         "{\"cells\": %llu, \"ranks_tested\": [1, 2], \"updates_per_s_per_core_1rank\": %.4g, "
         "\"updates_per_s_per_core_2rank\": %.4g, \"parallel_efficiency_2rank\": %.4f, \"bytes_per_cell\": %.0f, "
         "\"bytes_per_owned_cell_2rank\": %.0f, \"wall_s_1rank\": %.3f, \"wall_s_2rank\": %.3f, "
-        "\"speedup_wall_2rank\": %.3f, \"load_average\": %.2f, \"mesh\": \"%s\"}\n",
+        "\"speedup_wall_2rank\": %.3f, \"checkpoint_bytes_per_cell\": %.1f, \"checkpoint_write_s\": %.4f, "
+        "\"checkpoint_read_s\": %.4f, \"load_average\": %.2f, \"mesh\": \"%s\"}\n",
         static_cast<unsigned long long>(cells), rate1, rate2, rate2 / rate1, one.rss / static_cast<double>(cells),
-        per_cell2, one.wall, wall2, one.wall / wall2, load_average(), o.mesh.empty() ? "kuhn_box" : o.mesh.c_str());
+        per_cell2, one.wall, wall2, one.wall / wall2, checkpoint.bytes / static_cast<double>(cells), checkpoint.write_s,
+        checkpoint.read_s, load_average(), o.mesh.empty() ? "kuhn_box" : o.mesh.c_str());
     return 0;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "solver_bench: %s\n", e.what());

@@ -88,13 +88,12 @@ void write_checkpoint(const std::filesystem::path& dir, const CheckpointIdentity
 
 CheckpointData load_checkpoint(const std::filesystem::path& dir, const CheckpointIdentity& id, const Mesh& m) {
   const std::filesystem::path file = checkpoint_file(dir, id.rank);
-  std::ifstream f(file, std::ios::binary);
-  if (!f) {
+  if (!std::filesystem::exists(file)) {
     throw CheckpointError("no checkpoint for rank " + std::to_string(id.rank) + " in " + dir.string() + " (" +
                           file.filename().string() + " missing: was it written by fewer than " +
                           std::to_string(id.ranks) + " ranks?)");
   }
-  const std::vector<char> buf{std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>()};
+  const std::vector<char> buf = util::read_file_bytes(file, "checkpoint");
   Header h{};
   Cursor in{buf};
   if (!in.get(&h, sizeof h) || h.magic != magic) throw CheckpointError(file.string() + " is not a flightsim checkpoint (version 02)");
