@@ -8,7 +8,7 @@ if(TARGET flightsim::meshgen)
   target_compile_definitions(flightsim_launcher_mesh PRIVATE FLIGHTSIM_HAVE_MESHGEN)
 endif()
 
-add_library(flightsim_launcher_app STATIC run_command.cpp run_checkpoints.cpp run_folder.cpp progress.cpp bench_command.cpp
+add_library(flightsim_launcher_app STATIC run_command.cpp run_checkpoints.cpp run_folder.cpp run_supervisor.cpp progress.cpp bench_command.cpp
             study_command.cpp study_plan.cpp)
 target_include_directories(flightsim_launcher_app PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(flightsim_launcher_app PUBLIC flightsim::launcher_core flightsim::bus flightsim::scenario

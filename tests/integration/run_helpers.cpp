@@ -8,6 +8,7 @@
 #include <unistd.h>
 
 #include <atomic>
+#include <cstdio>
 #include <fstream>
 #include <sstream>
 #include <thread>
@@ -89,6 +90,34 @@ std::string read_file(const fs::path& file) {
   std::stringstream text;
   text << in.rdbuf();
   return text.str();
+}
+
+std::size_t line_count(const fs::path& file) {
+  std::ifstream in(file);
+  std::size_t n = 0;
+  std::string line;
+  while (std::getline(in, line)) ++n;
+  return n;
+}
+
+std::string command_output(const std::string& command) {
+  std::string out;
+  if (FILE* pipe = popen(command.c_str(), "r")) {
+    char buffer[512];
+    while (fgets(buffer, sizeof buffer, pipe) != nullptr) out += buffer;
+    out += "\nexit " + std::to_string(WEXITSTATUS(pclose(pipe)));
+  }
+  return out;
+}
+
+pid_t find_run_process(const std::string& run_id, const std::string& program) {
+  for (const pid_t pid : processes_with(run_id)) {
+    const std::string cmdline = read_file("/proc/" + std::to_string(pid) + "/cmdline");
+    const std::string name = fs::path(cmdline.substr(0, cmdline.find('\0'))).filename().string();
+    const bool mpi_alias = program == "mpirun" && (name == "mpiexec" || name == "orterun");
+    if (name == program || mpi_alias) return pid;
+  }
+  return 0;
 }
 
 std::string unique_run_id(const std::string& prefix) {

@@ -34,6 +34,16 @@ std::vector<pid_t> wait_gone(const std::string& needle, std::chrono::millisecond
 
 std::string read_file(const std::filesystem::path& file);
 
+// Lines of a text file (0 when it is missing): a growing trajectory.csv says the run steps.
+std::size_t line_count(const std::filesystem::path& file);
+
+// What a shell command prints on stdout, then "\nexit <status>".
+std::string command_output(const std::string& command);
+
+// The live process of run `run_id` whose program is `program` (mpirun also under its other
+// names, mpiexec and orterun); 0 if none.
+pid_t find_run_process(const std::string& run_id, const std::string& program);
+
 // A run id unique to this test process and call.
 std::string unique_run_id(const std::string& prefix);
 

@@ -21,35 +21,7 @@ using testing::read_file;
 const fs::path long_scenario = fs::path(FLIGHTSIM_TEST_DIR) / "loop_long.yaml";
 
 // Lines of the trajectory so far: the run is really stepping once this grows.
-std::size_t trajectory_lines(const fs::path& out) {
-  std::ifstream in(out / "trajectory.csv");
-  std::size_t n = 0;
-  std::string line;
-  while (std::getline(in, line)) ++n;
-  return n;
-}
-
-std::string read_file_of_command(const std::string& command) {
-  std::string out;
-  if (FILE* pipe = popen(command.c_str(), "r")) {
-    char buffer[256];
-    while (fgets(buffer, sizeof buffer, pipe) != nullptr) out += buffer;
-    pclose(pipe);
-  }
-  return out;
-}
-
-pid_t find_process(const std::string& run_id, const std::string& program) {
-  for (const pid_t pid : testing::processes_with(run_id)) {
-    const std::string cmdline = read_file("/proc/" + std::to_string(pid) + "/cmdline");
-    const std::string argv0 = cmdline.substr(0, cmdline.find('\0'));
-    const std::string name = fs::path(argv0).filename().string();
-    // mpirun is installed under several names (mpirun, mpiexec, orterun).
-    const bool mpi_alias = program == "mpirun" && (name == "mpiexec" || name == "orterun");
-    if (name == program || mpi_alias) return pid;
-  }
-  return 0;
-}
+std::size_t trajectory_lines(const fs::path& out) { return testing::line_count(out / "trajectory.csv"); }
 
 struct Started {
   testing::LauncherRun launcher;
@@ -85,7 +57,7 @@ TEST_P(KillOneProcess, LauncherStopsTheRestAndNamesIt) {
   const scenario::Scenario sc = scenario::load_scenario(long_scenario);
   const Started s = start_and_wait_for_steps("kill-" + program);
   ASSERT_GE(trajectory_lines(s.out), 50u) << read_file(s.launcher.output);
-  const pid_t victim = find_process(s.run_id, program);
+  const pid_t victim = testing::find_run_process(s.run_id, program);
   ASSERT_NE(victim, 0) << "no " << program << " process of run " << s.run_id;
   ASSERT_EQ(kill(victim, SIGKILL), 0);
 
@@ -143,7 +115,7 @@ TEST(Faults, KilledViewerLeavesTheFlightRunningAndTheVideoIsDrawnAgain) {
   pid_t viewer = 0;
   while ((trajectory_lines(out) < 200 || viewer == 0) && testing::launcher_running(launcher) &&
          std::chrono::steady_clock::now() < deadline) {
-    viewer = find_process(run_id, "viewer_svc");
+    viewer = testing::find_run_process(run_id, "viewer_svc");
     std::this_thread::sleep_for(20ms);
   }
   ASSERT_NE(viewer, 0) << read_file(launcher.output);
@@ -157,7 +129,7 @@ TEST(Faults, KilledViewerLeavesTheFlightRunningAndTheVideoIsDrawnAgain) {
   EXPECT_EQ(trajectory_lines(out), static_cast<std::size_t>(sc.time.steps) + 2) << "header + steps 0..N";
   EXPECT_NE(read_file(out / "summary.json").find("\"outcome\": \"completed\""), std::string::npos);
   // Frames every 1 / (fps dt) = 4 steps of state: steps 0, 4, ..., 1500.
-  const std::string probe = read_file_of_command("ffprobe -v error -count_frames -select_streams v:0 -show_entries "
+  const std::string probe = testing::command_output("ffprobe -v error -count_frames -select_streams v:0 -show_entries "
                                                  "stream=codec_name,nb_read_frames -of default=nw=1 " + (out / "flight.mp4").string());
   EXPECT_NE(probe.find("codec_name=h264"), std::string::npos) << probe;
   EXPECT_NE(probe.find("nb_read_frames=376"), std::string::npos) << probe;

@@ -27,23 +27,8 @@ using testing::read_file;
 
 const fs::path mission = fs::path(FLIGHTSIM_TEST_DIR) / "restart_mission.yaml";
 
-std::size_t lines(const fs::path& file) {
-  std::ifstream in(file);
-  std::size_t n = 0;
-  std::string line;
-  while (std::getline(in, line)) ++n;
-  return n;
-}
-
-std::string command_output(const std::string& command) {
-  std::string out;
-  if (FILE* pipe = popen(command.c_str(), "r")) {
-    char buffer[512];
-    while (fgets(buffer, sizeof buffer, pipe) != nullptr) out += buffer;
-    out += "\nexit " + std::to_string(WEXITSTATUS(pclose(pipe)));
-  }
-  return out;
-}
+using testing::command_output;
+std::size_t lines(const fs::path& file) { return testing::line_count(file); }
 
 std::string flightsim(const std::string& args) {
   return command_output(std::string(FLIGHTSIM_BIN_DIR) + "/flightsim " + args + " 2>&1");
@@ -55,16 +40,6 @@ long topic_messages(const fs::path& recording, const std::string& topic) {
   std::smatch m;
   if (!std::regex_search(info, m, std::regex("rt/flightsim/" + topic + "\\s+\\S+\\s+(\\d+)"))) return -1;
   return std::stol(m[1].str());
-}
-
-pid_t find_process(const std::string& run_id, const std::string& program) {
-  for (const pid_t pid : testing::processes_with(run_id)) {
-    const std::string cmdline = read_file("/proc/" + std::to_string(pid) + "/cmdline");
-    const std::string name = fs::path(cmdline.substr(0, cmdline.find('\0'))).filename().string();
-    const bool mpi_alias = program == "mpirun" && (name == "mpiexec" || name == "orterun");
-    if (name == program || mpi_alias) return pid;
-  }
-  return 0;
 }
 
 class Restarts : public ::testing::Test {
@@ -109,7 +84,7 @@ TEST_P(KillAndRestart, TheRunGoesOnFromItsCheckpointToTheSameFlight) {
   while (lines(out / "trajectory.csv") < kill_after && testing::launcher_running(run) &&
          std::chrono::steady_clock::now() < deadline)
     std::this_thread::sleep_for(5ms);
-  const pid_t victim = find_process(run_id, program);
+  const pid_t victim = testing::find_run_process(run_id, program);
   ASSERT_NE(victim, 0) << "no " << program << " of run " << run_id << "\n" << read_file(run.output);
   ASSERT_EQ(kill(victim, SIGKILL), 0);
   const int code = testing::wait_launcher(run, 120s);
