@@ -26,6 +26,8 @@ class ControlCsv {
   // append: a resumed flight's, the file cut back to its checkpoint (the header is there).
   ControlCsv(const std::filesystem::path& path, bool append);
   void close() { out_.close(); }
+  // To the OS: the rows before a checkpoint must outlive a crash of this process (resume cuts back to them).
+  void flush() { out_.flush(); }
   // The header comes from the first row's channels (the same every step).
   void write(const VehicleState& s, const ControlOutput& out, const std::optional<MeasuredLoad>& load);
 

@@ -198,6 +198,7 @@ int run_closed_loop(const scenario::Scenario& s, const NodeOptions& options) {
     const msg::State state = states.wait(n, timeouts.for_step(n)).front();
     const bool stopping = stop.stops_at(n);
     checkpoints.at_step(n, state.time_s(), stopping, [&] {
+      if (csv) csv->flush();
       std::vector<double> values;
       util::StateWriter out{values};
       controller.save_state(out);

@@ -87,6 +87,8 @@ class TrajectoryFile {
     out_ << "step,time_s,x_m,y_m,z_m,vx_m_s,vy_m_s,vz_m_s,qw,qx,qy,qz,p_rad_s,r_rad_s,q_rad_s,"
             "roll_deg,pitch_deg,yaw_deg\n";
   }
+  // To the OS: the rows up to a checkpoint must outlive a crash of this process (resume cuts back to them).
+  void flush() { out_.flush(); }
   void write(const BodyState& s) {
     const frames::EulerAngles e = frames::euler_angles(s.attitude);
     constexpr double deg = 180.0 / 3.14159265358979323846;
@@ -161,6 +163,7 @@ int run_dynamics_node(const scenario::Scenario& s, const NodeOptions& options) {
   std::unique_ptr<TrajectoryFile> trajectory;
   if (keeps) trajectory = std::make_unique<TrajectoryFile>(options.out_dir / "trajectory.csv", resuming);
   const auto save = [&](const BodyState& st) {
+    if (trajectory) trajectory->flush();
     util::write_service_checkpoint(checkpoint_file(options, st.step), {scenario_hash, st.step, st.time_s, state_values(st)});
   };
 

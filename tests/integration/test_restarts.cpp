@@ -4,7 +4,8 @@
 // kill -9 of one process (a solver rank, mpirun, dynamics_svc, control_svc, the recorder) at a
 // random step under --restarts 1, and Ctrl-C followed by `flightsim resume`, each finish with
 // trajectory.csv and control.csv byte-identical to the whole flight's and a recording holding
-// every step once. `resume` refuses a folder without a checkpoint or of another scenario
+// every step once; so does a run whose services are killed the moment a checkpoint is on disk.
+// `resume` refuses a folder without a checkpoint or of another scenario
 // (exit 2, nothing changed) and passes over a damaged checkpoint, naming it.
 #include <gtest/gtest.h>
 
@@ -101,6 +102,29 @@ TEST_P(KillAndRestart, TheRunGoesOnFromItsCheckpointToTheSameFlight) {
   SCOPED_TRACE("killed " + program + " after " + std::to_string(kill_after) + " trajectory rows");
   expect_same_flight(out);
   EXPECT_TRUE(testing::wait_gone(run_id, 5s).empty());
+}
+
+// Killed the moment its checkpoint is on disk, a service's CSV rows up to it must be there too
+// (they are written through a buffer): dynamics_svc after the checkpoint of step 1000, then
+// control_svc after the one of step 2000.
+TEST_F(Restarts, KilledRightAfterACheckpointTheCsvFilesStillReachIt) {
+  const std::string run_id = testing::unique_run_id("kill-at-checkpoint");
+  const fs::path out = testing::temp_folder("kill-at-checkpoint");
+  const testing::LauncherRun run = testing::start_launcher(mission, out, run_id, {"--restarts", "2"});
+  for (const auto& [program, part] : {std::pair<std::string, std::string>{"dynamics_svc", "step_0000001000/dynamics.ckpt"},
+                                      std::pair<std::string, std::string>{"control_svc", "step_0000002000/control.ckpt"}}) {
+    const auto deadline = std::chrono::steady_clock::now() + 90s;
+    while (!fs::exists(out / "checkpoints" / part) && testing::launcher_running(run) &&
+           std::chrono::steady_clock::now() < deadline)
+      std::this_thread::sleep_for(1ms);
+    const pid_t victim = testing::find_run_process(run_id, program);
+    ASSERT_NE(victim, 0) << "no " << program << "\n" << read_file(run.output);
+    ASSERT_EQ(kill(victim, SIGKILL), 0);
+  }
+  const int code = testing::wait_launcher(run, 120s);
+  ASSERT_EQ(code, 0) << read_file(run.output);
+  EXPECT_NE(read_file(run.output).find("restart 2 from step"), std::string::npos) << read_file(run.output);
+  expect_same_flight(out);
 }
 
 TEST_F(Restarts, CtrlCStopsAtACheckpointAndResumeFinishesTheSameFlight) {

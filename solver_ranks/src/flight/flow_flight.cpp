@@ -177,6 +177,7 @@ void FlowFlight::stepped(const BodyState& now) {
 void FlowFlight::checkpoint(const BodyState& now) {
   if (setup_.checkpoint_dir.empty()) return;
   auto clock = Clock::now();
+  if (csv_) csv_->flush();
   const std::int64_t step = now.step;
   std::vector<double> state;
   StateWriter out{state};

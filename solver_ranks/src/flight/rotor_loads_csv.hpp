@@ -24,6 +24,8 @@ class RotorLoadsCsv {
   enum class Mode { create, append };
   RotorLoadsCsv(const std::filesystem::path& file, const std::vector<std::string>& rotors, bool with_inflow,
                 Mode mode = Mode::create);
+  // To the OS: a checkpoint's rows must outlive a crash of this process (resume cuts back to them).
+  void flush() { out_.flush(); }
   void write(std::int64_t step, double time_s, std::span<const double> angle_rad, std::span<const double> tilt_rad,
              std::span<const RotorLoad> loads, const ReferenceScales& scales);
 
