@@ -9,9 +9,10 @@ time: {dt_s: 0.002, steps: 40}
 solver:
   model: euler
   ranks: 2
-  euler: {mesh_file: sphere_box.msh, cfl: 2.5, max_inner: 10, tolerance: 1e-2, output_every: 10, checkpoint_every: 20}
+  euler: {mesh_file: sphere_box.msh, cfl: 2.5, max_inner: 10, tolerance: 1e-2, output_every: 10}
 initial: {position_m: [0.0, 100.0, 0.0], velocity_m_s: [20.0, 0.0, 0.0]}
 control:
   law: open_loop
   open_loop: {rpm: 0}
 output: {record: false, video: false, log_level: info}
+run: {checkpoint_every_s: 0.04}           # a whole-run checkpoint every 20 steps

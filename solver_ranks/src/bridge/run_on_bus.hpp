@@ -2,7 +2,7 @@
 #pragma once
 // The flow solver's part of the step protocol (DESIGN §2) on one rank: wait state(0); per step
 // publish forces(n) from q^n, wait rotor_cmd(n) and state(n+1), move the grid to the new pose
-// and advance. VTU every solver.euler.output_every steps, checkpoints every checkpoint_every.
+// and advance. VTU every solver.euler.output_every steps, checkpoints every run.checkpoint_every_s.
 #include "scenario/scenario.hpp"
 #include "util/process_options.hpp"
 
