@@ -12,6 +12,9 @@
 
 namespace flightsim::bus {
 
+// The DDS type name of the state topic's samples (a recording's channels name it).
+inline constexpr const char* state_type_name = "flightsim::msg::dds_::State_";
+
 [[nodiscard]] inline bool has_step_field(const std::string& dds_type_name) {
   for (const char* name : {"State_", "Forces_", "RotorCmd_", "FieldSlice_", "Event_"})
     if (dds_type_name == std::string("flightsim::msg::dds_::") + name) return true;

@@ -19,7 +19,7 @@ std::int64_t recording_covers_below(const fs::path& recording) {
     std::set<std::uint16_t> states;
     for (const auto& [id, ch] : in.channels()) {
       const auto type = ch.metadata.find("dds.type_name");
-      if (type != ch.metadata.end() && type->second == "flightsim::msg::dds_::State_") states.insert(id);
+      if (type != ch.metadata.end() && type->second == bus::state_type_name) states.insert(id);
     }
     in.for_each_message([&](const mcap::MessageView& m) {
       if (states.contains(m.channel_id)) last = std::max(last, bus::step_of(m.data));

@@ -136,6 +136,7 @@ struct BusRecorder::Impl : dds::DomainParticipantListener {
   std::exception_ptr writer_error;
 
   std::set<std::uint64_t> carried_once_only;
+  std::set<std::uint16_t> carried_once_only_channels;
   std::atomic<std::uint16_t> state_channel{0};  // the flightsim state topic's, once it is recorded  // write thread only, after the constructor
   std::atomic<std::uint64_t> received{0}, written{0}, received_bytes{0};
   bool stopped = false;
@@ -154,6 +155,7 @@ struct BusRecorder::Impl : dds::DomainParticipantListener {
                    opt.carry->from.string(), opt.carry->before_step, r.dropped,
                    r.damage.empty() ? std::string{} : "; it was cut short: " + r.damage);
       carried_once_only = std::move(r.once_only);
+      carried_once_only_channels = std::move(r.once_only_channels);
     }
 
     auto* factory = dds::DomainParticipantFactory::get_instance();
@@ -256,7 +258,7 @@ struct BusRecorder::Impl : dds::DomainParticipantListener {
       if (cit == channel_ids.end()) {
         const std::uint16_t schema = schema_for(d.qos.dds_type_name);
         cit = channel_ids.emplace(ckey, mcap.add_channel(d.topic, "cdr", schema, channel_metadata(d.qos))).first;
-        if (d.qos.dds_type_name == "flightsim::msg::dds_::State_") state_channel = cit->second;
+        if (d.qos.dds_type_name == bus::state_type_name) state_channel = cit->second;
         spdlog::info("recording {} ({}, {}, {}, partition '{}')", d.topic, d.qos.dds_type_name,
                      d.qos.reliable ? "reliable" : "best effort", d.qos.transient_local ? "transient local" : "volatile",
                      d.qos.partition);
@@ -382,7 +384,7 @@ struct BusRecorder::Impl : dds::DomainParticipantListener {
         if (!writer_error) {
           try {
             // A once-only sample carried from before a resume, published again by the resumed run.
-            if (!carried_once_only.empty() &&
+            if (carried_once_only_channels.contains(item.channel) &&
                 carried_once_only.erase(
                     util::fnv1a64({reinterpret_cast<const char*>(item.bytes.data()), item.bytes.size()})) > 0)
               continue;

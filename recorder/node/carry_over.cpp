@@ -51,7 +51,7 @@ CarryReport carry_over(const CarryOver& c, mcap::McapWriter& out,
       return;
     }
     out.write(r.id, m.sequence, m.log_time_ns, m.publish_time_ns, m.data);
-    if (r.once_only) report.once_only.insert(hash);
+    if (r.once_only) report.once_only.insert(hash), report.once_only_channels.insert(r.id);
     ++report.kept;
   }, mcap::ReadOrder::log_time);
   return report;

@@ -29,6 +29,7 @@ struct CarryReport {
   // FNV-1a of the payloads of the once-only samples carried (run_info, surface_mesh): the
   // resumed run publishes them again, and the recorder leaves those copies out.
   std::set<std::uint64_t> once_only;
+  std::set<std::uint16_t> once_only_channels;  // their channels: only those samples need a hash
 };
 
 // schema_for(dds type name) -> the schema id in `out`. Throws mcap::McapError when `from` is

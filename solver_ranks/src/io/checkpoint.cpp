@@ -73,17 +73,7 @@ void write_checkpoint(const std::filesystem::path& dir, const CheckpointIdentity
   for (int k = 0; k < 5; ++k) append(buf, solver.previous().c[k].data(), 8 * m.n_owned);
   append(buf, solver.swept_volumes().data(), 8 * m.n_faces());
   append(buf, extra.data(), 8 * extra.size());
-  const std::uint64_t sum = util::fnv1a64(buf);
-  append(buf, &sum, sizeof sum);
-  const std::filesystem::path file = checkpoint_file(dir, id.rank), tmp = file.string() + ".tmp";
-  {
-    std::ofstream f(tmp, std::ios::binary);
-    if (!f) throw CheckpointError("cannot write checkpoint " + tmp.string());
-    f.write(buf.data(), static_cast<std::streamsize>(buf.size()));
-    f.flush();
-    if (!f) throw CheckpointError("failed writing checkpoint " + tmp.string());
-  }
-  std::filesystem::rename(tmp, file);
+  util::write_checksummed(checkpoint_file(dir, id.rank), std::move(buf));  // the checksum appended, renamed into place
 }
 
 CheckpointData load_checkpoint(const std::filesystem::path& dir, const CheckpointIdentity& id, const Mesh& m) {
@@ -93,18 +83,14 @@ CheckpointData load_checkpoint(const std::filesystem::path& dir, const Checkpoin
                           file.filename().string() + " missing: was it written by fewer than " +
                           std::to_string(id.ranks) + " ranks?)");
   }
-  const std::vector<char> buf = util::read_file_bytes(file, "checkpoint");
+  const std::vector<char> buf = util::read_checksummed(file);  // without the checksum, which matched
   Header h{};
   Cursor in{buf};
   if (!in.get(&h, sizeof h) || h.magic != magic) throw CheckpointError(file.string() + " is not a flightsim checkpoint (version 02)");
-  const std::size_t expected = sizeof h + 8 * (7 * h.n_zone_poses + 10 * h.n_owned + h.n_faces + h.n_extra) + 8;
+  const std::size_t expected = sizeof h + 8 * (7 * h.n_zone_poses + 10 * h.n_owned + h.n_faces + h.n_extra);
   if (buf.size() != expected)
-    throw CheckpointError("checkpoint " + file.string() + " is truncated or damaged (" + std::to_string(buf.size()) +
-                          " bytes, its header says " + std::to_string(expected) + ")");
-  std::uint64_t sum = 0;
-  std::memcpy(&sum, buf.data() + buf.size() - 8, 8);
-  if (sum != util::fnv1a64(std::span<const char>(buf).first(buf.size() - 8)))
-    throw CheckpointError("checkpoint " + file.string() + " is damaged (its checksum does not match)");
+    throw CheckpointError("checkpoint " + file.string() + " holds " + std::to_string(buf.size() + 8) +
+                          " bytes, its header says " + std::to_string(expected + 8));
   if (h.mesh_fingerprint != id.mesh_fingerprint)
     throw CheckpointError("checkpoint " + file.string() + " is from another mesh (fingerprint " + hex(h.mesh_fingerprint) +
                           ", this mesh " + hex(id.mesh_fingerprint) + ")");
