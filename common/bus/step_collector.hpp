@@ -32,7 +32,7 @@ class PeerTimeout : public std::runtime_error {
   std::vector<std::string> missing_;
 };
 
-// A message broke the protocol (a step seen twice from one peer, an unknown peer).
+// A message broke the protocol (two different messages of one step from one peer, an unknown peer).
 class ProtocolError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
@@ -101,6 +101,9 @@ class StepCollector {
     auto& slot = pending_[step];
     if (slot.empty()) slot.resize(peers_.size());
     if (slot[peer]) {
+      // A service that rejoined the run sends its last message again (DESIGN §2): the same
+      // bytes are no fault; a different message of the same step is.
+      if (*slot[peer] == sample) return;
       throw ProtocolError(topic_name(Wire<Msg>::topic) + ": step " + std::to_string(step) + " received twice from " +
                           peers_[peer]);
     }

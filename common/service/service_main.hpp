@@ -37,7 +37,7 @@ int service_main(int argc, char** argv, const std::string& who, const std::strin
   util::block_stop_signals();  // before DDS starts threads, so they inherit the mask
   CLI::App app{description};
   util::ProcessOptions opt;
-  util::add_process_options(app, opt);
+  util::add_process_options(app, opt, who == "dynamics_svc" || who == "control_svc");
   if (const int code = util::parse_command_line(app, argc, argv); code >= 0) return code;
   const scenario::Scenario s = scenario::load_scenario_or_exit(opt.scenario);
   const std::string level = opt.log_level.empty() ? level_name(s.output.log_level) : opt.log_level;

@@ -8,6 +8,11 @@
 #include <fstream>
 #include <iterator>
 
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
+
 namespace flightsim::util {
 
 namespace {
@@ -69,10 +74,28 @@ void prune_checkpoints(const std::filesystem::path& root, int keep) {
     std::filesystem::remove_all(checkpoint_step_dir(root, steps[i]), ec);
 }
 
-void write_checksummed(const std::filesystem::path& file, std::vector<char> bytes) {
+std::filesystem::path rejoin_point_file(const std::filesystem::path& root, const std::string& who) {
+  return root / "rejoin" / (who + ".ckpt");
+}
+
+namespace {
+void append_checksum(std::vector<char>& bytes) {
   const std::uint64_t sum = fnv1a64(bytes);
   const char* s = reinterpret_cast<const char*>(&sum);
   bytes.insert(bytes.end(), s, s + sizeof sum);
+}
+
+std::vector<char> part_bytes(const ServiceCheckpoint& c) {
+  const PartHeader h{part_magic, c.scenario_hash, c.step, c.time_s, c.values.size()};
+  std::vector<char> bytes(sizeof h + 8 * c.values.size());
+  std::memcpy(bytes.data(), &h, sizeof h);
+  if (!c.values.empty()) std::memcpy(bytes.data() + sizeof h, c.values.data(), 8 * c.values.size());
+  return bytes;
+}
+}  // namespace
+
+void write_checksummed(const std::filesystem::path& file, std::vector<char> bytes) {
+  append_checksum(bytes);
   std::error_code ec;
   std::filesystem::create_directories(file.parent_path(), ec);
   const std::filesystem::path tmp = file.string() + ".tmp";
@@ -99,11 +122,27 @@ std::vector<char> read_checksummed(const std::filesystem::path& file) {
 }
 
 void write_service_checkpoint(const std::filesystem::path& file, const ServiceCheckpoint& c) {
-  const PartHeader h{part_magic, c.scenario_hash, c.step, c.time_s, c.values.size()};
-  std::vector<char> bytes(sizeof h + 8 * c.values.size());
-  std::memcpy(bytes.data(), &h, sizeof h);
-  if (!c.values.empty()) std::memcpy(bytes.data() + sizeof h, c.values.data(), 8 * c.values.size());
-  write_checksummed(file, std::move(bytes));
+  write_checksummed(file, part_bytes(c));
+}
+
+RejoinPointWriter::RejoinPointWriter(std::filesystem::path file) : file_(std::move(file)) {
+  std::error_code ec;
+  std::filesystem::create_directories(file_.parent_path(), ec);
+  fd_ = ::open(file_.c_str(), O_WRONLY | O_CREAT | O_CLOEXEC, 0644);
+  if (fd_ < 0) throw CheckpointError("cannot write rejoin point " + file_.string() + ": " + std::strerror(errno));
+}
+
+RejoinPointWriter::~RejoinPointWriter() {
+  if (fd_ >= 0) ::close(fd_);
+}
+
+void RejoinPointWriter::write(const ServiceCheckpoint& c) {
+  std::vector<char> bytes = part_bytes(c);
+  append_checksum(bytes);
+  if (::pwrite(fd_, bytes.data(), bytes.size(), 0) != static_cast<ssize_t>(bytes.size()) ||
+      (bytes.size() != size_ && ::ftruncate(fd_, static_cast<off_t>(bytes.size())) != 0))
+    throw CheckpointError("failed writing rejoin point " + file_.string() + ": " + std::strerror(errno));
+  size_ = bytes.size();
 }
 
 ServiceCheckpoint read_service_checkpoint(const std::filesystem::path& file, std::uint64_t scenario_hash,
@@ -118,7 +157,7 @@ ServiceCheckpoint read_service_checkpoint(const std::filesystem::path& file, std
                           " bytes; its header says " + std::to_string(sizeof h + 8 * h.n_values));
   if (h.scenario_hash != scenario_hash)
     throw CheckpointError("checkpoint " + file.string() + " is from another scenario (its scenario.yaml differs from this run's)");
-  if (h.step != step)
+  if (step != any_step && h.step != step)
     throw CheckpointError("checkpoint " + file.string() + " is of step " + std::to_string(h.step) + ", expected step " +
                           std::to_string(step));
   ServiceCheckpoint c{h.scenario_hash, h.step, h.time_s, std::vector<double>(h.n_values)};

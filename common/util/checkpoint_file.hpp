@@ -29,6 +29,11 @@ class CheckpointError : public std::runtime_error {
 // Removes all but the newest `keep` step folders under root.
 void prune_checkpoints(const std::filesystem::path& root, int keep);
 
+// <root>/rejoin/<who>.ckpt: the step a service (dynamics_svc, control_svc) last finished, written
+// after every step when asked (--rejoin-points), so that the launcher can restart that service
+// alone while the rest of the run waits (--rejoin). Overwritten each step; never pruned.
+[[nodiscard]] std::filesystem::path rejoin_point_file(const std::filesystem::path& root, const std::string& who);
+
 // Appends the checksum of `bytes` and writes them to `file` (a temporary renamed over it).
 // Throws CheckpointError naming the file when it cannot be written.
 void write_checksummed(const std::filesystem::path& file, std::vector<char> bytes);
@@ -45,8 +50,27 @@ struct ServiceCheckpoint {
   std::vector<double> values;
 };
 void write_service_checkpoint(const std::filesystem::path& file, const ServiceCheckpoint& c);
+
+// A rejoin point, rewritten after every step: the file stays open and each point is one pwrite
+// over the last, no temporary and rename (a tenth of the cost; it is written thousands of times
+// a second on the fixture). A small write is not torn by a killed process; a file damaged
+// otherwise is refused by its checksum, and the launcher restarts the whole run instead.
+class RejoinPointWriter {
+ public:
+  explicit RejoinPointWriter(std::filesystem::path file);  // throws CheckpointError naming it
+  ~RejoinPointWriter();
+  RejoinPointWriter(const RejoinPointWriter&) = delete;
+  RejoinPointWriter& operator=(const RejoinPointWriter&) = delete;
+  void write(const ServiceCheckpoint& c);
+
+ private:
+  std::filesystem::path file_;
+  int fd_ = -1;
+  std::size_t size_ = 0;
+};
 // Throws CheckpointError naming the file when it is damaged, of another format, of another
-// scenario (hash) or of another step than `step`.
+// scenario (hash) or of another step than `step` (any_step: whichever it holds, a rejoin point).
+inline constexpr std::int64_t any_step = -1;
 [[nodiscard]] ServiceCheckpoint read_service_checkpoint(const std::filesystem::path& file, std::uint64_t scenario_hash,
                                                         std::int64_t step);
 

@@ -8,7 +8,7 @@
 
 namespace flightsim::util {
 
-void add_process_options(CLI::App& app, ProcessOptions& options) {
+void add_process_options(CLI::App& app, ProcessOptions& options, bool rejoins) {
   app.add_option("--scenario", options.scenario, "scenario YAML file")->required()->check(CLI::ExistingFile);
   app.add_option("--run-id", options.run_id, "run id; the DDS partition is run/<run-id>")->required();
   app.add_option("--domain", options.domain_id, "DDS domain id (default: the scenario's bus.domain_id)")
@@ -20,6 +20,14 @@ void add_process_options(CLI::App& app, ProcessOptions& options) {
                  "go on from the run's checkpoint of this step (<out>/checkpoints/step_<n>/; needs --out)")
       ->check(CLI::NonNegativeNumber)
       ->needs(app.get_option("--out"));
+  if (!rejoins) return;
+  app.add_flag("--rejoin-points", options.rejoin_points,
+               "write this service's rejoin point after every step (<out>/checkpoints/rejoin/; needs --out)")
+      ->needs(app.get_option("--out"));
+  app.add_flag("--rejoin", options.rejoin,
+               "go on from this service's rejoin point into a run whose other processes still run (needs --out)")
+      ->needs(app.get_option("--out"))
+      ->excludes(app.get_option("--resume-at"));
 }
 
 int parse_command_line(CLI::App& app, int argc, char** argv) {

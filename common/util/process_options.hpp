@@ -18,10 +18,16 @@ struct ProcessOptions {
   std::string log_level;            // "" = the scenario's output.log_level
   // Go on from the run's checkpoint of this step (<out>/checkpoints/step_<n>/), -1: start.
   long long resume_at = -1;
+  // dynamics_svc and control_svc (DESIGN §2, a restarted service rejoins): write a rejoin point
+  // after every step (<out>/checkpoints/rejoin/<who>.ckpt), and go on from it into a run whose
+  // other processes still run.
+  bool rejoin_points = false;
+  bool rejoin = false;
 };
 
-// Adds --scenario, --run-id, --domain, --out, --log-level and --resume-at to `app`.
-void add_process_options(CLI::App& app, ProcessOptions& options);
+// Adds --scenario, --run-id, --domain, --out, --log-level and --resume-at to `app`, and, for a
+// service that can rejoin a running run, --rejoin-points and --rejoin.
+void add_process_options(CLI::App& app, ProcessOptions& options, bool rejoins = false);
 
 // Parses the command line. Returns -1 to go on, or the status to exit with: 0 after
 // --help, 2 for bad options (printed with the usage), like every other bad input.

@@ -102,24 +102,42 @@ MeasuredLoad sum_load(const std::vector<msg::Forces>& ranks) {
 }
 
 // control_svc's part of the run's checkpoints (control.ckpt beside the others of step n): the
-// controller's state before it answers state(n); an open-loop law has none.
+// controller's state before it answers state(n); an open-loop law has none. The rejoin point is
+// the same state, written after every answer (tagged with the next step) when asked.
 class ControlCheckpoints {
  public:
   ControlCheckpoints(const scenario::Scenario& s, const NodeOptions& o)
       : o_(o), keeps_(!o.out_dir.empty()), hash_(keeps_ ? util::file_hash(o.scenario_file) : 0),
-        every_(keeps_ ? scenario::checkpoint_every_steps(s.run, s.time) : 0), steps_(s.time.steps) {}
-
-  [[nodiscard]] std::int64_t first_step() const noexcept { return o_.resume_at >= 0 ? o_.resume_at : 0; }
-  [[nodiscard]] bool resuming() const noexcept { return o_.resume_at >= 0; }
-  // The state saved at the step resumed from (read before anything is written).
-  [[nodiscard]] std::vector<double> resumed_state() const {
-    return util::read_service_checkpoint(file(o_.resume_at), hash_, o_.resume_at).values;
+        every_(keeps_ ? scenario::checkpoint_every_steps(s.run, s.time) : 0), steps_(s.time.steps),
+        rejoin_point_(util::rejoin_point_file(util::checkpoint_root(o.out_dir), "control_svc")) {
+    // Read before anything is written: a missing or damaged file changes nothing.
+    if (o.rejoin) {
+      rejoined_ = util::read_service_checkpoint(rejoin_point_, hash_, util::any_step);
+      spdlog::info("rejoining the run at step {}", rejoined_.step);
+    }
   }
-  // Before state(n) is answered: saves when n is a checkpoint step or the run stops at n.
+
+  [[nodiscard]] std::int64_t first_step() const noexcept {
+    return o_.rejoin ? rejoined_.step : o_.resume_at >= 0 ? o_.resume_at : 0;
+  }
+  [[nodiscard]] bool resuming() const noexcept { return o_.resume_at >= 0 || o_.rejoin; }
+  // The state saved at the step resumed from.
+  [[nodiscard]] std::vector<double> resumed_state() const {
+    return o_.rejoin ? rejoined_.values : util::read_service_checkpoint(file(o_.resume_at), hash_, o_.resume_at).values;
+  }
+  // Before state(n) is answered: saves when n is a checkpoint step or the run stops at n (a
+  // rejoined service writes its first one again: it may have died before it).
   void at_step(std::int64_t n, double time_s, bool stopping, const std::function<std::vector<double>()>& state) const {
     if (!keeps_) return;
-    if (stopping || (every_ > 0 && n > 0 && n < steps_ && n % every_ == 0 && n != first_step()))
+    if (stopping || (every_ > 0 && n > 0 && n < steps_ && n % every_ == 0 && !(o_.resume_at >= 0 && n == first_step())))
       util::write_service_checkpoint(file(n), {hash_, n, time_s, state()});
+  }
+  // After state(n) is answered (rotor_cmd, events and the CSV row out): a restart of this
+  // service alone goes on from step n + 1 with this state.
+  void mark_rejoin_point(std::int64_t n, double time_s, const std::function<std::vector<double>()>& state) {
+    if (!keeps_ || !o_.rejoin_points) return;
+    if (!rejoin_writer_) rejoin_writer_ = std::make_unique<util::RejoinPointWriter>(rejoin_point_);
+    rejoin_writer_->write({hash_, n + 1, time_s, state()});
   }
 
  private:
@@ -130,6 +148,9 @@ class ControlCheckpoints {
   bool keeps_;
   std::uint64_t hash_;
   std::int64_t every_, steps_;
+  std::filesystem::path rejoin_point_;
+  util::ServiceCheckpoint rejoined_;
+  std::unique_ptr<util::RejoinPointWriter> rejoin_writer_;
 };
 
 // The run stops at step n (bus/run_stop.hpp): its checkpoint is written, nothing of step n is sent.
@@ -146,7 +167,7 @@ int run_open_loop(const scenario::Scenario& s, const NodeOptions& options) {
   bus::Heartbeat heartbeat(participant);
   bus::StepCollector<msg::State> states(participant, {"dynamics_svc"}, [](const msg::State&) { return 0u; });
   bus::StopListener stop(participant);
-  const ControlCheckpoints checkpoints(s, options);
+  ControlCheckpoints checkpoints(s, options);
   if (checkpoints.resuming()) (void)checkpoints.resumed_state();  // there, whole and of this run
   const std::vector<RotorSetpoint> setpoints = open_loop_setpoints(s.aircraft, s.control);
   const bus::StepTimeouts timeouts =
@@ -159,6 +180,7 @@ int run_open_loop(const scenario::Scenario& s, const NodeOptions& options) {
     checkpoints.at_step(n, state.time_s(), stopping, [] { return std::vector<double>{}; });
     if (stopping) return stopped(heartbeat, writer, n);
     writer.write(open_loop_msg(n, state.time_s(), setpoints));
+    checkpoints.mark_rejoin_point(n, state.time_s(), [] { return std::vector<double>{}; });
   }
   heartbeat.beat("done", s.time.steps);
   writer.wait_for_acknowledgments(milliseconds(2000));
@@ -179,7 +201,7 @@ int run_closed_loop(const scenario::Scenario& s, const NodeOptions& options) {
     return f.rank() >= 0 ? static_cast<std::size_t>(f.rank()) : rank_count;
   });
   bus::StopListener stop(participant);
-  const ControlCheckpoints checkpoints(s, options);
+  ControlCheckpoints checkpoints(s, options);
   if (checkpoints.resuming()) {  // read before anything is written: a bad checkpoint changes nothing
     const std::vector<double> saved = checkpoints.resumed_state();
     util::StateReader in{saved};
@@ -190,6 +212,14 @@ int run_closed_loop(const scenario::Scenario& s, const NodeOptions& options) {
   if (!options.out_dir.empty())
     csv = std::make_unique<ControlCsv>(options.out_dir / "control.csv", checkpoints.resuming());
 
+  // The CSV rows first: a checkpoint or rejoin point must not reach past them.
+  const auto controller_state = [&] {
+    if (csv) csv->flush();
+    std::vector<double> values;
+    util::StateWriter out{values};
+    controller.save_state(out);
+    return values;
+  };
   const bus::StepTimeouts timeouts =
       bus::step_timeouts(s.bus.startup_timeout_s, s.bus.peer_timeout_s, checkpoints.first_step());
   service::wait_for_run_readers(writer, s);
@@ -197,13 +227,7 @@ int run_closed_loop(const scenario::Scenario& s, const NodeOptions& options) {
     heartbeat.beat("running", n);
     const msg::State state = states.wait(n, timeouts.for_step(n)).front();
     const bool stopping = stop.stops_at(n);
-    checkpoints.at_step(n, state.time_s(), stopping, [&] {
-      if (csv) csv->flush();
-      std::vector<double> values;
-      util::StateWriter out{values};
-      controller.save_state(out);
-      return values;
-    });
+    checkpoints.at_step(n, state.time_s(), stopping, controller_state);
     if (stopping) {
       events.wait_for_acknowledgments(milliseconds(2000));
       return stopped(heartbeat, writer, n);
@@ -228,6 +252,7 @@ int run_closed_loop(const scenario::Scenario& s, const NodeOptions& options) {
       spdlog::info("step {} (t = {:.6g} s): {}", n, state.time_s(), e.text);
     }
     if (csv) csv->write(v, out, load);
+    checkpoints.mark_rejoin_point(n, state.time_s(), controller_state);
   }
   heartbeat.beat("done", s.time.steps);
   if (csv) {

@@ -22,11 +22,15 @@ struct NodeOptions {
   std::filesystem::path out_dir;  // control.csv (closed-loop laws) and the checkpoints' control.ckpt go here when set
   std::filesystem::path scenario_file;  // its hash marks the checkpoints
   std::int64_t resume_at = -1;          // go on from the checkpoint of this step (-1: from the start)
+  bool rejoin_points = false;           // write the rejoin point after every step (needs out_dir)
+  bool rejoin = false;                  // go on from the rejoin point, the rest of the run still running
 };
 
 // Throws on bus errors and timeouts, and util::CheckpointError when the checkpoint to resume
 // from is missing, damaged or of another run. A stop on the bus (bus/run_stop.hpp) ends it,
-// status 0, at the step the run stops at, its checkpoint written.
+// status 0, at the step the run stops at, its checkpoint written. Rejoining, it answers again the
+// state after its rejoin point (from the dynamics' transient-local history): a rotor_cmd it may
+// have sent already goes out twice, the same bytes, and readers drop the copy.
 int run_control_node(const scenario::Scenario& s, const NodeOptions& options);
 
 }  // namespace flightsim::control

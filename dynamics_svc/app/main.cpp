@@ -13,6 +13,6 @@ int main(int argc, char** argv) {
   using namespace flightsim;
   return service::service_main(argc, argv, "dynamics_svc", "dynamics_svc: 6-DOF rigid body (forces in, state out)",
                             [](const scenario::Scenario& s, const util::ProcessOptions& opt, int domain) {
-                              return dynamics::run_dynamics_node(s, {domain, opt.run_id, opt.out_dir, opt.scenario, opt.resume_at});
+                              return dynamics::run_dynamics_node(s, {domain, opt.run_id, opt.out_dir, opt.scenario, opt.resume_at, opt.rejoin_points, opt.rejoin});
                             });
 }

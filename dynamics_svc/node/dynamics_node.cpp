@@ -152,19 +152,29 @@ int run_dynamics_node(const scenario::Scenario& s, const NodeOptions& options) {
   const bool keeps = !options.out_dir.empty();
   const std::uint64_t scenario_hash = keeps ? util::file_hash(options.scenario_file) : 0;
   const std::int64_t checkpoint_every = keeps ? scenario::checkpoint_every_steps(s.run, s.time) : 0;
-  const bool resuming = options.resume_at >= 0;
+  const bool resuming = options.resume_at >= 0 || options.rejoin;
+  const std::filesystem::path rejoin_point = util::rejoin_point_file(util::checkpoint_root(options.out_dir), "dynamics_svc");
   // Read before anything is written: a missing or damaged checkpoint changes nothing.
   BodyState state = initial_state(s.initial);
   if (resuming) {
-    const std::filesystem::path file = checkpoint_file(options, options.resume_at);
-    state = state_of(util::read_service_checkpoint(file, scenario_hash, options.resume_at), file);
-    util::cut_step_csv(options.out_dir / "trajectory.csv", options.resume_at + 1);  // its row of state(K) stays
+    const std::filesystem::path file = options.rejoin ? rejoin_point : checkpoint_file(options, options.resume_at);
+    state = state_of(util::read_service_checkpoint(file, scenario_hash, options.rejoin ? util::any_step : options.resume_at), file);
+    util::cut_step_csv(options.out_dir / "trajectory.csv", state.step + 1);  // its row of state(K) stays
+    if (options.rejoin) spdlog::info("rejoining the run at step {} (t = {:.6g} s)", state.step, state.time_s);
   }
   std::unique_ptr<TrajectoryFile> trajectory;
   if (keeps) trajectory = std::make_unique<TrajectoryFile>(options.out_dir / "trajectory.csv", resuming);
   const auto save = [&](const BodyState& st) {
     if (trajectory) trajectory->flush();
     util::write_service_checkpoint(checkpoint_file(options, st.step), {scenario_hash, st.step, st.time_s, state_values(st)});
+  };
+  // After the state is out and its row written: a restart of this process alone goes on from here.
+  std::unique_ptr<util::RejoinPointWriter> rejoin_points;
+  if (keeps && options.rejoin_points) rejoin_points = std::make_unique<util::RejoinPointWriter>(rejoin_point);
+  const auto mark_rejoin_point = [&](const BodyState& st) {
+    if (!rejoin_points) return;
+    trajectory->flush();
+    rejoin_points->write({scenario_hash, st.step, st.time_s, state_values(st)});
   };
 
   // With a mission, control_svc decides the DOF modes per phase and sends them with
@@ -180,6 +190,7 @@ int run_dynamics_node(const scenario::Scenario& s, const NodeOptions& options) {
   service::wait_for_run_readers(state_writer, s);
   state_writer.write(to_msg(state));
   if (trajectory && !resuming) trajectory->write(state);
+  mark_rejoin_point(state);
   spdlog::info("published state of step {}; waiting for forces from {} ranks", state.step, s.solver.ranks);
 
   const bus::StepTimeouts timeouts = bus::step_timeouts(s.bus.startup_timeout_s, s.bus.peer_timeout_s, state.step);
@@ -205,6 +216,7 @@ int run_dynamics_node(const scenario::Scenario& s, const NodeOptions& options) {
     if (trajectory) trajectory->write(state);
     if (keeps && (stopping || (checkpoint_every > 0 && state.step % checkpoint_every == 0 && state.step < s.time.steps)))
       save(state);
+    mark_rejoin_point(state);
     if (stopping) {
       heartbeat.beat("stopped", state.step);
       spdlog::info("stopped at step {} (t = {:.6g} s) as asked, its checkpoint written", state.step, state.time_s);

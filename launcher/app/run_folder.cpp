@@ -58,7 +58,7 @@ void write_summary(const fs::path& dir, const RunSummary& s) {
   std::vector<JsonObject> restarts;
   for (const auto& r : s.restarts) {
     JsonObject o;
-    o.add("failed_at_step", r.failed_at_step).add("cause", r.cause).add("resumed_from", r.resumed_from);
+    o.add("failed_at_step", r.failed_at_step).add("cause", r.cause).add("resumed_from", r.resumed_from).add("restarted", r.restarted);
     restarts.push_back(o);
   }
   JsonObject json;

@@ -30,7 +30,8 @@ struct RunSummary {
   struct Restart {
     long long failed_at_step = 0;
     std::string cause;
-    long long resumed_from = -1;   // the checkpoint's step; -1: started again from the beginning
+    long long resumed_from = -1;   // the checkpoint's step (a rejoin: its rejoin point's); -1: from the beginning
+    std::string restarted = "every process";  // or the one service that rejoined the running run
   };
   std::vector<Restart> restarts;   // --restarts: each automatic restart after a process died
 };

@@ -7,6 +7,7 @@
 #include <chrono>
 #include <csignal>
 #include <cstdio>
+#include <map>
 #include <optional>
 #include <thread>
 #include <vector>
@@ -19,6 +20,7 @@
 #include "program_lookup.hpp"
 #include "progress.hpp"
 #include "run_checkpoints.hpp"
+#include "util/checkpoint_file.hpp"
 
 namespace flightsim::launcher {
 namespace fs = std::filesystem;
@@ -44,9 +46,14 @@ fs::path mpirun_path() {
   throw std::runtime_error("mpirun not found (looked for " + configured.string() + " and on PATH); run scripts/setup.sh");
 }
 
-// resume_at >= 0: every process goes on from the run's checkpoint of that step.
+// The services that can be restarted alone into a running run (DESIGN §2).
+bool rejoins(const std::string& name) { return name == "dynamics_svc" || name == "control_svc"; }
+
+// resume_at >= 0: every process goes on from the run's checkpoint of that step. rejoin_points:
+// the services that can rejoin write their rejoin point after every step.
 std::vector<ProcessSpec> process_specs(const scenario::Scenario& s, const fs::path& scenario_file,
-                                       const std::string& run_id, const fs::path& out, std::int64_t resume_at) {
+                                       const std::string& run_id, const fs::path& out, std::int64_t resume_at,
+                                       bool rejoin_points) {
   const auto args = common_args(scenario_file, run_id, s.bus.domain_id, out);
   const std::vector<std::string> resume =
       resume_at >= 0 ? std::vector<std::string>{"--resume-at", std::to_string(resume_at)} : std::vector<std::string>{};
@@ -54,6 +61,7 @@ std::vector<ProcessSpec> process_specs(const scenario::Scenario& s, const fs::pa
     ProcessSpec spec{name, {sibling_executable(name).string()}, out / "logs" / (name + ".out"), {}};
     spec.argv.insert(spec.argv.end(), args.begin(), args.end());
     if (resumes) spec.argv.insert(spec.argv.end(), resume.begin(), resume.end());
+    if (rejoin_points && rejoins(name)) spec.argv.push_back("--rejoin-points");
     return spec;
   };
   const std::string solver_program = s.solver.model == scenario::SolverModel::fixture ? "solver_fixture" : "solver_ranks";
@@ -174,6 +182,37 @@ class ProgressPrinter {
   Clock::time_point last_{};
 };
 
+// The spec that restarts `name` alone, going on from its rejoin point into the running run;
+// nullopt (the whole run restarts instead) when the point is missing, damaged or of another
+// scenario. `step` is set to the point's step. The old logs are kept beside the new ones.
+std::optional<ProcessSpec> rejoin_spec(const std::vector<ProcessSpec>& specs, const std::string& name,
+                                       const fs::path& out, std::int64_t& step) {
+  const auto it = std::find_if(specs.begin(), specs.end(), [&](const ProcessSpec& p) { return p.name == name; });
+  if (it == specs.end() || !rejoins(name)) return std::nullopt;
+  try {
+    const fs::path point = util::rejoin_point_file(util::checkpoint_root(out), name);
+    step = util::read_service_checkpoint(point, util::file_hash(out / "scenario.yaml"), util::any_step).step;
+  } catch (const util::CheckpointError& e) {
+    say("cannot restart " + name + " alone: " + e.what());
+    return std::nullopt;
+  }
+  ProcessSpec spec = *it;
+  std::vector<std::string> argv;
+  for (std::size_t k = 0; k < spec.argv.size(); ++k) {
+    if (spec.argv[k] == "--resume-at") {
+      ++k;  // and its step: the rejoin point replaces it
+      continue;
+    }
+    argv.push_back(spec.argv[k]);
+  }
+  argv.push_back("--rejoin");
+  spec.argv = std::move(argv);
+  const std::string kept = name + "_before_step_" + std::to_string(step);
+  std::error_code ec;
+  fs::rename(out / "logs" / (name + ".log"), out / "logs" / (kept + ".log"), ec);
+  fs::rename(spec.log_file, out / "logs" / (kept + ".out"), ec);
+  return spec;
+}
 
 struct Attempt {
   std::string failure;                   // empty: completed, or stopped at a checkpoint as asked
@@ -188,7 +227,10 @@ struct Attempt {
 // >= 0), watches them until they end, one fails, the run stalls or a signal comes. The first
 // Ctrl-C or SIGTERM asks the run to stop at its next step with a checkpoint (bus/run_stop.hpp);
 // a second one, or no stop within the peer timeout, stops everything at once.
-Attempt fly_attempt(const Flight& f, std::int64_t resume_at, StopSignals& stop, RunSummary& summary,
+// dynamics_svc or control_svc dying is answered by restarting it alone (it rejoins the run from
+// its rejoin point, the others wait), while restarts are left and the run has moved since that
+// service last rejoined; anything else ends the attempt.
+Attempt fly_attempt(Flight& f, std::int64_t resume_at, StopSignals& stop, RunSummary& summary,
                     ProgressPrinter& printer, const std::string& note) {
   const scenario::Scenario& s = f.s;
   const fs::path& out = f.out;
@@ -197,7 +239,7 @@ Attempt fly_attempt(const Flight& f, std::int64_t resume_at, StopSignals& stop, 
   std::vector<ProcessSpec> specs;
   std::optional<ProcessSpec> recording;
   try {
-    specs = process_specs(s, out / "scenario.yaml", f.run_id, out, resume_at);
+    specs = process_specs(s, out / "scenario.yaml", f.run_id, out, resume_at, f.restarts > 0);
     if (f.record) {
       fs::path carry_from;
       if (resume_at >= 0 && fs::exists(out / "recording.mcap")) {
@@ -236,6 +278,31 @@ Attempt fly_attempt(const Flight& f, std::int64_t resume_at, StopSignals& stop, 
   auto last_change = Clock::now();
   std::int64_t last_step = -1;
   std::optional<Clock::time_point> stop_deadline;
+  std::map<std::string, std::int64_t> rejoined_at;  // by service: the step it last rejoined at
+  // Restarts `e`'s service alone; false when it cannot or should not (the whole run restarts).
+  const auto rejoin = [&](const ProcessExit& e) {
+    if (f.restarts <= 0 || stop.requested() || !rejoins(e.name)) return false;
+    if (const auto r = rejoined_at.find(e.name); r != rejoined_at.end() && r->second >= progress.step) return false;
+    std::int64_t point = -1;
+    const std::optional<ProcessSpec> spec = rejoin_spec(specs, e.name, out, point);
+    if (!spec) return false;
+    --f.restarts;
+    const std::string cause = describe(e).substr(0, describe(e).find('\n'));
+    summary.restarts.push_back({progress.step, cause, point, e.name});
+    progress.note = "restart " + std::to_string(summary.restarts.size()) + ": " + e.name + " rejoined at step " +
+                    std::to_string(point);
+    printer.end_line();
+    say(progress.note + " (" + std::to_string(f.restarts) + " left; the rest of the run waited): " + cause);
+    write_summary(out, summary);
+    try {
+      group.start(*spec);
+    } catch (const std::exception& x) {
+      a.failure = x.what();
+      return true;
+    }
+    rejoined_at[e.name] = progress.step;
+    return true;
+  };
   while (a.failure.empty() && group.running() > 0) {
     if (auto exited = group.wait_any(std::chrono::milliseconds(200), stop.fd())) {
       summary.cpu_s[exited->name] += exited->cpu_s;
@@ -246,6 +313,9 @@ Attempt fly_attempt(const Flight& f, std::int64_t resume_at, StopSignals& stop, 
         say(describe(*exited) + "\nthe flight goes on without it" +
             (recording ? "; the video will be drawn again from the recording at the end" : ""));
         a.viewer_failed = true;
+      } else if (exited->exit_code != 0 && rejoin(*exited)) {
+        last_change = Clock::now();
+        continue;
       } else if (exited->exit_code != 0) {
         a.failure = describe(*exited);
         a.restartable = !stop.requested();
@@ -371,7 +441,7 @@ int supervise(Flight& f, std::int64_t resume_at, RunSummary summary, StopSignals
     for (const std::string& w : choice.warnings) say("warning: " + w);
     --f.restarts;
     const int number = static_cast<int>(summary.restarts.size()) + 1;
-    summary.restarts.push_back({a.step, a.failure.substr(0, a.failure.find('\n')), choice.step});
+    summary.restarts.push_back({a.step, a.failure.substr(0, a.failure.find('\n')), choice.step, "every process"});
     resume_at = choice.step;
     if (resume_at >= 0) resumed_at.push_back(resume_at);
     note = "restart " + std::to_string(number) + " from " +

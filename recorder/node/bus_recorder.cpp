@@ -26,6 +26,7 @@
 #include "bus/participant.hpp"
 #include "bus/cdr_step.hpp"
 #include "carry_over.hpp"
+#include "repeat_filter.hpp"
 #include "util/checkpoint_file.hpp"
 #include "project_schemas.hpp"
 #include "qos_metadata.hpp"
@@ -58,6 +59,7 @@ bool partition_matches(const std::string& ours, const std::vector<std::string>& 
 
 struct Item {
   std::uint16_t channel = 0;
+  bool stepped = false;  // a lock-step topic's sample: its first field is the step
   std::uint32_t sequence = 0;
   std::uint64_t log_ns = 0;
   std::uint64_t publish_ns = 0;
@@ -80,6 +82,7 @@ struct Discovered {
 struct WriterTally {
   std::string topic;
   std::uint16_t channel = 0;
+  bool stepped = false;
   const void* reader = nullptr;  // the ReaderEntry whose samples of this writer are kept
   bool reliable = true;  // a best-effort writer's gaps are by design, not counted as loss
   std::int64_t first_seq = -1, last_seq = -1;
@@ -135,6 +138,7 @@ struct BusRecorder::Impl : dds::DomainParticipantListener {
   std::thread writer_thread;
   std::exception_ptr writer_error;
 
+  RepeatFilter repeats;  // write thread only
   std::set<std::uint64_t> carried_once_only;
   std::set<std::uint16_t> carried_once_only_channels;
   std::atomic<std::uint16_t> state_channel{0};  // the flightsim state topic's, once it is recorded  // write thread only, after the constructor
@@ -268,6 +272,7 @@ struct BusRecorder::Impl : dds::DomainParticipantListener {
       WriterTally& t = writers[d.guid];
       t.topic = d.topic;
       t.channel = cit->second;
+      t.stepped = bus::has_step_field(d.qos.dds_type_name);
       t.reliable = d.qos.reliable;
       if (entry == nullptr) {
         auto owned = std::make_unique<ReaderEntry>();
@@ -285,6 +290,7 @@ struct BusRecorder::Impl : dds::DomainParticipantListener {
         if (r.get() == entry) {
           for (Item& item : p->second) {
             item.channel = t.channel;
+            item.stepped = t.stepped;
             account(t, item);
             enqueue(std::move(item));
           }
@@ -366,6 +372,7 @@ struct BusRecorder::Impl : dds::DomainParticipantListener {
       }
       if (it->second.reader != &e) continue;  // another reader of ours records this writer
       item.channel = it->second.channel;
+      item.stepped = it->second.stepped;
       account(it->second, item);
       enqueue(std::move(item));
     }
@@ -388,6 +395,7 @@ struct BusRecorder::Impl : dds::DomainParticipantListener {
                 carried_once_only.erase(
                     util::fnv1a64({reinterpret_cast<const char*>(item.bytes.data()), item.bytes.size()})) > 0)
               continue;
+            if (item.stepped && !repeats.first_time(item.channel, item.bytes)) continue;  // sent again by a rejoined service
             mcap.write(item.channel, item.sequence, item.log_ns, item.publish_ns, item.bytes);
             written.fetch_add(1, std::memory_order_relaxed);
             // By state(K + 1) every message of the steps before checkpoint K has come (forces(K)
@@ -457,6 +465,7 @@ struct BusRecorder::Impl : dds::DomainParticipantListener {
     m["missing_total"] = std::to_string(missing_total);
     m["samples_lost_reported_by_dds"] = std::to_string(lost);
     m["messages"] = std::to_string(written.load());
+    m["repeats_left_out"] = std::to_string(repeats.repeats());
     return m;
   }
 

@@ -2,7 +2,8 @@
 // Long runs survive (issue 22), through the real launcher, MPI ranks, DDS and recorder: a
 // closed-loop mission on the solver fixture (restart_mission.yaml) is flown once whole; then
 // kill -9 of one process (a solver rank, mpirun, dynamics_svc, control_svc, the recorder) at a
-// random step under --restarts 1, and Ctrl-C followed by `flightsim resume`, each finish with
+// random step under --restarts 1 (dynamics_svc and control_svc rejoin the running run, the
+// others restart it from a checkpoint), and Ctrl-C followed by `flightsim resume`, each finish with
 // trajectory.csv and control.csv byte-identical to the whole flight's and a recording holding
 // every step once; so does a run whose services are killed the moment a checkpoint is on disk.
 // `resume` refuses a folder without a checkpoint or of another scenario
@@ -91,13 +92,22 @@ TEST_P(KillAndRestart, TheRunGoesOnFromItsCheckpointToTheSameFlight) {
   const int code = testing::wait_launcher(run, 120s);
   const std::string text = read_file(run.output);
   ASSERT_EQ(code, 0) << "killed after " << kill_after << " rows\n" << text;
-  EXPECT_NE(text.find("restart 1 from step"), std::string::npos) << text;
+  // dynamics_svc and control_svc are restarted alone and rejoin the running run (DESIGN §2);
+  // a solver rank, mpirun or the recorder restart the whole run from its newest checkpoint.
+  const bool rejoins = program == "dynamics_svc" || program == "control_svc";
+  if (rejoins) {
+    EXPECT_NE(text.find("restart 1: " + program + " rejoined at step"), std::string::npos) << text;
+    EXPECT_EQ(text.find("restart 1 from"), std::string::npos) << "the whole run was restarted\n" << text;
+  } else {
+    EXPECT_NE(text.find("restart 1 from step"), std::string::npos) << text;
+  }
   const std::string summary = read_file(out / "summary.json");
   EXPECT_NE(summary.find("\"outcome\": \"completed\""), std::string::npos) << summary;
   EXPECT_TRUE(std::regex_search(summary, std::regex("\"restarts\": \\[\\{\"failed_at_step\": \\d+, \"cause\": \"[^\"]*" +
                                                     std::string(program == "solver_fixture" || program == "mpirun"
                                                                     ? "solver_ranks" : program) +
-                                                    "[^\"]*\", \"resumed_from\": -?\\d+\\}\\]")))
+                                                    "[^\"]*\", \"resumed_from\": -?\\d+, \"restarted\": \"" +
+                                                    (rejoins ? program : std::string("every process")) + "\"\\}\\]")))
       << summary;
   SCOPED_TRACE("killed " + program + " after " + std::to_string(kill_after) + " trajectory rows");
   expect_same_flight(out);
@@ -106,7 +116,8 @@ TEST_P(KillAndRestart, TheRunGoesOnFromItsCheckpointToTheSameFlight) {
 
 // Killed the moment its checkpoint is on disk, a service's CSV rows up to it must be there too
 // (they are written through a buffer): dynamics_svc after the checkpoint of step 1000, then
-// control_svc after the one of step 2000.
+// control_svc after the one of step 2000. Their rejoin points are taken away first, so the
+// launcher cannot restart them alone: it says so and restarts the whole run.
 TEST_F(Restarts, KilledRightAfterACheckpointTheCsvFilesStillReachIt) {
   const std::string run_id = testing::unique_run_id("kill-at-checkpoint");
   const fs::path out = testing::temp_folder("kill-at-checkpoint");
@@ -119,11 +130,14 @@ TEST_F(Restarts, KilledRightAfterACheckpointTheCsvFilesStillReachIt) {
       std::this_thread::sleep_for(1ms);
     const pid_t victim = testing::find_run_process(run_id, program);
     ASSERT_NE(victim, 0) << "no " << program << "\n" << read_file(run.output);
+    fs::remove(out / "checkpoints" / "rejoin" / (program + ".ckpt"));
     ASSERT_EQ(kill(victim, SIGKILL), 0);
   }
   const int code = testing::wait_launcher(run, 120s);
-  ASSERT_EQ(code, 0) << read_file(run.output);
-  EXPECT_NE(read_file(run.output).find("restart 2 from step"), std::string::npos) << read_file(run.output);
+  const std::string text = read_file(run.output);
+  ASSERT_EQ(code, 0) << text;
+  EXPECT_NE(text.find("cannot restart dynamics_svc alone: checkpoint"), std::string::npos) << text;
+  EXPECT_NE(text.find("restart 2 from step"), std::string::npos) << text;
   expect_same_flight(out);
 }
 

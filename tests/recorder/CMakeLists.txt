@@ -32,6 +32,7 @@ endif()
 
 # The recorder on the bus: real processes on loopback (label integration: run one at a time).
 if(TARGET flightsim_recorder_node)
+  flightsim_add_gtest(test_repeat_filter SOURCES test_repeat_filter.cpp LIBS flightsim::recorder_node)
   flightsim_add_gtest(test_recorder_bus SOURCES test_recorder_bus.cpp
     LIBS flightsim::recorder_node flightsim::mcap flightsim::bus LABELS integration)
   target_compile_definitions(test_recorder_bus PRIVATE FLIGHTSIM_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"

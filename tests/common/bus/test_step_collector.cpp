@@ -113,11 +113,22 @@ TEST(StepCollector, OnlyComputingHoldsTheWaitOpen) {
   EXPECT_LT(waited, 1500ms);
 }
 
-TEST(StepCollector, AStepTwiceFromOnePeerIsAProtocolError) {
+TEST(StepCollector, TwoDifferentMessagesOfAStepFromOnePeerAreAProtocolError) {
   Pair p(run_id("twice"));
+  msg::Forces other = forces(0, 0);
+  other.time_s(1.0);
   p.writer.write(forces(0, 0));
-  p.writer.write(forces(0, 0));
+  p.writer.write(other);
   EXPECT_THROW((void)p.collector.wait(0, 5s), ProtocolError);
+}
+
+TEST(StepCollector, TheSameMessageAgainIsTakenOnce) {
+  // A service that rejoined the run sends its last message again (DESIGN §2).
+  Pair p(run_id("again"));
+  p.writer.write(forces(0, 0));
+  p.writer.write(forces(0, 0));
+  p.writer.write(forces(0, 1));
+  EXPECT_EQ(p.collector.wait(0, 5s).size(), 2u);
 }
 
 TEST(StepCollector, LateJoinerReceivesHistory) {
