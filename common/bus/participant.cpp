@@ -64,6 +64,10 @@ dds::DataWriterQos writer_qos(TopicKind kind) {
   if (kind == TopicKind::field_slice || kind == TopicKind::surface_mesh) {
     qos.publish_mode().kind = dds::ASYNCHRONOUS_PUBLISH_MODE;
   }
+  // Events are few: without a frequent heartbeat a reader acknowledges one only at the next
+  // periodic heartbeat (3 s by default), and the stop protocol waits for every acknowledgment
+  // (bus/run_stop.hpp) while mpirun gives ranks it signalled a second to end.
+  if (kind == TopicKind::events) qos.reliable_writer_qos().times.heartbeatPeriod = eprosima::fastrtps::Duration_t(0, 50'000'000);
   // Generated flightsim types are plain (not bounded) so data sharing does not apply.
   qos.data_sharing().off();
   return qos;

@@ -59,7 +59,7 @@ class StepCollector {
     auto deadline = std::chrono::steady_clock::now() + timeout;
     for (;;) {
       if (auto ready = take_complete(step)) return std::move(*ready);
-      if (util::stop_requested()) throw StopRequested();
+      if (util::stop_now()) throw StopRequested();
       note_computing();
       const auto now = std::chrono::steady_clock::now();
       if (now >= deadline) {

@@ -43,6 +43,8 @@ int mpi_rank_main(int argc, char** argv, const std::string& program, const std::
       return 2;
     }
   }
+  // A signal to every process of the run (a cluster's time limit) stops it with a checkpoint.
+  util::stop_with_checkpoint_first(std::chrono::milliseconds(static_cast<long>(1000 * (s.bus.peer_timeout_s + 10.0))));
   MPI_Init(&argc, &argv);
   int rank = 0, ranks = 1;
   MPI_Comm_rank(MPI_COMM_WORLD, &rank);

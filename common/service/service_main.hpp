@@ -37,9 +37,13 @@ int service_main(int argc, char** argv, const std::string& who, const std::strin
   util::block_stop_signals();  // before DDS starts threads, so they inherit the mask
   CLI::App app{description};
   util::ProcessOptions opt;
-  util::add_process_options(app, opt, who == "dynamics_svc" || who == "control_svc");
+  const bool in_lock_step = who == "dynamics_svc" || who == "control_svc";
+  util::add_process_options(app, opt, in_lock_step);
   if (const int code = util::parse_command_line(app, argc, argv); code >= 0) return code;
   const scenario::Scenario s = scenario::load_scenario_or_exit(opt.scenario);
+  // A signal to every process of the run (a cluster's time limit) stops it with a checkpoint.
+  if (in_lock_step)
+    util::stop_with_checkpoint_first(std::chrono::milliseconds(static_cast<long>(1000 * (s.bus.peer_timeout_s + 10.0))));
   const std::string level = opt.log_level.empty() ? level_name(s.output.log_level) : opt.log_level;
   std::filesystem::path log_file;
   if (!opt.out_dir.empty()) {

@@ -17,6 +17,7 @@
 #include "util/checkpoint_file.hpp"
 #include "util/state_values.hpp"
 #include "util/step_csv.hpp"
+#include "util/stop_flag.hpp"
 #include "dof_constraints.hpp"
 #include "frames/euler_angles.hpp"
 #include "rigid_body_6dof.hpp"
@@ -197,8 +198,9 @@ int run_dynamics_node(const scenario::Scenario& s, const NodeOptions& options) {
   std::vector<Wrench> parts(rank_count);
   for (std::int64_t n = state.step; n < s.time.steps; ++n) {
     heartbeat.beat("running", n);
-    // Asked to stop: the state this step produces is the last, announced before it goes out.
-    const bool stopping = n + 1 < s.time.steps && stop.requested();
+    // Asked to stop (on the bus, or by a signal that every process of the run got): the state
+    // this step produces is the last, announced before it goes out.
+    const bool stopping = n + 1 < s.time.steps && (stop.requested() || util::stop_requested());
     const std::vector<msg::Forces> received = forces.wait(n, timeouts.for_step(n));
     for (std::size_t r = 0; r < rank_count; ++r) {
       Wrench w{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};

@@ -2,6 +2,9 @@
 #include "run_checkpoints.hpp"
 
 #include <algorithm>
+#include <cinttypes>
+#include <cstdio>
+#include <fstream>
 #include <set>
 
 #include "bus/cdr_step.hpp"
@@ -76,6 +79,37 @@ CheckpointChoice newest_complete_checkpoint(const fs::path& run_dir, const fs::p
   }
   choice.why_none = "no usable checkpoint in " + root.string() + " (the oldest: " + last_problem + ")";
   return choice;
+}
+
+namespace {
+fs::path mesh_record(const fs::path& run_dir) { return util::checkpoint_root(run_dir) / "mesh.fnv1a"; }
+std::string hex(std::uint64_t h) {
+  char text[24];
+  std::snprintf(text, sizeof text, "%016" PRIx64, h);
+  return text;
+}
+}  // namespace
+
+void record_run_mesh(const fs::path& run_dir, const fs::path& mesh_file) {
+  const std::string line = hex(util::file_hash(mesh_file)) + " " + fs::absolute(mesh_file).string() + "\n";
+  std::error_code ec;
+  fs::create_directories(mesh_record(run_dir).parent_path(), ec);
+  std::ofstream out(mesh_record(run_dir));
+  out << line;
+  if (!out.flush()) throw util::CheckpointError("cannot write " + mesh_record(run_dir).string());
+}
+
+std::string run_mesh_mismatch(const fs::path& run_dir, const fs::path& mesh_file) {
+  std::ifstream in(mesh_record(run_dir));
+  std::string recorded, path;
+  if (!(in >> recorded)) return {};
+  std::getline(in >> std::ws, path);
+  if (!fs::exists(mesh_file))
+    return "its mesh file " + mesh_file.string() + " is gone (the checkpoints were written on it)";
+  const std::string now = hex(util::file_hash(mesh_file));
+  if (now == recorded) return {};
+  return "its mesh file " + mesh_file.string() + " is not the one the checkpoints were written on (FNV-1a " + now +
+         ", then " + recorded + "; " + mesh_record(run_dir).string() + "): re-meshed or replaced since";
 }
 
 }  // namespace flightsim::launcher

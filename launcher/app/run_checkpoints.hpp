@@ -32,4 +32,11 @@ struct CheckpointChoice {
 // follow rotor_cmd(L - 2)), so a checkpoint K is covered when K < L: L.
 [[nodiscard]] std::int64_t recording_covers_below(const std::filesystem::path& recording);
 
+// The mesh a run's flow checkpoints belong to (issue 22): the FNV-1a of the mesh file the run
+// started on, kept as <run>/checkpoints/mesh.fnv1a, so that `resume` refuses a mesh file that
+// changed since (re-meshed, replaced) before any process starts. Throws CheckpointError.
+void record_run_mesh(const std::filesystem::path& run_dir, const std::filesystem::path& mesh_file);
+// Empty when mesh_file is the one recorded (or the run has none recorded); else why not.
+[[nodiscard]] std::string run_mesh_mismatch(const std::filesystem::path& run_dir, const std::filesystem::path& mesh_file);
+
 }  // namespace flightsim::launcher

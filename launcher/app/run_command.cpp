@@ -78,6 +78,14 @@ int run_command(const RunOptions& options) {
     say(e.what());
     return 2;
   }
+  if (s.solver.model == scenario::SolverModel::euler && !s.solver.euler.mesh_file.empty()) {
+    try {
+      record_run_mesh(out, s.solver.euler.mesh_file);
+    } catch (const std::exception& e) {
+      say(e.what());
+      return 1;
+    }
+  }
   s.output.record = record;  // the processes gate their first writes on the recorder (recording_gate.hpp)
   // The scenario as run, with every default and override, is what each process reads (and
   // what `flightsim resume` goes on with).
@@ -115,6 +123,12 @@ int resume_command(const ResumeOptions& options) {
   if (const std::string issue = rank_count_issue(s.solver.ranks, options.oversubscribe); !issue.empty()) {
     say(issue);
     return 2;
+  }
+  if (s.solver.model == scenario::SolverModel::euler) {
+    if (const std::string why = run_mesh_mismatch(out, s.solver.euler.mesh_file); !why.empty()) {
+      say("cannot resume " + out.string() + ": " + why);
+      return 2;
+    }
   }
   const CheckpointChoice choice = newest_complete_checkpoint(out, scenario_file, s.solver.ranks, s.output.record);
   for (const std::string& w : choice.warnings) say("warning: " + w);

@@ -257,7 +257,8 @@ Attempt fly_attempt(Flight& f, std::int64_t resume_at, StopSignals& stop, RunSum
   bus::Participant participant({s.bus.domain_id, f.run_id, "flightsim"});
   bus::Reader<msg::Status> status(participant);
   bus::Writer<msg::Event> events(participant);
-  ProcessGroup group(std::chrono::seconds(3));
+  // Ended by SIGUSR1: at once (the first SIGTERM would ask them for a checkpointed stop).
+  ProcessGroup group(std::chrono::seconds(3), SIGUSR1);
   // The recorder starts first and stops last, with time to write what it holds.
   ProcessGroup recorder_group(std::chrono::seconds(30));
   say("run " + f.run_id + ": " + std::to_string(s.solver.ranks) + " solver ranks, dynamics_svc, control_svc" +
@@ -313,6 +314,11 @@ Attempt fly_attempt(Flight& f, std::int64_t resume_at, StopSignals& stop, RunSum
         say(describe(*exited) + "\nthe flight goes on without it" +
             (recording ? "; the video will be drawn again from the recording at the end" : ""));
         a.viewer_failed = true;
+      } else if (exited->exit_code != 0 && stop.requested()) {
+        // A signal that reached every process (a cluster's time limit): mpirun ends its job
+        // with an error, while the others may still be writing their parts of the checkpoint.
+        printer.end_line();
+        say("while the run stops: " + describe(*exited).substr(0, describe(*exited).find('\n')));
       } else if (exited->exit_code != 0 && rejoin(*exited)) {
         last_change = Clock::now();
         continue;
@@ -323,6 +329,9 @@ Attempt fly_attempt(Flight& f, std::int64_t resume_at, StopSignals& stop, RunSum
       }
     }
     if (auto exited = recorder_group.wait_any(std::chrono::milliseconds(0))) {
+      summary.cpu_s[exited->name] += exited->cpu_s;
+      // Signalled with every process of the run, it recorded through the stop and closed the file.
+      if (stop.requested() && exited->exit_code == 0) continue;
       a.failure = "the recorder stopped during the run: " + describe(*exited);
       a.restartable = !stop.requested();
       break;
@@ -448,6 +457,17 @@ int supervise(Flight& f, std::int64_t resume_at, RunSummary summary, StopSignals
            (resume_at >= 0 ? "step " + std::to_string(resume_at) : std::string("the start"));
     say(note + " (" + std::to_string(f.restarts) + " left): " + a.failure.substr(0, a.failure.find('\n')));
     write_summary(f.out, summary);
+  }
+  if (a.stopped_at) {  // what `resume` will find: the stop's own checkpoint, unless a part of it is missing
+    const CheckpointChoice choice = newest_complete_checkpoint(f.out, f.out / "scenario.yaml", s.solver.ranks, f.record);
+    if (choice.step != *a.stopped_at) {
+      say("the checkpoint of step " + std::to_string(*a.stopped_at) + " is not complete" +
+          (choice.warnings.empty() ? std::string{} : " (" + choice.warnings.front() + ")") +
+          (choice.step >= 0 ? "; the newest complete one is of step " + std::to_string(choice.step)
+                            : "; there is no complete one: " + choice.why_none));
+      if (choice.step >= 0) a.stopped_at = choice.step;
+      else a.failure = "stopped by signal " + std::to_string(stop.signal()) + " without a complete checkpoint";
+    }
   }
   if (a.failure.empty() && !a.stopped_at) finish_video(f, resumed_at, viewer_failed, stop);
   if (a.failure.empty() && !a.stopped_at) {  // the recordings carried over are in recording.mcap now

@@ -35,7 +35,7 @@ bool group_exists(pid_t pgid) { return ::kill(-pgid, 0) == 0 || errno != ESRCH; 
 
 }  // namespace
 
-ProcessGroup::ProcessGroup(std::chrono::milliseconds grace) : grace_(grace) {}
+ProcessGroup::ProcessGroup(std::chrono::milliseconds grace, int stop_signal) : grace_(grace), stop_signal_(stop_signal) {}
 
 ProcessGroup::~ProcessGroup() {
   try {
@@ -155,7 +155,7 @@ std::vector<ProcessExit> ProcessGroup::stop_all() {
   reap_all();
   drain();  // these ended on their own: stopped_by_us stays false
   if (!all_gone()) {
-    signal_everything(SIGTERM);
+    signal_everything(stop_signal_);
     const auto deadline = Clock::now() + grace_;
     for (;;) {
       reap_all();

@@ -7,6 +7,8 @@
 // children (the main thread does).
 #pragma once
 
+#include <csignal>
+
 #include "process_spec.hpp"
 
 #include <sys/types.h>
@@ -22,7 +24,8 @@ namespace flightsim::launcher {
 
 class ProcessGroup {
  public:
-  explicit ProcessGroup(std::chrono::milliseconds grace = std::chrono::seconds(3));
+  // stop_signal: what stop_all() sends first (a run's processes: SIGUSR1, util/stop_flag.hpp).
+  explicit ProcessGroup(std::chrono::milliseconds grace = std::chrono::seconds(3), int stop_signal = SIGTERM);
   ~ProcessGroup();  // stop_all()
   ProcessGroup(const ProcessGroup&) = delete;
   ProcessGroup& operator=(const ProcessGroup&) = delete;
@@ -40,8 +43,8 @@ class ProcessGroup {
   // Same, but also returns nullopt as soon as `wake_fd` is readable (e.g. StopSignals::fd()).
   std::optional<ProcessExit> wait_any(std::chrono::milliseconds timeout, int wake_fd);
 
-  // SIGTERM to each child's whole process group (and to groups whose leader already ended
-  // but whose members live on), waits up to the grace time, then SIGKILL; reaps every child.
+  // The stop signal to each child's whole process group (and to groups whose leader already
+  // ended but whose members live on), waits up to the grace time, then SIGKILL; reaps every child.
   // Returns the exits not yet returned by wait_any, in the order they were reaped.
   std::vector<ProcessExit> stop_all();
 
@@ -64,6 +67,7 @@ class ProcessGroup {
   [[nodiscard]] bool any_group_alive() const;
 
   std::chrono::milliseconds grace_;
+  int stop_signal_;
   std::vector<Child> children_;     // running, not yet reaped
   std::vector<pid_t> groups_;       // process groups we created whose members may live on
   std::deque<ProcessExit> exited_;  // reaped, not yet returned

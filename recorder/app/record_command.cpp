@@ -25,6 +25,16 @@ int record_command(const RecordOptions& options, double duration_s) {
     if (duration_s > 0 && std::chrono::duration<double>(Clock::now() - started).count() >= duration_s) break;
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
   }
+  // A signal that every process of the run got (a cluster's time limit): the run stops at its
+  // next step with a checkpoint, and the recording must reach it. Record on while the flight's
+  // pacer is there (a second signal, or a minute, ends it), and a moment longer for the samples
+  // of its last step still on their way from the other writers.
+  if (util::stop_requested() && recorder.flight_running()) {
+    spdlog::info("signal {}: recording until the run has stopped", util::stop_signal());
+    util::stop_with_checkpoint_first(std::chrono::seconds(60));
+    while (recorder.flight_running() && !util::stop_now()) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    if (!util::stop_now()) std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  }
   heartbeat.beat("stopping", static_cast<std::int64_t>(recorder.messages_written()));
   recorder.stop();
   std::uint64_t missing = 0;

@@ -123,6 +123,7 @@ struct BusRecorder::Impl : dds::DomainParticipantListener {
   std::map<std::string, std::uint16_t> schema_ids;   // by DDS type name
   std::map<std::tuple<std::string, std::string, std::string, bool, bool, bool>, std::uint16_t> channel_ids;
   std::map<rtps::GUID_t, WriterTally> writers;
+  std::set<rtps::GUID_t> live_state_writers;  // the flight's pacer (dynamics_svc), while it runs
   bool stopping = false;
 
   std::mutex discovery_mutex;
@@ -190,8 +191,13 @@ struct BusRecorder::Impl : dds::DomainParticipantListener {
   }
 
   void on_publisher_discovery(dds::DomainParticipant*, rtps::WriterDiscoveryInfo&& info) override {
-    if (info.status != rtps::WriterDiscoveryInfo::DISCOVERED_WRITER) return;
     const auto& w = info.info;
+    if (info.status == rtps::WriterDiscoveryInfo::REMOVED_WRITER) {
+      const std::lock_guard lock(state_mutex);
+      live_state_writers.erase(w.guid());
+      return;
+    }
+    if (info.status != rtps::WriterDiscoveryInfo::DISCOVERED_WRITER) return;
     // Not our own writers (the recorder's status goes to the launcher, not into the file).
     if (participant != nullptr && w.guid().guidPrefix == participant->guid().guidPrefix) return;
     if (w.guid().guidPrefix == status_participant.dds().guid().guidPrefix) return;
@@ -208,6 +214,10 @@ struct BusRecorder::Impl : dds::DomainParticipantListener {
     d.qos.transient_local = w.m_qos.m_durability.kind != dds::VOLATILE_DURABILITY_QOS;
     d.qos.exclusive_ownership = w.m_qos.m_ownership.kind == dds::EXCLUSIVE_OWNERSHIP_QOS;
     for (const auto& p : parts) d.qos.partition += (d.qos.partition.empty() ? "" : ",") + p;
+    if (d.qos.dds_type_name == bus::state_type_name) {
+      const std::lock_guard lock(state_mutex);
+      live_state_writers.insert(d.guid);
+    }
     {
       const std::lock_guard lock(discovery_mutex);
       discovered.push_back(std::move(d));
@@ -490,6 +500,10 @@ std::uint64_t BusRecorder::messages_received() const noexcept { return impl_->re
 std::uint64_t BusRecorder::messages_written() const noexcept { return impl_->written.load(); }
 std::uint64_t BusRecorder::bytes_received() const noexcept { return impl_->received_bytes.load(); }
 std::map<std::string, TopicTally> BusRecorder::tally() const { return impl_->tally(); }
+bool BusRecorder::flight_running() const {
+  const std::lock_guard lock(impl_->state_mutex);
+  return !impl_->live_state_writers.empty();
+}
 bus::Participant& BusRecorder::status_participant() noexcept { return impl_->status_participant; }
 
 }  // namespace flightsim::recorder

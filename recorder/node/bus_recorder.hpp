@@ -64,6 +64,8 @@ class BusRecorder {
   [[nodiscard]] std::uint64_t messages_written() const noexcept;
   [[nodiscard]] std::uint64_t bytes_received() const noexcept;
   [[nodiscard]] std::map<std::string, TopicTally> tally() const;
+  // Whether a writer of the flightsim state topic (the run's dynamics_svc) is still there.
+  [[nodiscard]] bool flight_running() const;
   // A participant of the project's kind on the run's partition (run/<id> when the recorded
   // partition is one), for the recorder's own status messages.
   [[nodiscard]] bus::Participant& status_participant() noexcept;

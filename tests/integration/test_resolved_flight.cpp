@@ -14,9 +14,12 @@
 #include <meshgen/generate.hpp>
 #include <meshgen/mesh_request.hpp>
 
+#include <signal.h>
+
 #include <cmath>
 #include <fstream>
 #include <iostream>
+#include <thread>
 
 #include "plot/csv_table.hpp"
 #include "run_helpers.hpp"
@@ -140,6 +143,58 @@ TEST(ResolvedFlight, ATiltedNacelleCarriesTheRotorAndItsThrust) {
 // body's grid (a conformal mesh, refined where the disk is at zero tilt).
 TEST(ResolvedFlight, AnActuatorDiskTiltsWithItsNacelle) {
   expect_force_leans_with_the_nacelle("disk-tilt", "actuator_disk", 8, 1, 60.0, 0.5);
+}
+
+// Long runs survive on the Euler solver too (issue 22; the fixture's kill tests: test_restarts.cpp):
+// an actuator-disk flight with a checkpoint every 5 steps, under --restarts 2, loses dynamics_svc
+// (it rejoins the running run) and then a solver rank (the whole run restarts from its newest
+// checkpoint), and ends with the uninterrupted flight's trajectory.csv and rotor_loads.csv byte
+// for byte. Then a mesh file changed since the checkpoints were written is refused by `resume`
+// (exit 2, nothing changed).
+TEST(EulerRestarts, ARejoinAndARestartGiveTheUninterruptedFlightAndAChangedMeshIsRefused) {
+  constexpr int n_steps = 30;
+  const fs::path aircraft = fs::path(FLIGHTSIM_TEST_DIR) / "resolved_rotor_aircraft.yaml";
+  const fs::path dir = testing::temp_folder("euler-restarts");
+  write_rotor_mesh(aircraft, dir / "rotor.msh", false);
+  std::string text = scenario_text(aircraft, dir / "rotor.msh", n_steps, 1, "{rpm: 600}", "actuator_disk");
+  // A rejoin takes a second or two: longer than the 1 s the other flights here wait for a peer.
+  text.replace(text.find("peer_timeout_s: 1,"), 18, "peer_timeout_s: 10,");
+  text += "run: {checkpoint_every_s: 0.05}\n";
+  const fs::path scenario = dir / "euler_restarts.yaml";
+  std::ofstream(scenario) << text;
+
+  const fs::path whole = dir / "whole";
+  const auto first = testing::start_launcher(scenario, whole, testing::unique_run_id("euler-whole"));
+  ASSERT_EQ(testing::wait_launcher(first, 600s), 0) << testing::read_file(first.output);
+
+  const fs::path out = dir / "killed";
+  const std::string run_id = testing::unique_run_id("euler-killed");
+  const auto run = testing::start_launcher(scenario, out, run_id, {"--restarts", "2"});
+  for (const auto& [program, rows] : {std::pair<std::string, std::size_t>{"dynamics_svc", 10}, {"solver_ranks", 20}}) {
+    const auto deadline = std::chrono::steady_clock::now() + 300s;
+    while (testing::line_count(out / "trajectory.csv") < rows && testing::launcher_running(run) &&
+           std::chrono::steady_clock::now() < deadline)
+      std::this_thread::sleep_for(5ms);
+    const pid_t victim = testing::find_run_process(run_id, program);
+    ASSERT_NE(victim, 0) << "no " << program << "\n" << testing::read_file(run.output);
+    ASSERT_EQ(kill(victim, SIGKILL), 0);
+  }
+  ASSERT_EQ(testing::wait_launcher(run, 600s), 0) << testing::read_file(run.output);
+  const std::string said = testing::read_file(run.output);
+  EXPECT_NE(said.find("restart 1: dynamics_svc rejoined at step"), std::string::npos) << said;
+  EXPECT_NE(said.find("restart 2 from step"), std::string::npos) << said;
+  for (const char* file : {"trajectory.csv", "rotor_loads.csv"}) {
+    EXPECT_EQ(testing::line_count(out / file), testing::line_count(whole / file)) << file;
+    EXPECT_TRUE(testing::read_file(out / file) == testing::read_file(whole / file)) << file << " differs\n" << said;
+  }
+
+  std::ofstream(out / "checkpoints" / "mesh.fnv1a") << "0123456789abcdef " << (dir / "rotor.msh").string() << "\n";
+  const std::string before = testing::read_file(out / "trajectory.csv");
+  const std::string resumed =
+      testing::command_output(std::string(FLIGHTSIM_BIN_DIR) + "/flightsim resume " + out.string() + " --quiet 2>&1");
+  EXPECT_NE(resumed.find("is not the one the checkpoints were written on"), std::string::npos) << resumed;
+  EXPECT_NE(resumed.find("exit 2"), std::string::npos) << resumed;
+  EXPECT_TRUE(testing::read_file(out / "trajectory.csv") == before);
 }
 
 }  // namespace

@@ -163,6 +163,37 @@ TEST_F(Restarts, CtrlCStopsAtACheckpointAndResumeFinishesTheSameFlight) {
   expect_same_flight(out);
 }
 
+// A cluster's time limit signals every process of the job at once (Slurm: SIGTERM to each, then
+// SIGKILL): the launcher, mpirun, the ranks, dynamics_svc, control_svc and the recorder. The run
+// still stops at one step with every part of its checkpoint, and the recording reaches it.
+TEST_F(Restarts, SigtermToEveryProcessAtOnceStopsAtACheckpointAndResumeFinishesTheSameFlight) {
+  const std::string run_id = testing::unique_run_id("sigterm-all");
+  const fs::path out = testing::temp_folder("sigterm-all");
+  const testing::LauncherRun run = testing::start_launcher(mission, out, run_id);
+  std::mt19937 random(std::random_device{}());
+  const std::size_t stop_after = std::uniform_int_distribution<std::size_t>(300, 3000)(random);
+  const auto deadline = std::chrono::steady_clock::now() + 60s;
+  while (lines(out / "trajectory.csv") < stop_after && testing::launcher_running(run) &&
+         std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(5ms);
+  for (const char* program : {"mpirun", "solver_fixture", "dynamics_svc", "control_svc", "recorder"})
+    ASSERT_NE(testing::find_run_process(run_id, program), 0) << "no " << program << "\n" << read_file(run.output);
+  std::vector<pid_t> every = testing::processes_with(run_id);  // the launcher too (its --run-id)
+  ASSERT_GE(every.size(), 7u);
+  for (const pid_t pid : every) kill(pid, SIGTERM);
+  ASSERT_EQ(testing::wait_launcher(run, 30s), 130) << read_file(run.output);
+  const std::string text = read_file(run.output);
+  SCOPED_TRACE("signalled after " + std::to_string(stop_after) + " trajectory rows\n" + text);
+  EXPECT_EQ(text.find("is not complete"), std::string::npos);
+  std::smatch m;
+  const std::string summary = read_file(out / "summary.json");
+  ASSERT_TRUE(std::regex_search(summary, m, std::regex("\"outcome\": \"stopped at step (\\d+) with a checkpoint"))) << summary;
+  const std::string resumed = flightsim("resume " + out.string() + " --quiet");
+  EXPECT_NE(resumed.find("from the checkpoint of step " + m[1].str()), std::string::npos) << resumed;
+  EXPECT_NE(resumed.find("exit 0"), std::string::npos) << resumed;
+  expect_same_flight(out);
+}
+
 TEST_F(Restarts, ResumePassesOverADamagedCheckpointNamingIt) {
   const fs::path out = testing::temp_folder("resume-damaged");
   fs::copy(*whole_, out, fs::copy_options::recursive | fs::copy_options::overwrite_existing);
