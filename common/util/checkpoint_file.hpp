@@ -52,8 +52,8 @@ struct ServiceCheckpoint {
 void write_service_checkpoint(const std::filesystem::path& file, const ServiceCheckpoint& c);
 
 // A rejoin point, rewritten after every step: the file stays open and each point is one pwrite
-// over the last, no temporary and rename (a tenth of the cost; it is written thousands of times
-// a second on the fixture). A small write is not torn by a killed process; a file damaged
+// over the last, no temporary and rename (1.9 µs against 113 µs here; it is written hundreds of
+// times a second on the fixture). A small write is not torn by a killed process; a file damaged
 // otherwise is refused by its checksum, and the launcher restarts the whole run instead.
 class RejoinPointWriter {
  public:

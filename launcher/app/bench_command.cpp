@@ -58,38 +58,6 @@ int run_program(const char* program, const char* subcommand, bool quick) {
   return WIFEXITED(status) ? WEXITSTATUS(status) : 1;
 }
 
-// The lock-step loop alone: the solver fixture on 2 ranks, dynamics and control, through
-// DDS on loopback. Its step time is the floor under every flight's bus_wait_share.
-int bench_loop(bool quick) {
-  const fs::path scenario = fs::path(FLIGHTSIM_SOURCE_DIR) / "configs" / "bench" / "loop.yaml";
-  const fs::path out = fs::temp_directory_path() / ("flightsim-bench-loop-" + util::make_run_id());
-  RunOptions run{scenario, 2, out, "bench-loop-" + std::to_string(getpid()), std::nullopt, true};
-  (void)quick;  // the loop bench is already short
-  const int code = run_command(run);
-  if (code != 0) return code;
-  std::ifstream summary(out / "summary.json");
-  std::stringstream text;
-  text << summary.rdbuf();
-  // The run's own summary carries steps and wall time; derive the per-step figure.
-  const std::string json = text.str();
-  auto number_after = [&](const std::string& key) {
-    const auto at = json.find("\"" + key + "\": ");
-    return at == std::string::npos ? 0.0 : std::stod(json.substr(at + key.size() + 4));
-  };
-  const double steps = number_after("steps"), wall_s = number_after("wall_s"), sim_s = number_after("sim_s");
-  JsonObject figures;
-  figures.add("benchmark", "loop")
-      .add("scenario", scenario.string())
-      .add("ranks", 2)
-      .add("steps", static_cast<long long>(steps))
-      .add("sim_s", sim_s)
-      .add("wall_s", wall_s)
-      .add("step_ms_including_startup", 1e3 * wall_s / std::max(1.0, steps));
-  std::printf("%s\n", figures.str().c_str());
-  fs::remove_all(out);
-  return 0;
-}
-
 // A number after "key": in a flat JSON object (summary.json, solver_timing.json).
 double json_number(const fs::path& file, const std::string& key) {
   std::ifstream in(file);
@@ -98,6 +66,45 @@ double json_number(const fs::path& file, const std::string& key) {
   const std::string json = text.str();
   const auto at = json.find("\"" + key + "\": ");
   return at == std::string::npos ? 0.0 : std::stod(json.substr(at + key.size() + 4));
+}
+
+// The lock-step loop alone: the solver fixture on 2 ranks, dynamics and control, through
+// DDS on loopback. Its step time is the floor under every flight's bus_wait_share. Flown again
+// under --restarts 1: dynamics_svc and control_svc then write a rejoin point after every step
+// (issue 22), whose cost shows most here, on the shortest step there is.
+int bench_loop(bool quick) {
+  (void)quick;  // the loop bench is already short
+  const fs::path scenario = fs::path(FLIGHTSIM_SOURCE_DIR) / "configs" / "bench" / "loop.yaml";
+  struct Flown {
+    double steps = 0, wall_s = 0, sim_s = 0;
+  };
+  const auto fly = [&](std::optional<int> restarts, Flown& f) {
+    const fs::path out = fs::temp_directory_path() / ("flightsim-bench-loop-" + util::make_run_id());
+    RunOptions run{scenario, 2, out, "bench-loop-" + std::to_string(getpid()) + (restarts ? "-r" : ""), std::nullopt, true};
+    run.restarts = restarts;
+    const int code = run_command(run);
+    if (code == 0) {  // the run's own summary carries steps and wall time
+      f = {json_number(out / "summary.json", "steps"), json_number(out / "summary.json", "wall_s"),
+           json_number(out / "summary.json", "sim_s")};
+    }
+    fs::remove_all(out);
+    return code;
+  };
+  Flown plain, rejoinable;
+  if (const int code = fly(std::nullopt, plain); code != 0) return code;
+  if (const int code = fly(1, rejoinable); code != 0) return code;
+  const auto step_ms = [](const Flown& f) { return 1e3 * f.wall_s / std::max(1.0, f.steps); };
+  JsonObject figures;
+  figures.add("benchmark", "loop")
+      .add("scenario", scenario.string())
+      .add("ranks", 2)
+      .add("steps", static_cast<long long>(plain.steps))
+      .add("sim_s", plain.sim_s)
+      .add("wall_s", plain.wall_s)
+      .add("step_ms_including_startup", step_ms(plain))
+      .add("step_ms_with_rejoin_points", step_ms(rejoinable));
+  std::printf("%s\n", figures.str().c_str());
+  return 0;
 }
 
 // The octorotor hovering on actuator disks in computed air, the whole loop through DDS: wall
