@@ -293,7 +293,7 @@ Attempt fly_attempt(Flight& f, std::int64_t resume_at, StopSignals& stop, RunSum
     progress.note = "restart " + std::to_string(summary.restarts.size()) + ": " + e.name + " rejoined at step " +
                     std::to_string(point);
     printer.end_line();
-    say(progress.note + " (" + std::to_string(f.restarts) + " left; the rest of the run waited): " + cause);
+    say(progress.note + " (" + std::to_string(f.restarts) + " left; the rest of the run waits for it): " + cause);
     write_summary(out, summary);
     try {
       group.start(*spec);
