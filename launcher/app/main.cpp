@@ -28,6 +28,8 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--set", run.load.sets, "override a scenario key, validated as the file is: key.path=value "
                                               "(repeatable; e.g. --set solver.ranks=2 --set time.duration_s=1)");
   run_cmd->add_flag("--oversubscribe", run.oversubscribe, "allow more solver ranks than this machine has cores");
+  run_cmd->add_option("--hosts", run.hosts, "a hosts file: the run's hosts, their addresses, and where the ranks and "
+                      "services go (launcher/app/hosts_file.hpp)")->check(CLI::ExistingFile);
   int run_restarts = -1;
   run_cmd->add_option("--restarts", run_restarts, "after a process dies, go on by itself from the newest checkpoint, "
                                                   "up to N times (default: the scenario's run.restarts)")

@@ -2,10 +2,13 @@
 #include "run_command.hpp"
 
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <regex>
 #include <thread>
 
+#include "bus/multi_host_profile.hpp"
+#include "hosts_file.hpp"
 #include "prepare_mesh.hpp"
 #include "run_checkpoints.hpp"
 #include "run_folder.hpp"
@@ -43,7 +46,18 @@ int run_command(const RunOptions& options) {
     s.solver.ranks = *options.ranks;
   }
   if (options.restarts) s.run.restarts = *options.restarts;
-  if (const std::string issue = rank_count_issue(s.solver.ranks, options.oversubscribe); !issue.empty()) {
+  std::optional<HostsPlan> hosts;
+  if (!options.hosts.empty()) {
+    try {
+      hosts = read_hosts_file(options.hosts, s.solver.ranks);
+    } catch (const HostsFileError& e) {
+      std::fprintf(stderr, "%s\n", e.what());
+      return 2;
+    }
+  }
+  // Only this host's cores are known here: with --hosts, the ranks placed on it.
+  const int ranks_here = hosts ? hosts->host(hosts->launcher_host).ranks : s.solver.ranks;
+  if (const std::string issue = rank_count_issue(ranks_here, options.oversubscribe); !issue.empty()) {
     say(issue);
     return 2;
   }
@@ -86,6 +100,14 @@ int run_command(const RunOptions& options) {
       return 1;
     }
   }
+  if (hosts) {  // one DDS profile for every host (bus/multi_host_profile.hpp), in the shared run folder
+    const fs::path profile = out / "dds_profile.xml";
+    std::ofstream(profile) << bus::multi_host_profile(hosts->addresses());
+    ::setenv("FLIGHTSIM_DDS_PROFILE", profile.c_str(), 1);  // this launcher's participant, and every child's
+    std::error_code ec;  // `flightsim resume` places the processes as the run did
+    fs::copy_file(options.hosts, out / "hosts.yaml", fs::copy_options::overwrite_existing, ec);
+    hosts->file = out / "hosts.yaml";
+  }
   s.output.record = record;  // the processes gate their first writes on the recorder (recording_gate.hpp)
   // The scenario as run, with every default and override, is what each process reads (and
   // what `flightsim resume` goes on with).
@@ -99,7 +121,7 @@ int run_command(const RunOptions& options) {
   summary.ranks = s.solver.ranks;
   summary.outcome = "running";
   write_summary(out, summary);  // names the run id for a resume, even if this launcher is killed
-  Flight flight{s, run_id, out, record, options.quiet, s.run.restarts};
+  Flight flight{s, run_id, out, record, options.quiet, s.run.restarts, hosts};
   return supervise(flight, -1, summary, stop);
 }
 
@@ -130,6 +152,16 @@ int resume_command(const ResumeOptions& options) {
       return 2;
     }
   }
+  std::optional<HostsPlan> hosts;  // a run over several hosts goes on where it ran
+  if (fs::exists(out / "hosts.yaml")) {
+    try {
+      hosts = read_hosts_file(out / "hosts.yaml", s.solver.ranks);
+    } catch (const HostsFileError& e) {
+      std::fprintf(stderr, "%s\n", e.what());
+      return 2;
+    }
+    ::setenv("FLIGHTSIM_DDS_PROFILE", (out / "dds_profile.xml").c_str(), 1);
+  }
   const CheckpointChoice choice = newest_complete_checkpoint(out, scenario_file, s.solver.ranks, s.output.record);
   for (const std::string& w : choice.warnings) say("warning: " + w);
   if (choice.step < 0) {
@@ -148,7 +180,7 @@ int resume_command(const ResumeOptions& options) {
   summary.run_id = run_id;
   summary.ranks = s.solver.ranks;
   summary.resumed_from = choice.step;
-  Flight flight{s, run_id, out, s.output.record, options.quiet, s.run.restarts};
+  Flight flight{s, run_id, out, s.output.record, options.quiet, s.run.restarts, hosts};
   return supervise(flight, choice.step, summary, stop);
 }
 

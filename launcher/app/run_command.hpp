@@ -23,6 +23,7 @@ struct RunOptions {
   bool oversubscribe = false;        // allow more solver ranks than this machine has cores
   scenario::LoadOptions load{};      // --tier, --set
   std::optional<int> restarts;       // overrides run.restarts
+  std::filesystem::path hosts;       // --hosts: where the processes go (hosts_file.hpp); empty: all here
 };
 
 struct ResumeOptions {

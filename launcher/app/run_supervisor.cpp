@@ -46,6 +46,23 @@ fs::path mpirun_path() {
   throw std::runtime_error("mpirun not found (looked for " + configured.string() + " and on PATH); run scripts/setup.sh");
 }
 
+// A process placed on another host (issue 21) starts there through mpirun, one process, over the
+// hosts file's agent (ssh; in the tests a wrapper entering a network namespace): the tool that
+// starts the ranks starts the services too, with the same reach, and forwards their output,
+// exit status and signals (SIGUSR1: stop now) back here. Local processes start directly.
+void place(ProcessSpec& spec, const HostsPlan* hosts, const std::string& host_name) {
+  if (hosts == nullptr) return;
+  const Host& host = hosts->host(host_name);
+  spec.host = host.name + " (" + host.address + ")";
+  if (hosts->is_local(host_name)) return;
+  std::vector<std::string> argv{mpirun_path().string(), "-np", "1", "--host", host.address,
+                                "--mca", "plm_rsh_agent", hosts->agent, "--mca", "oob_tcp_if_include", hosts->network,
+                                "-x", "FLIGHTSIM_DDS_PROFILE"};
+  argv.insert(argv.end(), spec.argv.begin(), spec.argv.end());
+  spec.argv = std::move(argv);
+  spec.env.insert(spec.env.end(), {{"OMPI_ALLOW_RUN_AS_ROOT", "1"}, {"OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1"}});
+}
+
 // The services that can be restarted alone into a running run (DESIGN §2).
 bool rejoins(const std::string& name) { return name == "dynamics_svc" || name == "control_svc"; }
 
@@ -53,7 +70,7 @@ bool rejoins(const std::string& name) { return name == "dynamics_svc" || name ==
 // the services that can rejoin write their rejoin point after every step.
 std::vector<ProcessSpec> process_specs(const scenario::Scenario& s, const fs::path& scenario_file,
                                        const std::string& run_id, const fs::path& out, std::int64_t resume_at,
-                                       bool rejoin_points) {
+                                       bool rejoin_points, const HostsPlan* hosts) {
   const auto args = common_args(scenario_file, run_id, s.bus.domain_id, out);
   const std::vector<std::string> resume =
       resume_at >= 0 ? std::vector<std::string>{"--resume-at", std::to_string(resume_at)} : std::vector<std::string>{};
@@ -62,6 +79,7 @@ std::vector<ProcessSpec> process_specs(const scenario::Scenario& s, const fs::pa
     spec.argv.insert(spec.argv.end(), args.begin(), args.end());
     if (resumes) spec.argv.insert(spec.argv.end(), resume.begin(), resume.end());
     if (rejoin_points && rejoins(name)) spec.argv.push_back("--rejoin-points");
+    if (hosts != nullptr) place(spec, hosts, hosts->service_host.at(name));
     return spec;
   };
   const std::string solver_program = s.solver.model == scenario::SolverModel::fixture ? "solver_fixture" : "solver_ranks";
@@ -76,6 +94,18 @@ std::vector<ProcessSpec> process_specs(const scenario::Scenario& s, const fs::pa
                       {"OMPI_MCA_btl_vader_single_copy_mechanism", "none"}}};
   solver.argv.insert(solver.argv.end(), args.begin(), args.end());
   solver.argv.insert(solver.argv.end(), resume.begin(), resume.end());
+  if (hosts != nullptr) {  // ranks numbered across the hosts in the file's order; MPI over TCP on their network
+    std::string slots, where;
+    for (const Host& h : hosts->hosts) {
+      if (h.ranks == 0) continue;
+      slots += (slots.empty() ? "" : ",") + h.address + ":" + std::to_string(h.ranks);
+      where += (where.empty() ? "" : ", ") + h.name + " " + std::to_string(h.ranks);
+    }
+    solver.argv.insert(solver.argv.begin() + 3,
+                       {"--host", slots, "--mca", "plm_rsh_agent", hosts->agent, "--mca", "btl_tcp_if_include",
+                        hosts->network, "--mca", "oob_tcp_if_include", hosts->network, "-x", "FLIGHTSIM_DDS_PROFILE"});
+    solver.host = where;
+  }
   std::vector<ProcessSpec> specs = {service("dynamics_svc", true), service("control_svc", true), solver};
   // The viewer renders the flight into flight.mp4 while it runs (it drops frames rather
   // than slow the flight) and ends by itself after the last state. It only reads the bus, so
@@ -92,7 +122,7 @@ std::vector<ProcessSpec> process_specs(const scenario::Scenario& s, const fs::pa
 // The recorder of the run: every topic of run/<run-id> into recording.mcap (issue 7). A
 // resumed run's starts with what the recording held before the checkpoint's step (carry_from).
 ProcessSpec recorder_spec(const scenario::Scenario& s, const std::string& run_id, const fs::path& out,
-                          const fs::path& carry_from, std::int64_t resume_at) {
+                          const fs::path& carry_from, std::int64_t resume_at, const HostsPlan* hosts) {
   ProcessSpec spec{"recorder",
                    {sibling_executable("recorder").string(), "--log-file", (out / "logs" / "recorder.log").string(),
                     "record", "--out", (out / "recording.mcap").string(), "--domain", std::to_string(s.bus.domain_id),
@@ -103,6 +133,7 @@ ProcessSpec recorder_spec(const scenario::Scenario& s, const std::string& run_id
     spec.argv.insert(spec.argv.end(), {"--carry-from", carry_from.string(), "--carry-before-step", std::to_string(resume_at)});
   if (const std::int64_t every = scenario::checkpoint_every_steps(s.run, s.time); every > 0)
     spec.argv.insert(spec.argv.end(), {"--checkpoint-every-steps", std::to_string(every)});
+  if (hosts != nullptr) place(spec, hosts, hosts->service_host.at("recorder"));
   return spec;
 }
 
@@ -239,14 +270,15 @@ Attempt fly_attempt(Flight& f, std::int64_t resume_at, StopSignals& stop, RunSum
   std::vector<ProcessSpec> specs;
   std::optional<ProcessSpec> recording;
   try {
-    specs = process_specs(s, out / "scenario.yaml", f.run_id, out, resume_at, f.restarts > 0);
+    const HostsPlan* hosts = f.hosts ? &*f.hosts : nullptr;
+    specs = process_specs(s, out / "scenario.yaml", f.run_id, out, resume_at, f.restarts > 0, hosts);
     if (f.record) {
       fs::path carry_from;
       if (resume_at >= 0 && fs::exists(out / "recording.mcap")) {
         carry_from = out / "logs" / ("recording_before_step_" + std::to_string(resume_at) + ".mcap");
         fs::rename(out / "recording.mcap", carry_from);
       }
-      recording = recorder_spec(s, f.run_id, out, carry_from, resume_at);
+      recording = recorder_spec(s, f.run_id, out, carry_from, resume_at, hosts);
     }
   } catch (const std::exception& e) {
     a.failure = e.what();
@@ -264,6 +296,12 @@ Attempt fly_attempt(Flight& f, std::int64_t resume_at, StopSignals& stop, RunSum
   say("run " + f.run_id + ": " + std::to_string(s.solver.ranks) + " solver ranks, dynamics_svc, control_svc" +
       (s.output.video ? ", viewer_svc" : "") + (recording ? ", recorder" : "") + "; folder " + out.string() +
       (resume_at >= 0 ? "; from the checkpoint of step " + std::to_string(resume_at) : std::string{}));
+  if (f.hosts) {
+    std::string where;
+    for (const ProcessSpec& p : specs) where += "\n  " + p.name + ": " + p.host;
+    if (recording) where += "\n  recorder: " + recording->host;
+    say("placed by " + f.hosts->file.string() + ":" + where);
+  }
   if (recording) a.failure = start_recorder(recorder_group, *recording, status, s.bus.startup_timeout_s, stop);
   if (!a.failure.empty()) a.failure = "recorder: " + a.failure, a.restartable = !stop.requested();
   try {

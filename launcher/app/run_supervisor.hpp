@@ -7,8 +7,10 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
 
+#include "hosts_file.hpp"
 #include "run_folder.hpp"
 #include "scenario/scenario.hpp"
 #include "stop_signals.hpp"
@@ -23,6 +25,7 @@ struct Flight {
   bool record = false;
   bool quiet = false;
   int restarts = 0;  // automatic restarts left after a process dies
+  std::optional<HostsPlan> hosts;  // where the processes go when the run spans hosts (--hosts)
 };
 
 // Flies the run folder from `resume_at` (-1: the start), restarting from its newest complete

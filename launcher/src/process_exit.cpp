@@ -6,7 +6,7 @@
 namespace flightsim::launcher {
 
 std::string describe(const ProcessExit& exit) {
-  std::string text = exit.name + " (pid " + std::to_string(exit.pid) + ")";
+  std::string text = exit.name + (exit.host.empty() ? "" : " on host " + exit.host) + " (pid " + std::to_string(exit.pid) + ")";
   if (exit.signal != 0) {
     const char* what = ::sigdescr_np(exit.signal);  // thread-safe, unlike strsignal
     text += " was killed by signal " + std::to_string(exit.signal) + " (" +

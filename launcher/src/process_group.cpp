@@ -46,7 +46,7 @@ ProcessGroup::~ProcessGroup() {
 
 pid_t ProcessGroup::start(const ProcessSpec& spec) {
   const SpawnedChild c = spawn_child(spec);
-  children_.push_back(Child{spec.name, c.pid, c.pidfd, spec.log_file, false});
+  children_.push_back(Child{spec.name, spec.host, c.pid, c.pidfd, spec.log_file, false});
   groups_.push_back(c.pid);  // the child leads its own group: pgid == pid
   return c.pid;
 }
@@ -63,6 +63,7 @@ void ProcessGroup::reap(pid_t which) {
     if (it == children_.end()) continue;  // an orphaned group member (we are its subreaper)
     ProcessExit e;
     e.name = it->name;
+    e.host = it->host;
     e.pid = pid;
     e.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
     e.signal = WIFSIGNALED(status) ? WTERMSIG(status) : 0;

@@ -54,6 +54,7 @@ class ProcessGroup {
  private:
   struct Child {
     std::string name;
+    std::string host;
     pid_t pid = 0;
     int pidfd = -1;  // -1 where the kernel has no pidfd_open
     std::filesystem::path log_file;

@@ -18,10 +18,12 @@ struct ProcessSpec {
                                      // created); empty: the child shares the launcher's
   std::vector<std::pair<std::string, std::string>> env;  // added to / overriding the environment
   bool essential = true;             // its failure stops the run (false: reported, the run goes on)
+  std::string host{};                // where it runs when the run spans hosts ("" here), for messages
 };
 
 struct ProcessExit {
   std::string name;
+  std::string host;                         // ProcessSpec::host
   pid_t pid = 0;
   int exit_code = -1;                       // -1 when killed by a signal
   int signal = 0;                           // 0 when it exited normally

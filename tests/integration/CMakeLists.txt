@@ -45,6 +45,15 @@ if(TARGET recorder)
     PASS_REGULAR_EXPRESSION "\"mb_per_s\": [0-9.]+.*\"messages_published\": [0-9]+.*\"messages_recorded\": [0-9]+")
 endif()
 
+# A run over several hosts: network namespaces stand in for them (issue 21; needs root, else skipped).
+flightsim_add_gtest(test_multi_host_integration
+  SOURCES test_multi_host.cpp run_helpers.cpp
+  LIBS flightsim::bus LABELS integration)
+target_compile_definitions(test_multi_host_integration PRIVATE
+  FLIGHTSIM_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
+  FLIGHTSIM_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+add_dependencies(test_multi_host_integration flightsim solver_fixture dynamics_svc control_svc recorder)
+
 # A flight with resolved rotors behind a sliding interface (issue 4), on the real solver.
 if(TARGET flightsim_meshgen)
   flightsim_add_gtest(test_resolved_flight_integration

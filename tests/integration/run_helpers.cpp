@@ -20,11 +20,15 @@ namespace fs = std::filesystem;
 
 LauncherRun start_launcher(const fs::path& scenario, const fs::path& out, const std::string& run_id,
                            const std::vector<std::string>& extra) {
-  LauncherRun run;
-  run.output = out.string() + ".launcher.txt";
   std::vector<std::string> args = {std::string(FLIGHTSIM_BIN_DIR) + "/flightsim", "run", scenario.string(),
                                    "--out", out.string(), "--run-id", run_id, "--quiet"};
   args.insert(args.end(), extra.begin(), extra.end());
+  return start_process(std::move(args), out.string() + ".launcher.txt");
+}
+
+LauncherRun start_process(std::vector<std::string> args, const fs::path& output) {
+  LauncherRun run;
+  run.output = output;
   std::vector<char*> argv;
   for (auto& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
@@ -32,7 +36,7 @@ LauncherRun start_launcher(const fs::path& scenario, const fs::path& out, const 
   posix_spawn_file_actions_init(&actions);
   posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, run.output.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
   posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
-  if (posix_spawn(&run.pid, argv[0], &actions, nullptr, argv.data(), environ) != 0) run.pid = 0;
+  if (posix_spawnp(&run.pid, argv[0], &actions, nullptr, argv.data(), environ) != 0) run.pid = 0;
   posix_spawn_file_actions_destroy(&actions);
   return run;
 }

@@ -23,6 +23,9 @@ LauncherRun start_launcher(const std::filesystem::path& scenario, const std::fil
 // Waits for the launcher's exit status (signal -> 128 + sig); -1 on timeout.
 int wait_launcher(const LauncherRun& run, std::chrono::milliseconds timeout);
 
+// Any program (looked up on PATH) with stdout and stderr into `output`; wait with wait_launcher.
+LauncherRun start_process(std::vector<std::string> argv, const std::filesystem::path& output);
+
 // True while the launcher process exists and is not a zombie.
 bool launcher_running(const LauncherRun& run);
 

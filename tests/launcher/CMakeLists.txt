@@ -24,6 +24,11 @@ flightsim_add_gtest(test_launcher_progress
   SOURCES test_progress_line.cpp
   LIBS flightsim_launcher_app)
 
+# The hosts file and DDS profile of a run over several hosts (no processes).
+flightsim_add_gtest(test_launcher_hosts_file
+  SOURCES test_hosts_file.cpp
+  LIBS flightsim_launcher_app)
+
 # `flightsim study`'s plan over the committed study files (no processes).
 flightsim_add_gtest(test_launcher_study_plan
   SOURCES test_study_plan.cpp

@@ -1,0 +1,54 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+// Where a run's processes go when it spans several hosts (issue 21): `flightsim run --hosts FILE`.
+//
+//   launcher: a                   # the host this launcher runs on (its processes start directly)
+//   network: 198.51.100.0/24      # the hosts' network: MPI's TCP and DDS use it
+//   agent: ssh                    # how mpirun reaches the other hosts (plm_rsh_agent; default ssh)
+//   hosts:
+//     - {name: a, address: 198.51.100.1, ranks: 1, services: [recorder, viewer_svc]}
+//     - {name: b, address: 198.51.100.2, ranks: 1}
+//     - {name: c, address: 198.51.100.3, services: [dynamics_svc, control_svc]}
+//
+// The ranks add up to the scenario's solver.ranks; a service not placed runs on the launcher's
+// host. Every host sees the run folder at the same path (a shared file system), where each
+// process writes its outputs and logs.
+#include <filesystem>
+#include <map>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace flightsim::launcher {
+
+class HostsFileError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct Host {
+  std::string name, address;
+  int ranks = 0;
+};
+
+struct HostsPlan {
+  std::filesystem::path file;
+  std::string launcher_host;                  // a host's name
+  std::string network;                        // CIDR, e.g. 198.51.100.0/24
+  std::string agent = "ssh";
+  std::vector<Host> hosts;                    // in the file's order: ranks are numbered across them
+  std::map<std::string, std::string> service_host;  // dynamics_svc, control_svc, recorder, viewer_svc -> host name
+
+  [[nodiscard]] const Host& host(const std::string& name) const;
+  [[nodiscard]] bool is_local(const std::string& host_name) const { return host_name == launcher_host; }
+  [[nodiscard]] std::vector<std::string> addresses() const;
+};
+
+// The services a hosts file places.
+inline const std::vector<std::string> placeable_services{"dynamics_svc", "control_svc", "recorder", "viewer_svc"};
+
+// Reads and checks the file against the scenario's rank count. Throws HostsFileError naming the
+// file, the place and what was expected and found (every issue, one per line).
+[[nodiscard]] HostsPlan read_hosts_file(const std::filesystem::path& file, int solver_ranks);
+
+}  // namespace flightsim::launcher

@@ -1,0 +1,152 @@
+// SPDX-License-Identifier: MIT
+// A run over several hosts (issue 21), across real network separation: four network namespaces
+// joined by veth pairs on a bridge stand in for hosts a, b, c, d (198.51.100.1-4; each sees only
+// its own interface). `flightsim run --hosts` in a places solver rank 0 and the recorder on a,
+// rank 1 on b (MPI over TCP across the link), dynamics_svc and control_svc on c; mpirun reaches
+// b and c through netns_agent.sh where it would use ssh. The trajectory is byte-identical to the
+// same scenario on one host, an outside subscriber on d records every step, and a process killed
+// on c is reported with its host. Needs root (namespaces); skipped otherwise.
+#include <gtest/gtest.h>
+
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <fstream>
+#include <regex>
+#include <set>
+#include <thread>
+
+#include "bus/multi_host_profile.hpp"
+#include "run_helpers.hpp"
+
+namespace flightsim {
+namespace {
+namespace fs = std::filesystem;
+using namespace std::chrono_literals;
+using testing::read_file;
+
+const fs::path here = FLIGHTSIM_TEST_DIR;
+const std::string bin = FLIGHTSIM_BIN_DIR;
+const fs::path scenario = here / "loop_100.yaml";
+
+std::string& prefix() {
+  static std::string p = "fsh" + std::to_string(getpid() % 100000) + "n";
+  return p;
+}
+std::string ns(int i) { return prefix() + std::to_string(i); }
+
+long topic_messages(const fs::path& recording, const std::string& topic) {
+  const std::string info = testing::command_output(bin + "/recorder info " + recording.string());
+  std::smatch m;
+  if (!std::regex_search(info, m, std::regex("rt/flightsim/" + topic + "\\s+\\S+\\s+(\\d+)"))) return -1;
+  return std::stol(m[1].str());
+}
+
+class MultiHost : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    if (geteuid() != 0) return;
+    const std::string up = testing::command_output(here.string() + "/netns_hosts.sh up " + prefix() + " 4 2>&1");
+    ready_ = up.ends_with("exit 0");
+    if (!ready_) std::fprintf(stderr, "netns_hosts.sh up failed:\n%s\n", up.c_str());
+  }
+  static void TearDownTestSuite() {
+    if (geteuid() == 0) (void)testing::command_output(here.string() + "/netns_hosts.sh down " + prefix() + " 4 2>&1");
+  }
+  void SetUp() override {
+    if (geteuid() != 0) GTEST_SKIP() << "network namespaces need root";
+    ASSERT_TRUE(ready_) << "could not make the namespace hosts";
+    ::setenv("FLIGHTSIM_NETNS_PREFIX", prefix().c_str(), 1);  // for netns_agent.sh, through mpirun
+  }
+
+  static fs::path hosts_file(const fs::path& dir) {
+    const fs::path file = dir / "hosts.yaml";
+    std::ofstream(file) << "launcher: a\nnetwork: 198.51.100.0/24\nagent: " << (here / "netns_agent.sh").string()
+                        << "\nhosts:\n"
+                           "  - {name: a, address: 198.51.100.1, ranks: 1, services: [recorder]}\n"
+                           "  - {name: b, address: 198.51.100.2, ranks: 1}\n"
+                           "  - {name: c, address: 198.51.100.3, services: [dynamics_svc, control_svc]}\n"
+                           "  - {name: d, address: 198.51.100.4}\n";
+    return file;
+  }
+  // `flightsim run` started inside host a's namespace.
+  static testing::LauncherRun launch(const fs::path& out, const std::string& run_id, const fs::path& hosts,
+                                     const std::vector<std::string>& extra = {}) {
+    std::vector<std::string> argv{"ip", "netns", "exec", ns(1), bin + "/flightsim", "run", scenario.string(), "--out",
+                                  out.string(), "--run-id", run_id, "--quiet", "--hosts", hosts.string(),
+                                  "--set", "output.record=true"};
+    argv.insert(argv.end(), extra.begin(), extra.end());
+    return testing::start_process(argv, out.string() + ".launcher.txt");
+  }
+
+  static bool ready_;
+};
+bool MultiHost::ready_ = false;
+
+TEST_F(MultiHost, RanksSplitOverTwoHostsFlyTheSingleHostTrajectoryAndAnOutsideSubscriberSeesEveryStep) {
+  const fs::path dir = testing::temp_folder("multi-host");
+  fs::create_directories(dir);
+  const fs::path one = dir / "one_host";
+  const auto single = testing::start_launcher(scenario, one, testing::unique_run_id("one-host"));
+  ASSERT_EQ(testing::wait_launcher(single, 120s), 0) << read_file(single.output);
+
+  // The outside subscriber on d: the run's profile (every host an initial peer) and its partition.
+  const std::string run_id = testing::unique_run_id("multi");
+  const fs::path profile = dir / "outside_profile.xml";
+  std::ofstream(profile) << bus::multi_host_profile({"198.51.100.1", "198.51.100.2", "198.51.100.3", "198.51.100.4"});
+  const auto outside = testing::start_process({"ip", "netns", "exec", ns(4), "env", "FLIGHTSIM_DDS_PROFILE=" + profile.string(),
+                                               bin + "/recorder", "record", "--out", (dir / "outside.mcap").string(),
+                                               "--domain", "0", "--partition", "run/" + run_id},
+                                              dir / "outside.txt");
+  const fs::path out = dir / "multi_host";
+  const auto run = launch(out, run_id, hosts_file(dir));
+  const int code = testing::wait_launcher(run, 180s);
+  std::this_thread::sleep_for(1s);
+  kill(outside.pid, SIGINT);
+  ASSERT_EQ(testing::wait_launcher(outside, 30s), 0) << read_file(outside.output);
+  const std::string said = read_file(run.output);
+  ASSERT_EQ(code, 0) << said;
+  EXPECT_NE(said.find("dynamics_svc: c (198.51.100.3)"), std::string::npos) << said;
+  EXPECT_NE(said.find("solver_ranks: a 1, b 1"), std::string::npos) << said;
+  EXPECT_TRUE(read_file(out / "trajectory.csv") == read_file(one / "trajectory.csv"))
+      << "the multi-host trajectory differs from the single-host one\n" << said;
+  EXPECT_EQ(testing::line_count(out / "trajectory.csv"), 102u);
+  EXPECT_EQ(topic_messages(out / "recording.mcap", "state"), 101);
+  EXPECT_EQ(topic_messages(dir / "outside.mcap", "state"), 101) << read_file(outside.output);
+  EXPECT_EQ(topic_messages(dir / "outside.mcap", "forces"), 200);
+}
+
+TEST_F(MultiHost, AProcessKilledOnAHostIsReportedWithTheHostsName) {
+  const fs::path dir = testing::temp_folder("multi-host-kill");
+  fs::create_directories(dir);
+  const std::string run_id = testing::unique_run_id("multi-kill");
+  const fs::path out = dir / "run";
+  const auto run = launch(out, run_id, hosts_file(dir), {"--set", "time.steps=5000"});
+  const auto deadline = std::chrono::steady_clock::now() + 120s;
+  while (testing::line_count(out / "trajectory.csv") < 300 && testing::launcher_running(run) &&
+         std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(10ms);
+  const auto netns_of = [](pid_t pid) {
+    const std::string text = testing::command_output("ip netns identify " + std::to_string(pid));
+    return text.substr(0, text.find('\n'));
+  };
+  // Each process in its host's namespace: the ranks on a and b, dynamics_svc on c.
+  std::set<std::string> rank_hosts;
+  for (const pid_t pid : testing::processes_with(run_id)) {
+    const std::string cmdline = read_file("/proc/" + std::to_string(pid) + "/cmdline");
+    if (fs::path(cmdline.substr(0, cmdline.find('\0'))).filename() == "solver_fixture") rank_hosts.insert(netns_of(pid));
+  }
+  EXPECT_EQ(rank_hosts, (std::set<std::string>{ns(1), ns(2)}));
+  const pid_t victim = testing::find_run_process(run_id, "dynamics_svc");
+  ASSERT_NE(victim, 0) << read_file(run.output);
+  EXPECT_EQ(netns_of(victim), ns(3));
+  ASSERT_EQ(kill(victim, SIGKILL), 0);
+  EXPECT_EQ(testing::wait_launcher(run, 60s), 1);
+  const std::string said = read_file(run.output);
+  EXPECT_NE(said.find("dynamics_svc on host c (198.51.100.3)"), std::string::npos) << said;
+  EXPECT_TRUE(testing::wait_gone(run_id, 10s).empty()) << said;
+}
+
+}  // namespace
+}  // namespace flightsim
