@@ -18,7 +18,7 @@ packages=(
   libyaml-cpp-dev libspdlog-dev libcli11-dev libzstd-dev zstd libgtest-dev libgmock-dev
   # tools the tests use: headless browser for the live page and the study reports, ffprobe for
   # videos, python for MCAP checks, VTK's readers (those ParaView uses) for the solver's VTU
-  chromium ffmpeg python3 python3-vtk9
+  chromium ffmpeg python3 python3-vtk9 iproute2 openssl
   # the study reports' figures (flightsim study; studies/report/)
   python3-matplotlib python3-numpy python3-yaml
 )
