@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "bus/participant.hpp"
 
+#include "bus/dds_security.hpp"
+
 #include <cstdlib>
 
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
@@ -93,6 +95,7 @@ Participant::Participant(const BusOptions& options) : options_(options) {
     throw BusError("DDS profile '" + std::string(participant_profile) + "' missing from the XML profile");
   }
   pqos.name(options.who);
+  apply_security(pqos, options.who);
   participant_ = factory->create_participant(options.domain_id, pqos);
   if (participant_ == nullptr) {
     throw BusError("could not create a DDS participant on domain " + std::to_string(options.domain_id) +

@@ -168,6 +168,9 @@ struct BusConfig {
   int domain_id = 0;
   double peer_timeout_s = 10.0;     // a peer silent for longer is reported missing by name
   double startup_timeout_s = 30.0;  // time for all processes to discover each other
+  // DDS Security (issue 21): a folder with ca.pem, governance.smime, permissions.smime and
+  // identities/<who>.pem + <who>.key.pem (scripts/make_test_pki.sh makes one); empty: off.
+  std::filesystem::path security;
 
   bool operator==(const BusConfig&) const = default;
 };

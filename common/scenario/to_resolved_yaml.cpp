@@ -236,6 +236,7 @@ std::string to_resolved_yaml(const Scenario& s) {
   out << YAML::Key << "domain_id" << YAML::Value << s.bus.domain_id;
   number(out, "peer_timeout_s", s.bus.peer_timeout_s);
   number(out, "startup_timeout_s", s.bus.startup_timeout_s);
+  if (!s.bus.security.empty()) out << YAML::Key << "security" << YAML::Value << s.bus.security.string();
   out << YAML::EndMap;
 
   out << YAML::Key << "initial" << YAML::Value << YAML::BeginMap;

@@ -17,6 +17,7 @@
 #include <CLI/CLI.hpp>
 #include <spdlog/spdlog.h>
 
+#include "bus/dds_security.hpp"
 #include "bus/step_collector.hpp"
 #include "scenario/load_scenario.hpp"
 #include "service/service_main.hpp"
@@ -37,6 +38,7 @@ int mpi_rank_main(int argc, char** argv, const std::string& program, const std::
   util::add_process_options(app, opt);
   if (const int code = util::parse_command_line(app, argc, argv); code >= 0) return code;
   const scenario::Scenario s = scenario::load_scenario_or_exit(opt.scenario);
+  bus::use_security(s.bus.security);  // before any participant exists
   if (bad_input) {
     if (const std::string why = bad_input(s); !why.empty()) {
       std::fprintf(stderr, "%s: %s\n", program.c_str(), why.c_str());

@@ -12,6 +12,7 @@
 #include <CLI/CLI.hpp>
 #include <spdlog/spdlog.h>
 
+#include "bus/dds_security.hpp"
 #include "bus/step_collector.hpp"
 #include "scenario/load_scenario.hpp"
 #include "util/log.hpp"
@@ -41,6 +42,7 @@ int service_main(int argc, char** argv, const std::string& who, const std::strin
   util::add_process_options(app, opt, in_lock_step);
   if (const int code = util::parse_command_line(app, argc, argv); code >= 0) return code;
   const scenario::Scenario s = scenario::load_scenario_or_exit(opt.scenario);
+  bus::use_security(s.bus.security);  // before any participant exists
   // A signal to every process of the run (a cluster's time limit) stops it with a checkpoint.
   if (in_lock_step)
     util::stop_with_checkpoint_first(std::chrono::milliseconds(static_cast<long>(1000 * (s.bus.peer_timeout_s + 10.0))));

@@ -7,6 +7,7 @@
 #include <array>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -179,9 +180,25 @@ std::string bench_listing() {
   return text;
 }
 
+// --security: a test PKI (scripts/make_test_pki.sh) with an identity for every participant the
+// benchmarks start, named to every process through FLIGHTSIM_DDS_SECURITY (bus/dds_security.hpp).
+bool use_test_pki() {
+  const fs::path dir = fs::temp_directory_path() / ("flightsim-bench-pki-" + util::make_run_id());
+  std::string command = (fs::path(FLIGHTSIM_SOURCE_DIR) / "scripts" / "make_test_pki.sh").string() + " " + dir.string() +
+                        " flightsim recorder dynamics_svc control_svc viewer_svc load_generator";
+  for (int r = 0; r < 16; ++r) command += " solver_rank_" + std::to_string(r);
+  if (std::system((command + " >&2").c_str()) != 0) {
+    std::fprintf(stderr, "flightsim bench --security: could not make a test PKI in %s (openssl missing?)\n", dir.c_str());
+    return false;
+  }
+  ::setenv("FLIGHTSIM_DDS_SECURITY", dir.c_str(), 1);
+  return true;
+}
+
 int bench_command(const BenchOptions& options) {
   for (const auto& b : benches) {
     if (options.name != b.name) continue;
+    if (options.security && !use_test_pki()) return 1;
     if (b.program != nullptr) return run_program(b.program, b.subcommand, options.quick);
     if (b.run == nullptr) {
       std::fprintf(stderr, "flightsim bench: '%s' is not built yet. Benchmarks:\n%s", b.name, bench_listing().c_str());

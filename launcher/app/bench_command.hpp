@@ -10,6 +10,7 @@ namespace flightsim::launcher {
 struct BenchOptions {
   std::string name;
   bool quick = false;
+  bool security = false;  // every participant under DDS Security (a test PKI made for the benchmark)
 };
 
 // Exit status: 0 measured, 2 unknown or not yet built benchmark.

@@ -61,6 +61,7 @@ int main(int argc, char** argv) {
   CLI::App* bench_cmd = app.add_subcommand("bench", "run a benchmark; prints one JSON object as the last line\n" + bench_listing());
   bench_cmd->add_option("name", bench.name, "benchmark name")->required();
   bench_cmd->add_flag("--quick", bench.quick, "a smaller version, for CI smoke checks");
+  bench_cmd->add_flag("--security", bench.security, "every participant under DDS Security (a test PKI made for it)");
 
   if (const int code = flightsim::util::parse_command_line(app, argc, argv); code >= 0) return code;
   if (run_cmd->parsed()) {

@@ -7,6 +7,7 @@
 #include <regex>
 #include <thread>
 
+#include "bus/dds_security.hpp"
 #include "bus/multi_host_profile.hpp"
 #include "hosts_file.hpp"
 #include "prepare_mesh.hpp"
@@ -100,6 +101,7 @@ int run_command(const RunOptions& options) {
       return 1;
     }
   }
+  bus::use_security(s.bus.security);  // this launcher's participant and every process it starts
   if (hosts) {  // one DDS profile for every host (bus/multi_host_profile.hpp), in the shared run folder
     const fs::path profile = out / "dds_profile.xml";
     std::ofstream(profile) << bus::multi_host_profile(hosts->addresses());
@@ -152,6 +154,7 @@ int resume_command(const ResumeOptions& options) {
       return 2;
     }
   }
+  bus::use_security(s.bus.security);
   std::optional<HostsPlan> hosts;  // a run over several hosts goes on where it ran
   if (fs::exists(out / "hosts.yaml")) {
     try {

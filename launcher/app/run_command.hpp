@@ -22,8 +22,8 @@ struct RunOptions {
   bool no_record = false;            // no recording.mcap even if output.record is true
   bool oversubscribe = false;        // allow more solver ranks than this machine has cores
   scenario::LoadOptions load{};      // --tier, --set
-  std::optional<int> restarts;       // overrides run.restarts
-  std::filesystem::path hosts;       // --hosts: where the processes go (hosts_file.hpp); empty: all here
+  std::optional<int> restarts{};     // overrides run.restarts
+  std::filesystem::path hosts{};      // --hosts: where the processes go (hosts_file.hpp); empty: all here
 };
 
 struct ResumeOptions {

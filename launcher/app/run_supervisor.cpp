@@ -7,6 +7,7 @@
 #include <chrono>
 #include <csignal>
 #include <cstdio>
+#include <cstdlib>
 #include <map>
 #include <optional>
 #include <thread>
@@ -50,14 +51,23 @@ fs::path mpirun_path() {
 // hosts file's agent (ssh; in the tests a wrapper entering a network namespace): the tool that
 // starts the ranks starts the services too, with the same reach, and forwards their output,
 // exit status and signals (SIGUSR1: stop now) back here. Local processes start directly.
+// mpirun's -x for the bus settings this launcher has set (its children on other hosts need them).
+std::vector<std::string> forwarded_bus_env() {
+  std::vector<std::string> out;
+  for (const char* name : {"FLIGHTSIM_DDS_PROFILE", "FLIGHTSIM_DDS_SECURITY"})
+    if (const char* v = std::getenv(name); v != nullptr && *v != '\0') out.insert(out.end(), {"-x", name});
+  return out;
+}
+
 void place(ProcessSpec& spec, const HostsPlan* hosts, const std::string& host_name) {
   if (hosts == nullptr) return;
   const Host& host = hosts->host(host_name);
   spec.host = host.name + " (" + host.address + ")";
   if (hosts->is_local(host_name)) return;
   std::vector<std::string> argv{mpirun_path().string(), "-np", "1", "--host", host.address,
-                                "--mca", "plm_rsh_agent", hosts->agent, "--mca", "oob_tcp_if_include", hosts->network,
-                                "-x", "FLIGHTSIM_DDS_PROFILE"};
+                                "--mca", "plm_rsh_agent", hosts->agent, "--mca", "oob_tcp_if_include", hosts->network};
+  const std::vector<std::string> env = forwarded_bus_env();
+  argv.insert(argv.end(), env.begin(), env.end());
   argv.insert(argv.end(), spec.argv.begin(), spec.argv.end());
   spec.argv = std::move(argv);
   spec.env.insert(spec.env.end(), {{"OMPI_ALLOW_RUN_AS_ROOT", "1"}, {"OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1"}});
@@ -101,9 +111,11 @@ std::vector<ProcessSpec> process_specs(const scenario::Scenario& s, const fs::pa
       slots += (slots.empty() ? "" : ",") + h.address + ":" + std::to_string(h.ranks);
       where += (where.empty() ? "" : ", ") + h.name + " " + std::to_string(h.ranks);
     }
-    solver.argv.insert(solver.argv.begin() + 3,
-                       {"--host", slots, "--mca", "plm_rsh_agent", hosts->agent, "--mca", "btl_tcp_if_include",
-                        hosts->network, "--mca", "oob_tcp_if_include", hosts->network, "-x", "FLIGHTSIM_DDS_PROFILE"});
+    std::vector<std::string> placement{"--host", slots, "--mca", "plm_rsh_agent", hosts->agent, "--mca",
+                                       "btl_tcp_if_include", hosts->network, "--mca", "oob_tcp_if_include", hosts->network};
+    const std::vector<std::string> env = forwarded_bus_env();
+    placement.insert(placement.end(), env.begin(), env.end());
+    solver.argv.insert(solver.argv.begin() + 3, placement.begin(), placement.end());
     solver.host = where;
   }
   std::vector<ProcessSpec> specs = {service("dynamics_svc", true), service("control_svc", true), solver};
@@ -480,7 +492,14 @@ int supervise(Flight& f, std::int64_t resume_at, RunSummary summary, StopSignals
   std::string note;
   Attempt a;
   for (;;) {
-    a = fly_attempt(f, resume_at, stop, summary, printer, note);
+    try {
+      a = fly_attempt(f, resume_at, stop, summary, printer, note);
+    } catch (const bus::BusError& e) {  // this launcher's own participant (e.g. DDS Security refused it)
+      a = Attempt{};
+      a.failure = std::string("the launcher cannot join the bus: ") + e.what();
+      a.exit_code = 1;
+      say(a.failure);
+    }
     viewer_failed = viewer_failed || a.viewer_failed;
     if (a.failure.empty() || !a.restartable || f.restarts <= 0 || stop.requested()) break;
     kill_leftovers(f.run_id);

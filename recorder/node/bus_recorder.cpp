@@ -25,6 +25,7 @@
 
 #include "bus/participant.hpp"
 #include "bus/cdr_step.hpp"
+#include "bus/dds_security.hpp"
 #include "carry_over.hpp"
 #include "repeat_filter.hpp"
 #include "util/checkpoint_file.hpp"
@@ -169,6 +170,7 @@ struct BusRecorder::Impl : dds::DomainParticipantListener {
       throw bus::BusError("DDS profile 'flightsim_participant' not loaded");
     }
     pqos.name("recorder");
+    bus::apply_security(pqos, "recorder");
     // The listener is attached at creation, so no writer can be announced before it listens.
     participant = factory->create_participant(opt.domain_id, pqos, this, dds::StatusMask::none());
     if (participant == nullptr) throw bus::BusError("recorder: could not join DDS domain " + std::to_string(opt.domain_id));

@@ -54,6 +54,15 @@ target_compile_definitions(test_multi_host_integration PRIVATE
   FLIGHTSIM_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 add_dependencies(test_multi_host_integration flightsim solver_fixture dynamics_svc control_svc recorder)
 
+# DDS Security on a run: a test PKI, readers with and without a permitted certificate (issue 21).
+flightsim_add_gtest(test_security_integration
+  SOURCES test_security.cpp run_helpers.cpp
+  LIBS flightsim::bus LABELS integration)
+target_compile_definitions(test_security_integration PRIVATE
+  FLIGHTSIM_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
+  FLIGHTSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(test_security_integration flightsim solver_fixture dynamics_svc control_svc recorder)
+
 # A flight with resolved rotors behind a sliding interface (issue 4), on the real solver.
 if(TARGET flightsim_meshgen)
   flightsim_add_gtest(test_resolved_flight_integration

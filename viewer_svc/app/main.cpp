@@ -9,6 +9,7 @@
 #include <CLI/CLI.hpp>
 #include <spdlog/spdlog.h>
 
+#include "bus/dds_security.hpp"
 #include "scenario/load_scenario.hpp"
 #include "util/log.hpp"
 #include "util/stop_flag.hpp"
@@ -53,6 +54,7 @@ int main(int argc, char** argv) {
   if (!scenario_file.empty()) {
     s = scenario::load_scenario_or_exit(scenario_file);  // exit 2 before any DDS or EGL work
     viewer::apply_scenario_viewer(s->viewer, app, config);  // flags given win
+    bus::use_security(s->bus.security);  // before any participant exists
   }
   util::init_logging("viewer_svc", log_level, log_file);
   try {

@@ -117,10 +117,24 @@ void read_solver(const Field& field, SolverConfig& solver) {
 }
 
 void read_bus(const Field& field, BusConfig& bus) {
-  const MapReader map(field, {"domain_id", "peer_timeout_s", "startup_timeout_s"});
+  const MapReader map(field, {"domain_id", "peer_timeout_s", "startup_timeout_s", "security"});
   (void)map.integer("domain_id", bus.domain_id, 0, 232);  // the RTPS port mapping's range
   (void)map.number("peer_timeout_s", bus.peer_timeout_s, Range::positive());
   (void)map.number("startup_timeout_s", bus.startup_timeout_s, Range::positive());
+  std::string dir;
+  if (map.text("security", dir) && !dir.empty()) {
+    std::filesystem::path p(dir);
+    if (p.is_relative() && field.source) p = std::filesystem::absolute(field.source->path).parent_path() / p;
+    bus.security = p.lexically_normal();
+    for (const char* part : {"ca.pem", "governance.smime", "permissions.smime", "identities"}) {
+      if (!std::filesystem::exists(bus.security / part)) {
+        map.get("security")->report("a DDS Security folder holding ca.pem, governance.smime, permissions.smime and "
+                                    "identities/ (scripts/make_test_pki.sh makes one)",
+                                    "no " + (bus.security / part).string());
+        break;
+      }
+    }
+  }
 }
 
 void read_run(const Field& field, RunConfig& run, const TimeConfig& time) {
