@@ -32,7 +32,7 @@ std::string locators(const std::vector<std::string>& addresses, const std::strin
 
 }  // namespace
 
-std::string multi_host_profile(const std::vector<std::string>& addresses) {
+std::string multi_host_profile(const std::vector<std::string>& addresses, const std::string& discovery_server) {
   std::string xml = dds_profile_xml;
   const std::string comment_end = "-->";
   xml.replace(xml.find("<!--"), xml.find(comment_end) + comment_end.size() - xml.find("<!--"),
@@ -41,10 +41,26 @@ std::string multi_host_profile(const std::vector<std::string>& addresses) {
   // Unicast locators: by default every whitelisted interface of the process's own host.
   replace(xml, find_block(xml, "<metatrafficUnicastLocatorList>", "</metatrafficUnicastLocatorList>"), "");
   const Block peers = find_block(xml, "<initialPeersList>", "</initialPeersList>");
-  replace(xml, peers, "          <initialPeersList>\n" + locators(addresses, "            ") + "          </initialPeersList>\n");
+  if (discovery_server.empty()) {
+    replace(xml, peers, "          <initialPeersList>\n" + locators(addresses, "            ") + "          </initialPeersList>\n");
+  } else {  // a client of the server: it alone knows every participant
+    replace(xml, peers, "");
+    const Block config = find_block(xml, "<discovery_config>", "<discovery_config>");
+    std::string server = locators({discovery_server}, "                  ");
+    server.replace(server.find("</address>") + 10, 0, "\n                      <port>" + std::to_string(discovery_server_port) + "</port>");
+    replace(xml, config,
+            "          <discovery_config>\n            <discoveryProtocol>CLIENT</discoveryProtocol>\n"
+            "            <discoveryServersList>\n              <RemoteServer prefix=\"" + std::string(discovery_server_prefix) +
+                "\">\n                <metatrafficUnicastLocatorList>\n" + server +
+                "                </metatrafficUnicastLocatorList>\n              </RemoteServer>\n"
+                "            </discoveryServersList>\n");
+  }
   const Block white = find_block(xml, "<interfaceWhiteList>", "</interfaceWhiteList>");
   std::string list = "        <interfaceWhiteList>\n";
   for (const std::string& a : addresses) list += "          <address>" + a + "</address>\n";
+  // Clients of a server on one host reach each other by loopback (Fast DDS 2.9 picks it for
+  // participants it takes to be local; without it, measured: they never match).
+  if (!discovery_server.empty()) list += "          <address>127.0.0.1</address>\n";
   replace(xml, white, list + "        </interfaceWhiteList>\n");
   const Block shm_use = find_block(xml, "<transport_id>flightsim_shm</transport_id>", "</transport_id>",
                                    xml.find("<userTransports>"));

@@ -14,6 +14,13 @@ namespace flightsim::bus {
 
 // Throws std::logic_error when the embedded profile lacks a part this rewrites (a test keeps
 // the two in step).
-[[nodiscard]] std::string multi_host_profile(const std::vector<std::string>& addresses);
+// discovery_server: the address of a Fast DDS discovery server (`fastdds discovery -i 0`, port
+// 11811) for discovery instead of every host a peer of every other (many hosts); "": none.
+[[nodiscard]] std::string multi_host_profile(const std::vector<std::string>& addresses,
+                                             const std::string& discovery_server = {});
+
+// The port and GUID prefix of `fastdds discovery -i 0`.
+inline constexpr int discovery_server_port = 11811;
+inline constexpr const char* discovery_server_prefix = "44.53.00.5f.45.50.52.4f.53.49.4d.41";
 
 }  // namespace flightsim::bus

@@ -78,8 +78,8 @@ HostsPlan read_hosts_file(const std::filesystem::path& file, int solver_ranks) {
   }
   for (const auto& kv : root) {
     const std::string key = kv.first.Scalar();
-    if (key != "launcher" && key != "network" && key != "agent" && key != "hosts")
-      issues.add(kv.first, key, "one of launcher, network, agent, hosts", "an unknown key");
+    if (key != "launcher" && key != "network" && key != "agent" && key != "discovery" && key != "hosts")
+      issues.add(kv.first, key, "one of launcher, network, agent, discovery, hosts", "an unknown key");
   }
   const YAML::Node network = root["network"];
   static const std::regex cidr(R"((\d{1,3}(\.\d{1,3}){3})/(\d{1,2}))");
@@ -152,6 +152,12 @@ HostsPlan read_hosts_file(const std::filesystem::path& file, int solver_ranks) {
       issues.add(hosts, "hosts[].ranks", "as many solver ranks as the scenario's solver.ranks (" +
                                              std::to_string(solver_ranks) + ")",
                  std::to_string(ranks));
+  }
+  // Every host a peer of every other is fine for a few; a server scales to many.
+  plan.discovery_server = plan.hosts.size() > 8;
+  if (const YAML::Node d = root["discovery"]; d.IsDefined()) {
+    if (text_of(d) == "server" || text_of(d) == "unicast") plan.discovery_server = text_of(d) == "server";
+    else issues.add(d, "discovery", "unicast or server", found(d));
   }
   const YAML::Node launcher = root["launcher"];
   plan.launcher_host = text_of(launcher);

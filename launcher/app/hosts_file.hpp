@@ -5,6 +5,8 @@
 //   launcher: a                   # the host this launcher runs on (its processes start directly)
 //   network: 198.51.100.0/24      # the hosts' network: MPI's TCP and DDS use it
 //   agent: ssh                    # how mpirun reaches the other hosts (plm_rsh_agent; default ssh)
+//   discovery: unicast            # or server: Fast DDS's discovery server on the launcher's host
+//                                 # (default: server for more than 8 hosts)
 //   hosts:
 //     - {name: a, address: 198.51.100.1, ranks: 1, services: [recorder, viewer_svc]}
 //     - {name: b, address: 198.51.100.2, ranks: 1}
@@ -36,6 +38,7 @@ struct HostsPlan {
   std::string launcher_host;                  // a host's name
   std::string network;                        // CIDR, e.g. 198.51.100.0/24
   std::string agent = "ssh";
+  bool discovery_server = false;              // `fastdds discovery` on the launcher's host
   std::vector<Host> hosts;                    // in the file's order: ranks are numbered across them
   std::map<std::string, std::string> service_host;  // dynamics_svc, control_svc, recorder, viewer_svc -> host name
 

@@ -104,7 +104,8 @@ int run_command(const RunOptions& options) {
   bus::use_security(s.bus.security);  // this launcher's participant and every process it starts
   if (hosts) {  // one DDS profile for every host (bus/multi_host_profile.hpp), in the shared run folder
     const fs::path profile = out / "dds_profile.xml";
-    std::ofstream(profile) << bus::multi_host_profile(hosts->addresses());
+    std::ofstream(profile) << bus::multi_host_profile(
+        hosts->addresses(), hosts->discovery_server ? hosts->host(hosts->launcher_host).address : std::string{});
     ::setenv("FLIGHTSIM_DDS_PROFILE", profile.c_str(), 1);  // this launcher's participant, and every child's
     std::error_code ec;  // `flightsim resume` places the processes as the run did
     fs::copy_file(options.hosts, out / "hosts.yaml", fs::copy_options::overwrite_existing, ec);

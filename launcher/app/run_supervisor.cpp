@@ -8,11 +8,14 @@
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
+#include <fstream>
+#include <iterator>
 #include <map>
 #include <optional>
 #include <thread>
 #include <vector>
 
+#include "bus/multi_host_profile.hpp"
 #include "bus/reader.hpp"
 #include "bus/run_stop.hpp"
 #include "bus/writer.hpp"
@@ -45,6 +48,11 @@ fs::path mpirun_path() {
   if (!configured.empty() && fs::exists(configured)) return configured;
   if (auto found = find_on_path("mpirun")) return *found;
   throw std::runtime_error("mpirun not found (looked for " + configured.string() + " and on PATH); run scripts/setup.sh");
+}
+
+std::string read_text_file(const fs::path& file) {
+  std::ifstream in(file);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
 // A process placed on another host (issue 21) starts there through mpirun, one process, over the
@@ -298,6 +306,29 @@ Attempt fly_attempt(Flight& f, std::int64_t resume_at, StopSignals& stop, RunSum
     return a;
   }
   Progress progress{a.step, s.time.steps, s.time.dt_s, 0.0, {}, note};
+  // Fast DDS's discovery server (hosts file `discovery: server`): before every participant, after them gone.
+  ProcessGroup discovery_group(std::chrono::seconds(3));
+  if (f.hosts && f.hosts->discovery_server) {
+    const std::string address = f.hosts->host(f.hosts->launcher_host).address;
+    try {
+      const auto program = find_on_path("fastdds");
+      if (!program) throw std::runtime_error("fastdds (Debian's fastdds-tools) not found on PATH; run scripts/setup.sh");
+      discovery_group.start({"discovery_server",
+                             {program->string(), "discovery", "-i", "0", "-l", address, "-p",
+                              std::to_string(bus::discovery_server_port)},
+                             out / "logs" / "discovery_server.out",
+                             {}});
+      // Clients that start before their server find it only at a later retry: wait until it listens.
+      const fs::path log = out / "logs" / "discovery_server.out";
+      const auto deadline = Clock::now() + std::chrono::seconds(10);
+      while (read_text_file(log).find("Server is running") == std::string::npos && Clock::now() < deadline &&
+             !discovery_group.wait_any(std::chrono::milliseconds(50)))
+        ;
+      say("discovery server on " + address + ":" + std::to_string(bus::discovery_server_port));
+    } catch (const std::exception& e) {
+      a.failure = std::string("discovery server: ") + e.what();
+    }
+  }
   bus::Participant participant({s.bus.domain_id, f.run_id, "flightsim"});
   bus::Reader<msg::Status> status(participant);
   bus::Writer<msg::Event> events(participant);
@@ -314,7 +345,8 @@ Attempt fly_attempt(Flight& f, std::int64_t resume_at, StopSignals& stop, RunSum
     if (recording) where += "\n  recorder: " + recording->host;
     say("placed by " + f.hosts->file.string() + ":" + where);
   }
-  if (recording) a.failure = start_recorder(recorder_group, *recording, status, s.bus.startup_timeout_s, stop);
+  if (recording && a.failure.empty())
+    a.failure = start_recorder(recorder_group, *recording, status, s.bus.startup_timeout_s, stop);
   if (!a.failure.empty()) a.failure = "recorder: " + a.failure, a.restartable = !stop.requested();
   try {
     if (a.failure.empty()) {
@@ -377,6 +409,10 @@ Attempt fly_attempt(Flight& f, std::int64_t resume_at, StopSignals& stop, RunSum
         a.restartable = !stop.requested();
         break;
       }
+    }
+    if (auto exited = discovery_group.wait_any(std::chrono::milliseconds(0))) {
+      a.failure = "the discovery server stopped during the run: " + describe(*exited);
+      break;
     }
     if (auto exited = recorder_group.wait_any(std::chrono::milliseconds(0))) {
       summary.cpu_s[exited->name] += exited->cpu_s;

@@ -170,6 +170,11 @@ struct BusRecorder::Impl : dds::DomainParticipantListener {
       throw bus::BusError("DDS profile 'flightsim_participant' not loaded");
     }
     pqos.name("recorder");
+    // Under a discovery server a client learns only of the topics it has endpoints on; the
+    // recorder subscribes to what it discovers, so it must hear of everything.
+    auto& discovery = pqos.wire_protocol().builtin.discovery_config.discoveryProtocol;
+    if (discovery == eprosima::fastrtps::rtps::DiscoveryProtocol_t::CLIENT)
+      discovery = eprosima::fastrtps::rtps::DiscoveryProtocol_t::SUPER_CLIENT;
     bus::apply_security(pqos, "recorder");
     // The listener is attached at creation, so no writer can be announced before it listens.
     participant = factory->create_participant(opt.domain_id, pqos, this, dds::StatusMask::none());

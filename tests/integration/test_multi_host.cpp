@@ -60,10 +60,10 @@ class MultiHost : public ::testing::Test {
     ::setenv("FLIGHTSIM_NETNS_PREFIX", prefix().c_str(), 1);  // for netns_agent.sh, through mpirun
   }
 
-  static fs::path hosts_file(const fs::path& dir) {
+  static fs::path hosts_file(const fs::path& dir, const std::string& discovery = "unicast") {
     const fs::path file = dir / "hosts.yaml";
     std::ofstream(file) << "launcher: a\nnetwork: 198.51.100.0/24\nagent: " << (here / "netns_agent.sh").string()
-                        << "\nhosts:\n"
+                        << "\ndiscovery: " << discovery << "\nhosts:\n"
                            "  - {name: a, address: 198.51.100.1, ranks: 1, services: [recorder]}\n"
                            "  - {name: b, address: 198.51.100.2, ranks: 1}\n"
                            "  - {name: c, address: 198.51.100.3, services: [dynamics_svc, control_svc]}\n"
@@ -84,8 +84,13 @@ class MultiHost : public ::testing::Test {
 };
 bool MultiHost::ready_ = false;
 
-TEST_F(MultiHost, RanksSplitOverTwoHostsFlyTheSingleHostTrajectoryAndAnOutsideSubscriberSeesEveryStep) {
-  const fs::path dir = testing::temp_folder("multi-host");
+// Discovery by every host a unicast peer of every other, or through Fast DDS's discovery server.
+class MultiHostDiscovery : public MultiHost, public ::testing::WithParamInterface<std::string> {};
+INSTANTIATE_TEST_SUITE_P(Discovery, MultiHostDiscovery, ::testing::Values("unicast", "server"));
+
+TEST_P(MultiHostDiscovery, RanksSplitOverTwoHostsFlyTheSingleHostTrajectoryAndAnOutsideSubscriberSeesEveryStep) {
+  const bool server = GetParam() == "server";
+  const fs::path dir = testing::temp_folder("multi-host-" + GetParam());
   fs::create_directories(dir);
   const fs::path one = dir / "one_host";
   const auto single = testing::start_launcher(scenario, one, testing::unique_run_id("one-host"));
@@ -94,13 +99,14 @@ TEST_F(MultiHost, RanksSplitOverTwoHostsFlyTheSingleHostTrajectoryAndAnOutsideSu
   // The outside subscriber on d: the run's profile (every host an initial peer) and its partition.
   const std::string run_id = testing::unique_run_id("multi");
   const fs::path profile = dir / "outside_profile.xml";
-  std::ofstream(profile) << bus::multi_host_profile({"198.51.100.1", "198.51.100.2", "198.51.100.3", "198.51.100.4"});
+  std::ofstream(profile) << bus::multi_host_profile({"198.51.100.1", "198.51.100.2", "198.51.100.3", "198.51.100.4"},
+                                                   server ? "198.51.100.1" : "");
   const auto outside = testing::start_process({"ip", "netns", "exec", ns(4), "env", "FLIGHTSIM_DDS_PROFILE=" + profile.string(),
                                                bin + "/recorder", "record", "--out", (dir / "outside.mcap").string(),
                                                "--domain", "0", "--partition", "run/" + run_id},
                                               dir / "outside.txt");
   const fs::path out = dir / "multi_host";
-  const auto run = launch(out, run_id, hosts_file(dir));
+  const auto run = launch(out, run_id, hosts_file(dir, GetParam()));
   const int code = testing::wait_launcher(run, 180s);
   std::this_thread::sleep_for(1s);
   kill(outside.pid, SIGINT);
@@ -109,6 +115,7 @@ TEST_F(MultiHost, RanksSplitOverTwoHostsFlyTheSingleHostTrajectoryAndAnOutsideSu
   ASSERT_EQ(code, 0) << said;
   EXPECT_NE(said.find("dynamics_svc: c (198.51.100.3)"), std::string::npos) << said;
   EXPECT_NE(said.find("solver_ranks: a 1, b 1"), std::string::npos) << said;
+  EXPECT_EQ(said.find("discovery server on 198.51.100.1:11811") != std::string::npos, server) << said;
   EXPECT_TRUE(read_file(out / "trajectory.csv") == read_file(one / "trajectory.csv"))
       << "the multi-host trajectory differs from the single-host one\n" << said;
   EXPECT_EQ(testing::line_count(out / "trajectory.csv"), 102u);

@@ -46,6 +46,8 @@ TEST(HostsFile, PlacesEveryRankAndServiceTheUnplacedOnTheLaunchersHost) {
   EXPECT_EQ(plan.service_host.at("recorder"), "a");
   EXPECT_EQ(plan.service_host.at("viewer_svc"), "a");  // not placed: with the launcher
   EXPECT_EQ(plan.addresses(), (std::vector<std::string>{"198.51.100.1", "198.51.100.2", "198.51.100.3"}));
+  EXPECT_FALSE(plan.discovery_server);  // three hosts: each a peer of the others
+  EXPECT_TRUE(read_hosts_file(write("server", good + "discovery: server\n"), 3).discovery_server);
 }
 
 TEST(HostsFile, ABadFileIsRefusedNamingThePlaceWhatWasExpectedAndFound) {
@@ -69,6 +71,8 @@ TEST(HostsFile, ABadFileIsRefusedNamingThePlaceWhatWasExpectedAndFound) {
   EXPECT_NE(e.find("hosts[3].name: expected a name no other host has, found 'a' again"), std::string::npos) << e;
   EXPECT_NE(e.find("hosts[3].address: expected an address no other host has"), std::string::npos) << e;
   EXPECT_NE(e.find("hosts[3].services[0]: expected recorder on one host only"), std::string::npos) << e;
+  EXPECT_NE(error_of(good + "discovery: gossip\n").find("discovery: expected unicast or server, found 'gossip'"),
+            std::string::npos);
   EXPECT_NE(error_of("[1, 2]").find("expected a mapping with launcher, network and hosts, found a list"), std::string::npos);
   EXPECT_NE(error_of("a: [").find("not YAML"), std::string::npos);
 }
@@ -86,6 +90,11 @@ TEST(MultiHostProfile, UdpOnTheHostsAddressesEveryHostAPeerNoSharedMemory) {
     EXPECT_EQ(n, 2u) << a << " (once in the interface list, once a peer)";
   }
   EXPECT_NE(xml.find("<leaseDuration><sec>4</sec></leaseDuration>"), std::string::npos);  // the rest kept
+  const std::string client = bus::multi_host_profile({"198.51.100.1", "198.51.100.2"}, "198.51.100.1");
+  EXPECT_NE(client.find("<discoveryProtocol>CLIENT</discoveryProtocol>"), std::string::npos);
+  EXPECT_NE(client.find("<RemoteServer prefix=\"44.53.00.5f.45.50.52.4f.53.49.4d.41\">"), std::string::npos);
+  EXPECT_NE(client.find("<port>11811</port>"), std::string::npos);
+  EXPECT_EQ(client.find("initialPeersList"), std::string::npos);
 }
 
 }  // namespace
