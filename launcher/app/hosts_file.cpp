@@ -156,6 +156,7 @@ HostsPlan read_hosts_file(const std::filesystem::path& file, int solver_ranks) {
   // Every host a peer of every other is fine for a few; a server scales to many.
   plan.discovery_server = plan.hosts.size() > 8;
   if (const YAML::Node d = root["discovery"]; d.IsDefined()) {
+    plan.discovery_given = true;
     if (text_of(d) == "server" || text_of(d) == "unicast") plan.discovery_server = text_of(d) == "server";
     else issues.add(d, "discovery", "unicast or server", found(d));
   }

@@ -39,6 +39,7 @@ struct HostsPlan {
   std::string network;                        // CIDR, e.g. 198.51.100.0/24
   std::string agent = "ssh";
   bool discovery_server = false;              // `fastdds discovery` on the launcher's host
+  bool discovery_given = false;               // the file says which (else: by the host count)
   std::vector<Host> hosts;                    // in the file's order: ranks are numbered across them
   std::map<std::string, std::string> service_host;  // dynamics_svc, control_svc, recorder, viewer_svc -> host name
 

@@ -56,6 +56,15 @@ int run_command(const RunOptions& options) {
       return 2;
     }
   }
+  // `fastdds discovery` runs without DDS Security, and secured clients cannot trust it.
+  if (hosts && hosts->discovery_server && !s.bus.security.empty()) {
+    if (hosts->discovery_given) {
+      say(hosts->file.string() + ": discovery: server cannot serve a run with bus.security (the discovery server runs "
+          "without DDS Security); use discovery: unicast");
+      return 2;
+    }
+    hosts->discovery_server = false;
+  }
   // Only this host's cores are known here: with --hosts, the ranks placed on it.
   const int ranks_here = hosts ? hosts->host(hosts->launcher_host).ranks : s.solver.ranks;
   if (const std::string issue = rank_count_issue(ranks_here, options.oversubscribe); !issue.empty()) {

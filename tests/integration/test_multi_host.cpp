@@ -124,6 +124,26 @@ TEST_P(MultiHostDiscovery, RanksSplitOverTwoHostsFlyTheSingleHostTrajectoryAndAn
   EXPECT_EQ(topic_messages(dir / "outside.mcap", "forces"), 200);
 }
 
+// DDS Security across the hosts: every participant with its certificate of the run's test PKI
+// (the launcher hands the folder to the processes on other hosts through mpirun).
+TEST_F(MultiHost, UnderDdsSecurityTheRunIsTheSameFlight) {
+  const fs::path dir = testing::temp_folder("multi-host-secured");
+  fs::create_directories(dir);
+  const std::string made = testing::command_output(
+      (here.parent_path().parent_path() / "scripts" / "make_test_pki.sh").string() + " " + (dir / "pki").string() +
+      " flightsim recorder dynamics_svc control_svc solver_rank_0 solver_rank_1 2>&1");
+  ASSERT_NE(made.find("exit 0"), std::string::npos) << made;
+  const fs::path one = dir / "one_host";
+  const auto single = testing::start_launcher(scenario, one, testing::unique_run_id("one-host-plain"));
+  ASSERT_EQ(testing::wait_launcher(single, 120s), 0) << read_file(single.output);
+  const fs::path out = dir / "run";
+  const auto run = launch(out, testing::unique_run_id("multi-secured"), hosts_file(dir),
+                          {"--set", "bus.security=" + (dir / "pki").string()});
+  ASSERT_EQ(testing::wait_launcher(run, 180s), 0) << read_file(run.output);
+  EXPECT_TRUE(read_file(out / "trajectory.csv") == read_file(one / "trajectory.csv"));
+  EXPECT_EQ(topic_messages(out / "recording.mcap", "state"), 101);
+}
+
 TEST_F(MultiHost, AProcessKilledOnAHostIsReportedWithTheHostsName) {
   const fs::path dir = testing::temp_folder("multi-host-kill");
   fs::create_directories(dir);
