@@ -10,6 +10,7 @@
 #include <atomic>
 #include <cstdio>
 #include <fstream>
+#include <regex>
 #include <sstream>
 #include <thread>
 
@@ -24,6 +25,13 @@ LauncherRun start_launcher(const fs::path& scenario, const fs::path& out, const 
                                    "--out", out.string(), "--run-id", run_id, "--quiet"};
   args.insert(args.end(), extra.begin(), extra.end());
   return start_process(std::move(args), out.string() + ".launcher.txt");
+}
+
+long recorded_messages(const fs::path& recording, const std::string& topic) {
+  const std::string info = command_output(std::string(FLIGHTSIM_BIN_DIR) + "/recorder info " + recording.string());
+  std::smatch m;
+  if (!std::regex_search(info, m, std::regex("rt/flightsim/" + topic + "\\s+\\S+\\s+(\\d+)"))) return 0;
+  return std::stol(m[1].str());
 }
 
 LauncherRun start_process(std::vector<std::string> args, const fs::path& output) {

@@ -23,6 +23,9 @@ LauncherRun start_launcher(const std::filesystem::path& scenario, const std::fil
 // Waits for the launcher's exit status (signal -> 128 + sig); -1 on timeout.
 int wait_launcher(const LauncherRun& run, std::chrono::milliseconds timeout);
 
+// Messages of topic rt/flightsim/<topic> in a recording, as `recorder info` counts them (0: none).
+long recorded_messages(const std::filesystem::path& recording, const std::string& topic);
+
 // Any program (looked up on PATH) with stdout and stderr into `output`; wait with wait_launcher.
 LauncherRun start_process(std::vector<std::string> argv, const std::filesystem::path& output);
 

@@ -36,13 +36,6 @@ std::string& prefix() {
 }
 std::string ns(int i) { return prefix() + std::to_string(i); }
 
-long topic_messages(const fs::path& recording, const std::string& topic) {
-  const std::string info = testing::command_output(bin + "/recorder info " + recording.string());
-  std::smatch m;
-  if (!std::regex_search(info, m, std::regex("rt/flightsim/" + topic + "\\s+\\S+\\s+(\\d+)"))) return -1;
-  return std::stol(m[1].str());
-}
-
 class MultiHost : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
@@ -119,9 +112,9 @@ TEST_P(MultiHostDiscovery, RanksSplitOverTwoHostsFlyTheSingleHostTrajectoryAndAn
   EXPECT_TRUE(read_file(out / "trajectory.csv") == read_file(one / "trajectory.csv"))
       << "the multi-host trajectory differs from the single-host one\n" << said;
   EXPECT_EQ(testing::line_count(out / "trajectory.csv"), 102u);
-  EXPECT_EQ(topic_messages(out / "recording.mcap", "state"), 101);
-  EXPECT_EQ(topic_messages(dir / "outside.mcap", "state"), 101) << read_file(outside.output);
-  EXPECT_EQ(topic_messages(dir / "outside.mcap", "forces"), 200);
+  EXPECT_EQ(testing::recorded_messages(out / "recording.mcap", "state"), 101);
+  EXPECT_EQ(testing::recorded_messages(dir / "outside.mcap", "state"), 101) << read_file(outside.output);
+  EXPECT_EQ(testing::recorded_messages(dir / "outside.mcap", "forces"), 200);
 }
 
 // DDS Security across the hosts: every participant with its certificate of the run's test PKI
@@ -141,7 +134,7 @@ TEST_F(MultiHost, UnderDdsSecurityTheRunIsTheSameFlight) {
                           {"--set", "bus.security=" + (dir / "pki").string()});
   ASSERT_EQ(testing::wait_launcher(run, 180s), 0) << read_file(run.output);
   EXPECT_TRUE(read_file(out / "trajectory.csv") == read_file(one / "trajectory.csv"));
-  EXPECT_EQ(topic_messages(out / "recording.mcap", "state"), 101);
+  EXPECT_EQ(testing::recorded_messages(out / "recording.mcap", "state"), 101);
 }
 
 TEST_F(MultiHost, AProcessKilledOnAHostIsReportedWithTheHostsName) {

@@ -36,14 +36,6 @@ std::string flightsim(const std::string& args) {
   return command_output(std::string(FLIGHTSIM_BIN_DIR) + "/flightsim " + args + " 2>&1");
 }
 
-// Messages of a topic in `recorder info`.
-long topic_messages(const fs::path& recording, const std::string& topic) {
-  const std::string info = command_output(std::string(FLIGHTSIM_BIN_DIR) + "/recorder info " + recording.string());
-  std::smatch m;
-  if (!std::regex_search(info, m, std::regex("rt/flightsim/" + topic + "\\s+\\S+\\s+(\\d+)"))) return -1;
-  return std::stol(m[1].str());
-}
-
 class Restarts : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
@@ -61,9 +53,9 @@ class Restarts : public ::testing::Test {
       EXPECT_EQ(lines(*whole_ / file), static_cast<std::size_t>(s.time.steps) + 2) << file;
       EXPECT_TRUE(a == b) << file << " differs from the uninterrupted run's (" << lines(out / file) << " lines)";
     }
-    EXPECT_EQ(topic_messages(out / "recording.mcap", "state"), s.time.steps + 1);
-    EXPECT_EQ(topic_messages(out / "recording.mcap", "rotor_cmd"), s.time.steps + 1);
-    EXPECT_EQ(topic_messages(out / "recording.mcap", "forces"), 2 * s.time.steps);
+    EXPECT_EQ(testing::recorded_messages(out / "recording.mcap", "state"), s.time.steps + 1);
+    EXPECT_EQ(testing::recorded_messages(out / "recording.mcap", "rotor_cmd"), s.time.steps + 1);
+    EXPECT_EQ(testing::recorded_messages(out / "recording.mcap", "forces"), 2 * s.time.steps);
   }
 
   static fs::path* whole_;

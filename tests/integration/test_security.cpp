@@ -23,13 +23,6 @@ const std::string bin = FLIGHTSIM_BIN_DIR;
 const fs::path source = FLIGHTSIM_SOURCE_DIR;
 const fs::path scenario = source / "tests" / "integration" / "loop_100.yaml";
 
-long topic_messages(const fs::path& recording, const std::string& topic) {
-  const std::string info = testing::command_output(bin + "/recorder info " + recording.string());
-  std::smatch m;
-  if (!std::regex_search(info, m, std::regex("rt/flightsim/" + topic + "\\s+\\S+\\s+(\\d+)"))) return 0;
-  return std::stol(m[1].str());
-}
-
 std::string make_pki(const fs::path& dir, const std::string& names) {
   return testing::command_output((source / "scripts" / "make_test_pki.sh").string() + " " + dir.string() + " " + names + " 2>&1");
 }
@@ -68,13 +61,13 @@ TEST(DdsSecurity, OnlyAPermittedReaderSeesTheRunAndTheFlightIsUnchanged) {
     EXPECT_EQ(testing::wait_launcher(*r, 30s), 0) << read_file(r->output);
   }
   EXPECT_TRUE(read_file(out / "trajectory.csv") == read_file(plain / "trajectory.csv"));
-  EXPECT_EQ(topic_messages(out / "recording.mcap", "state"), 101);
-  EXPECT_EQ(topic_messages(dir / "outside.mcap", "state"), 101) << read_file(permitted_as_outside.output);
-  EXPECT_EQ(topic_messages(dir / "outside.mcap", "forces"), 200);
-  EXPECT_EQ(topic_messages(dir / "no_certificate.mcap", "state"), 0);
-  EXPECT_EQ(topic_messages(dir / "no_certificate.mcap", "forces"), 0);
-  EXPECT_EQ(topic_messages(dir / "other_ca.mcap", "state"), 0) << read_file(other_ca.output);
-  EXPECT_EQ(topic_messages(dir / "other_ca.mcap", "forces"), 0);
+  EXPECT_EQ(testing::recorded_messages(out / "recording.mcap", "state"), 101);
+  EXPECT_EQ(testing::recorded_messages(dir / "outside.mcap", "state"), 101) << read_file(permitted_as_outside.output);
+  EXPECT_EQ(testing::recorded_messages(dir / "outside.mcap", "forces"), 200);
+  EXPECT_EQ(testing::recorded_messages(dir / "no_certificate.mcap", "state"), 0);
+  EXPECT_EQ(testing::recorded_messages(dir / "no_certificate.mcap", "forces"), 0);
+  EXPECT_EQ(testing::recorded_messages(dir / "other_ca.mcap", "state"), 0) << read_file(other_ca.output);
+  EXPECT_EQ(testing::recorded_messages(dir / "other_ca.mcap", "forces"), 0);
 }
 
 TEST(DdsSecurity, AFolderWithoutTheSignedDocumentsIsRefusedBeforeAnythingStarts) {
