@@ -10,6 +10,7 @@
 #include "bus/dds_security.hpp"
 #include "bus/multi_host_profile.hpp"
 #include "hosts_file.hpp"
+#include "preflight.hpp"
 #include "prepare_mesh.hpp"
 #include "run_checkpoints.hpp"
 #include "run_folder.hpp"
@@ -64,6 +65,22 @@ int run_command(const RunOptions& options) {
       return 2;
     }
     hosts->discovery_server = false;
+  }
+  if (hosts) {
+    if (const std::string why = unreachable_host(*hosts, options.oversubscribe); !why.empty()) {
+      say(why);
+      return 2;
+    }
+  }
+  if (!s.bus.security.empty()) {  // every participant of the run, by the name it authenticates with
+    std::vector<std::string> names{"flightsim", "dynamics_svc", "control_svc"};
+    if (s.output.record && !options.no_record) names.push_back("recorder");
+    if (s.output.video) names.push_back("viewer_svc");
+    for (int r = 0; r < s.solver.ranks; ++r) names.push_back("solver_rank_" + std::to_string(r));
+    if (const std::string why = missing_identity(s.bus.security, names); !why.empty()) {
+      say(why);
+      return 2;
+    }
   }
   // Only this host's cores are known here: with --hosts, the ranks placed on it.
   const int ranks_here = hosts ? hosts->host(hosts->launcher_host).ranks : s.solver.ranks;

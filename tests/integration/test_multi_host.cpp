@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // A run over several hosts (issue 21), across real network separation: four network namespaces
 // joined by veth pairs on a bridge stand in for hosts a, b, c, d (198.51.100.1-4; each sees only
-// its own interface). `flightsim run --hosts` in a places solver rank 0 and the recorder on a,
+// its own interface). `flightsim run --hosts` in a places solver rank 0, the recorder and the viewer on a,
 // rank 1 on b (MPI over TCP across the link), dynamics_svc and control_svc on c; mpirun reaches
 // b and c through netns_agent.sh where it would use ssh. The trajectory is byte-identical to the
 // same scenario on one host, an outside subscriber on d records every step, and a process killed
@@ -99,7 +99,7 @@ TEST_P(MultiHostDiscovery, RanksSplitOverTwoHostsFlyTheSingleHostTrajectoryAndAn
                                                "--domain", "0", "--partition", "run/" + run_id},
                                               dir / "outside.txt");
   const fs::path out = dir / "multi_host";
-  const auto run = launch(out, run_id, hosts_file(dir, GetParam()));
+  const auto run = launch(out, run_id, hosts_file(dir, GetParam()), {"--set", "output.video=true"});
   const int code = testing::wait_launcher(run, 180s);
   std::this_thread::sleep_for(1s);
   kill(outside.pid, SIGINT);
@@ -112,6 +112,8 @@ TEST_P(MultiHostDiscovery, RanksSplitOverTwoHostsFlyTheSingleHostTrajectoryAndAn
   EXPECT_TRUE(read_file(out / "trajectory.csv") == read_file(one / "trajectory.csv"))
       << "the multi-host trajectory differs from the single-host one\n" << said;
   EXPECT_EQ(testing::line_count(out / "trajectory.csv"), 102u);
+  EXPECT_NE(said.find("viewer_svc: a (198.51.100.1)"), std::string::npos) << said;
+  EXPECT_GT(fs::file_size(out / "flight.mp4"), 1000u);
   EXPECT_EQ(testing::recorded_messages(out / "recording.mcap", "state"), 101);
   EXPECT_EQ(testing::recorded_messages(dir / "outside.mcap", "state"), 101) << read_file(outside.output);
   EXPECT_EQ(testing::recorded_messages(dir / "outside.mcap", "forces"), 200);
@@ -135,6 +137,32 @@ TEST_F(MultiHost, UnderDdsSecurityTheRunIsTheSameFlight) {
   ASSERT_EQ(testing::wait_launcher(run, 180s), 0) << read_file(run.output);
   EXPECT_TRUE(read_file(out / "trajectory.csv") == read_file(one / "trajectory.csv"));
   EXPECT_EQ(testing::recorded_messages(out / "recording.mcap", "state"), 101);
+}
+
+// Refused before any process starts anywhere (exit 2, no run folder): a host that does not
+// answer through the agent, and more ranks on a host than it has cores.
+TEST_F(MultiHost, AnUnreachableHostOrTooManyRanksForAHostAreRefusedBeforeAnythingStarts) {
+  const fs::path dir = testing::temp_folder("multi-host-refused");
+  fs::create_directories(dir);
+  const auto refused = [&](const std::string& hosts_yaml, const std::vector<std::string>& extra) {
+    std::ofstream(dir / "hosts.yaml") << "launcher: a\nnetwork: 198.51.100.0/24\nagent: "
+                                      << (here / "netns_agent.sh").string() << "\nhosts:\n" << hosts_yaml;
+    const fs::path out = dir / "run";
+    const auto run = launch(out, testing::unique_run_id("refused"), dir / "hosts.yaml", extra);
+    EXPECT_EQ(testing::wait_launcher(run, 60s), 2);
+    EXPECT_FALSE(fs::exists(out));
+    return read_file(run.output);
+  };
+  std::string said = refused("  - {name: a, address: 198.51.100.1, ranks: 1}\n  - {name: e, address: 198.51.100.9, ranks: 1}\n", {});
+  EXPECT_NE(said.find("host e (198.51.100.9) cannot be reached through"), std::string::npos) << said;
+  const unsigned cores = std::thread::hardware_concurrency();
+  said = refused("  - {name: a, address: 198.51.100.1, ranks: 1}\n  - {name: b, address: 198.51.100.2, ranks: " +
+                     std::to_string(cores + 1) + "}\n",
+                 {"--set", "solver.ranks=" + std::to_string(cores + 2)});
+  EXPECT_NE(said.find("host b (198.51.100.2): expected at most its " + std::to_string(cores) + " cores of ranks, found " +
+                      std::to_string(cores + 1)),
+            std::string::npos)
+      << said;
 }
 
 TEST_F(MultiHost, AProcessKilledOnAHostIsReportedWithTheHostsName) {

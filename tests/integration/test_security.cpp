@@ -70,7 +70,7 @@ TEST(DdsSecurity, OnlyAPermittedReaderSeesTheRunAndTheFlightIsUnchanged) {
   EXPECT_EQ(testing::recorded_messages(dir / "other_ca.mcap", "forces"), 0);
 }
 
-TEST(DdsSecurity, AFolderWithoutTheSignedDocumentsIsRefusedBeforeAnythingStarts) {
+TEST(DdsSecurity, AFolderWithoutTheSignedDocumentsOrAnIdentityIsRefusedBeforeAnythingStarts) {
   const fs::path dir = testing::temp_folder("dds-security-bad");
   fs::create_directories(dir / "pki");
   const std::string said = testing::command_output(bin + "/flightsim run " + scenario.string() + " --out " +
@@ -79,6 +79,15 @@ TEST(DdsSecurity, AFolderWithoutTheSignedDocumentsIsRefusedBeforeAnythingStarts)
   EXPECT_NE(said.find("bus.security"), std::string::npos) << said;
   EXPECT_NE(said.find("no " + (dir / "pki" / "ca.pem").string()), std::string::npos) << said;
   EXPECT_NE(said.find("exit 2"), std::string::npos) << said;
+  EXPECT_FALSE(fs::exists(dir / "run"));
+  // A participant of the run without its certificate: named before anything starts.
+  ASSERT_NE(make_pki(dir / "partial", "flightsim dynamics_svc control_svc solver_rank_0").find("exit 0"), std::string::npos);
+  const std::string partial = testing::command_output(bin + "/flightsim run " + scenario.string() + " --out " +
+                                                      (dir / "run").string() + " --set bus.security=" +
+                                                      (dir / "partial").string() + " --quiet 2>&1");
+  EXPECT_NE(partial.find("no readable " + (dir / "partial" / "identities" / "solver_rank_1.pem").string()), std::string::npos)
+      << partial;
+  EXPECT_NE(partial.find("exit 2"), std::string::npos) << partial;
   EXPECT_FALSE(fs::exists(dir / "run"));
 }
 
