@@ -4,6 +4,8 @@
 // topics of DESIGN §3 created on demand. RAII: the destructor deletes every entity.
 #pragma once
 
+#include <cstring>
+
 #include <map>
 #include <mutex>
 #include <stdexcept>
@@ -33,6 +35,20 @@ struct BusOptions {
   std::string who;           // this process, e.g. dynamics_svc, solver_rank_1
 };
 
+// A generated type whose samples serialize to the same bytes every time: Fast CDR skips the
+// alignment padding without writing it, so the bytes there were whatever the payload pool left,
+// and two writes of one message could differ. A service that rejoins a run sends its last message
+// again, and the recorder knows the repeat by its bytes (measured: a rotor_cmd repeated with other
+// padding was recorded twice).
+template <class PubSub>
+class ZeroPadded : public PubSub {
+ public:
+  bool serialize(void* data, eprosima::fastrtps::rtps::SerializedPayload_t* payload) override {
+    std::memset(payload->data, 0, payload->max_size);
+    return PubSub::serialize(data, payload);
+  }
+};
+
 class Participant {
  public:
   explicit Participant(const BusOptions& options);
@@ -48,7 +64,7 @@ class Participant {
   // The topic of `kind` carrying `Msg`, created (and its type registered) on first use.
   template <class Msg>
   eprosima::fastdds::dds::Topic& topic() {
-    return topic(Wire<Msg>::topic, eprosima::fastdds::dds::TypeSupport(new typename Wire<Msg>::PubSub()));
+    return topic(Wire<Msg>::topic, eprosima::fastdds::dds::TypeSupport(new ZeroPadded<typename Wire<Msg>::PubSub>()));
   }
   eprosima::fastdds::dds::Topic& topic(TopicKind kind, eprosima::fastdds::dds::TypeSupport type);
 

@@ -36,3 +36,30 @@ TEST(Topics, LockStepTopicsAreReliableTransientLocalKeepAll) {
 
 }  // namespace
 }  // namespace flightsim::bus
+
+namespace flightsim::bus {
+namespace {
+// One message serializes to the same bytes whatever the payload buffer held before (a rejoined
+// service's repeat is recognised by its bytes).
+TEST(Topics, AMessageSerializesToTheSameBytesOverAnyOldBuffer) {
+  msg::RotorCmd cmd;
+  cmd.step(311);
+  cmd.time_s(0.622);
+  msg::RotorCommand rotor;
+  rotor.rotor("FLU");
+  rotor.rpm(1930.5);
+  cmd.rotors().push_back(rotor);
+  cmd.telemetry().phase("hover");
+  ZeroPadded<msg::RotorCmdPubSubType> type;
+  std::vector<std::vector<unsigned char>> bytes;
+  for (const unsigned char garbage : {0x00, 0xa5, 0xff}) {
+    eprosima::fastrtps::rtps::SerializedPayload_t payload(type.getSerializedSizeProvider(&cmd)());
+    std::memset(payload.data, garbage, payload.max_size);
+    ASSERT_TRUE(type.serialize(&cmd, &payload));
+    bytes.emplace_back(payload.data, payload.data + payload.length);
+  }
+  EXPECT_EQ(bytes[0], bytes[1]);
+  EXPECT_EQ(bytes[0], bytes[2]);
+}
+}  // namespace
+}  // namespace flightsim::bus
