@@ -15,6 +15,7 @@
 #include <thread>
 #include <vector>
 
+#include "bus/heartbeat.hpp"
 #include "bus/multi_host_profile.hpp"
 #include "bus/reader.hpp"
 #include "bus/run_stop.hpp"
@@ -362,6 +363,17 @@ Attempt fly_attempt(Flight& f, std::int64_t resume_at, StopSignals& stop, RunSum
   std::int64_t last_step = -1;
   std::optional<Clock::time_point> stop_deadline;
   std::map<std::string, std::int64_t> rejoined_at;  // by service: the step it last rejoined at
+  // While a service restarted alone finds its way back (a new process, discovery, the history),
+  // the launcher says "computing" on the status topic: the other processes' waits stay open
+  // (bus/step_collector.hpp) instead of timing out on a loaded machine. Until the run moves
+  // past the rejoin point, or the startup timeout.
+  bus::Heartbeat heartbeat(participant);
+  struct Rejoining {
+    std::string name;
+    std::int64_t point;
+    Clock::time_point since;
+  };
+  std::optional<Rejoining> rejoining;
   // Restarts `e`'s service alone; false when it cannot or should not (the whole run restarts).
   const auto rejoin = [&](const ProcessExit& e) {
     if (f.restarts <= 0 || stop.requested() || !rejoins(e.name)) return false;
@@ -384,6 +396,8 @@ Attempt fly_attempt(Flight& f, std::int64_t resume_at, StopSignals& stop, RunSum
       return true;
     }
     rejoined_at[e.name] = progress.step;
+    rejoining = Rejoining{e.name, point, Clock::now()};
+    heartbeat.beat("computing", progress.step, "restarting " + e.name);
     return true;
   };
   while (a.failure.empty() && group.running() > 0) {
@@ -444,6 +458,13 @@ Attempt fly_attempt(Flight& f, std::int64_t resume_at, StopSignals& stop, RunSum
         progress.step = st->last_step();
         progress.steps_per_s = st->steps_per_s();
       }
+    }
+    if (rejoining) {
+      if (progress.step > rejoining->point ||
+          Clock::now() - rejoining->since > std::chrono::duration<double>(s.bus.startup_timeout_s))
+        rejoining.reset(), heartbeat.beat("running", progress.step);
+      else
+        heartbeat.beat("computing", progress.step, "restarting " + rejoining->name);
     }
     if (progress.step != last_step) {
       last_step = progress.step;

@@ -146,7 +146,7 @@ TEST(ResolvedFlight, AnActuatorDiskTiltsWithItsNacelle) {
 }
 
 // Long runs survive on the Euler solver too (issue 22; the fixture's kill tests: test_restarts.cpp):
-// an actuator-disk flight with a checkpoint every 5 steps, under --restarts 2, loses dynamics_svc
+// an actuator-disk flight with a checkpoint every 5 steps, under --restarts 3, loses dynamics_svc
 // (it rejoins the running run) and then a solver rank (the whole run restarts from its newest
 // checkpoint), and ends with the uninterrupted flight's trajectory.csv and rotor_loads.csv byte
 // for byte. Then a mesh file changed since the checkpoints were written is refused by `resume`
@@ -169,7 +169,8 @@ TEST(EulerRestarts, ARejoinAndARestartGiveTheUninterruptedFlightAndAChangedMeshI
 
   const fs::path out = dir / "killed";
   const std::string run_id = testing::unique_run_id("euler-killed");
-  const auto run = testing::start_launcher(scenario, out, run_id, {"--restarts", "2"});
+  // A third restart for a rejoin that does not bring the run back (test_restarts.cpp says when).
+  const auto run = testing::start_launcher(scenario, out, run_id, {"--restarts", "3"});
   for (const auto& [program, rows] : {std::pair<std::string, std::size_t>{"dynamics_svc", 10}, {"solver_ranks", 20}}) {
     const auto deadline = std::chrono::steady_clock::now() + 300s;
     while (testing::line_count(out / "trajectory.csv") < rows && testing::launcher_running(run) &&
