@@ -376,7 +376,9 @@ Attempt fly_attempt(Flight& f, std::int64_t resume_at, StopSignals& stop, RunSum
   std::optional<Rejoining> rejoining;
   // Restarts `e`'s service alone; false when it cannot or should not (the whole run restarts).
   const auto rejoin = [&](const ProcessExit& e) {
-    if (f.restarts <= 0 || stop.requested() || !rejoins(e.name)) return false;
+    // A crash (a signal) is answered by a rejoin; a service that ended with an error of its own
+    // (a peer timed out, e.g. behind a rejoin that did not bring the run back) would meet it again.
+    if (f.restarts <= 0 || stop.requested() || !rejoins(e.name) || e.signal == 0) return false;
     if (const auto r = rejoined_at.find(e.name); r != rejoined_at.end() && r->second >= progress.step) return false;
     std::int64_t point = -1;
     const std::optional<ProcessSpec> spec = rejoin_spec(specs, e.name, out, point);
