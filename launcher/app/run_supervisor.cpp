@@ -35,6 +35,9 @@ void say(const std::string& text) { std::fprintf(stderr, "flightsim: %s\n", text
 
 namespace {
 
+// The first line of a failure's description (the rest is its log tail).
+std::string first_line(const std::string& text) { return text.substr(0, text.find('\n')); }
+
 // The video a flight resumed at `step` draws (inside the run folder).
 std::string resumed_video(std::int64_t step) { return "logs/flight_from_step_" + std::to_string(step) + ".mp4"; }
 
@@ -384,7 +387,7 @@ Attempt fly_attempt(Flight& f, std::int64_t resume_at, StopSignals& stop, RunSum
     const std::optional<ProcessSpec> spec = rejoin_spec(specs, e.name, out, point);
     if (!spec) return false;
     --f.restarts;
-    const std::string cause = describe(e).substr(0, describe(e).find('\n'));
+    const std::string cause = first_line(describe(e));
     summary.restarts.push_back({progress.step, cause, point, e.name});
     progress.note = "restart " + std::to_string(summary.restarts.size()) + ": " + e.name + " rejoined at step " +
                     std::to_string(point);
@@ -416,7 +419,7 @@ Attempt fly_attempt(Flight& f, std::int64_t resume_at, StopSignals& stop, RunSum
         // A signal that reached every process (a cluster's time limit): mpirun ends its job
         // with an error, while the others may still be writing their parts of the checkpoint.
         printer.end_line();
-        say("while the run stops: " + describe(*exited).substr(0, describe(*exited).find('\n')));
+        say("while the run stops: " + first_line(describe(*exited)));
       } else if (exited->exit_code != 0 && rejoin(*exited)) {
         last_change = Clock::now();
         continue;
@@ -566,12 +569,12 @@ int supervise(Flight& f, std::int64_t resume_at, RunSummary summary, StopSignals
     for (const std::string& w : choice.warnings) say("warning: " + w);
     --f.restarts;
     const int number = static_cast<int>(summary.restarts.size()) + 1;
-    summary.restarts.push_back({a.step, a.failure.substr(0, a.failure.find('\n')), choice.step, "every process"});
+    summary.restarts.push_back({a.step, first_line(a.failure), choice.step, "every process"});
     resume_at = choice.step;
     if (resume_at >= 0) resumed_at.push_back(resume_at);
     note = "restart " + std::to_string(number) + " from " +
            (resume_at >= 0 ? "step " + std::to_string(resume_at) : std::string("the start"));
-    say(note + " (" + std::to_string(f.restarts) + " left): " + a.failure.substr(0, a.failure.find('\n')));
+    say(note + " (" + std::to_string(f.restarts) + " left): " + first_line(a.failure));
     write_summary(f.out, summary);
   }
   if (a.stopped_at) {  // what `resume` will find: the stop's own checkpoint, unless a part of it is missing
@@ -591,7 +594,7 @@ int supervise(Flight& f, std::int64_t resume_at, RunSummary summary, StopSignals
     for (const std::int64_t k : resumed_at)
       fs::remove(f.out / "logs" / ("recording_before_step_" + std::to_string(k) + ".mcap"), ec);
   }
-  summary.outcome = !a.failure.empty() ? "failed: " + a.failure.substr(0, a.failure.find('\n'))
+  summary.outcome = !a.failure.empty() ? "failed: " + first_line(a.failure)
                     : a.stopped_at      ? "stopped at step " + std::to_string(*a.stopped_at) +
                                          " with a checkpoint; `flightsim resume` goes on from it"
                                         : "completed";
