@@ -19,6 +19,8 @@ packages=(
   # tools the tests use: headless browser for the live page and the study reports, ffprobe for
   # videos, python for MCAP checks, VTK's readers (those ParaView uses) for the solver's VTU
   chromium ffmpeg python3 python3-vtk9 iproute2 openssl
+  # runs over hosts without a shared file system copy the run folder with it (file_system: separate)
+  rsync
   # the study reports' figures (flightsim study; studies/report/)
   python3-matplotlib python3-numpy python3-yaml
 )

@@ -4,8 +4,10 @@
 #include "bus/dds_security.hpp"
 
 #include <cstdlib>
+#include <memory>
 
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
 
 #include "bus/dds_profile_text.hpp"
 
@@ -95,6 +97,13 @@ Participant::Participant(const BusOptions& options) : options_(options) {
     throw BusError("DDS profile '" + std::string(participant_profile) + "' missing from the XML profile");
   }
   pqos.name(options.who);
+  if (!options.shared_memory) {
+    auto& transports = pqos.transport().user_transports;
+    std::erase_if(transports, [](const auto& t) {
+      return std::dynamic_pointer_cast<eprosima::fastdds::rtps::SharedMemTransportDescriptor>(t) != nullptr;
+    });
+    if (transports.empty()) throw BusError("the DDS profile has no transport but shared memory, which " + options.who + " must leave out");
+  }
   apply_security(pqos, options.who);
   participant_ = factory->create_participant(options.domain_id, pqos);
   if (participant_ == nullptr) {

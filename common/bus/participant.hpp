@@ -33,6 +33,13 @@ struct BusOptions {
   int domain_id = 0;
   std::string run_id;        // partition run/<run_id>
   std::string who;           // this process, e.g. dynamics_svc, solver_rank_1
+  // A process restarted into a running run after a kill -9 (a service that rejoins) leaves
+  // the shared-memory transport out and takes its data over UDP: it gets the killed one's
+  // participant id, so its shared-memory port, which the others' writers keep pushing to, and
+  // Fast DDS 2.x's SHM transport may deliver nothing to a reopened port of a killed
+  // process (eProsima/Fast-DDS #2811, #5053, #5469; seen here as a rejoin that waited forever
+  // for a step the writers held).
+  bool shared_memory = true;
 };
 
 // A generated type whose samples serialize to the same bytes every time: Fast CDR skips the

@@ -162,7 +162,7 @@ int stopped(bus::Heartbeat& heartbeat, bus::Writer<msg::RotorCmd>& writer, std::
 }
 
 int run_open_loop(const scenario::Scenario& s, const NodeOptions& options) {
-  bus::Participant participant({options.domain_id, options.run_id, "control_svc"});
+  bus::Participant participant({options.domain_id, options.run_id, "control_svc", !options.rejoin});
   bus::Writer<msg::RotorCmd> writer(participant);
   bus::Heartbeat heartbeat(participant);
   bus::StepCollector<msg::State> states(participant, {"dynamics_svc"}, [](const msg::State&) { return 0u; });
@@ -189,7 +189,7 @@ int run_open_loop(const scenario::Scenario& s, const NodeOptions& options) {
 
 int run_closed_loop(const scenario::Scenario& s, const NodeOptions& options) {
   FlightController controller(s.aircraft, s.control, s.mission, s.dynamics.gravity_m_s2, s.time.dt_s);
-  bus::Participant participant({options.domain_id, options.run_id, "control_svc"});
+  bus::Participant participant({options.domain_id, options.run_id, "control_svc", !options.rejoin});
   bus::Writer<msg::RotorCmd> writer(participant);
   bus::Writer<msg::Event> events(participant);
   bus::Heartbeat heartbeat(participant);

@@ -139,7 +139,7 @@ std::filesystem::path checkpoint_file(const NodeOptions& o, std::int64_t step) {
 }  // namespace
 
 int run_dynamics_node(const scenario::Scenario& s, const NodeOptions& options) {
-  bus::Participant participant({options.domain_id, options.run_id, "dynamics_svc"});
+  bus::Participant participant({options.domain_id, options.run_id, "dynamics_svc", !options.rejoin});
   bus::Writer<msg::State> state_writer(participant);
   bus::Heartbeat heartbeat(participant);
   std::vector<std::string> ranks;

@@ -9,7 +9,7 @@ if(TARGET flightsim::meshgen)
 endif()
 
 add_library(flightsim_launcher_app STATIC run_command.cpp run_checkpoints.cpp run_folder.cpp run_supervisor.cpp progress.cpp bench_command.cpp
-            hosts_file.cpp preflight.cpp
+            hosts_file.cpp preflight.cpp run_staging.cpp shell_command.cpp
             study_command.cpp study_plan.cpp)
 target_include_directories(flightsim_launcher_app PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(flightsim_launcher_app PUBLIC flightsim::launcher_core flightsim::bus flightsim::scenario

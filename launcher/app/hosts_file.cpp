@@ -59,6 +59,16 @@ std::vector<std::string> HostsPlan::addresses() const {
   return out;
 }
 
+std::vector<Host> HostsPlan::remote_hosts_in_use() const {
+  std::vector<Host> out;
+  for (const Host& h : hosts) {
+    if (is_local(h.name)) continue;
+    const bool serves = std::any_of(service_host.begin(), service_host.end(), [&](const auto& kv) { return kv.second == h.name; });
+    if (h.ranks > 0 || serves) out.push_back(h);
+  }
+  return out;
+}
+
 HostsPlan read_hosts_file(const std::filesystem::path& file, int solver_ranks) {
   YAML::Node root;
   try {
@@ -78,8 +88,9 @@ HostsPlan read_hosts_file(const std::filesystem::path& file, int solver_ranks) {
   }
   for (const auto& kv : root) {
     const std::string key = kv.first.Scalar();
-    if (key != "launcher" && key != "network" && key != "agent" && key != "discovery" && key != "hosts")
-      issues.add(kv.first, key, "one of launcher, network, agent, discovery, hosts", "an unknown key");
+    if (key != "launcher" && key != "network" && key != "agent" && key != "discovery" && key != "file_system" &&
+        key != "hosts")
+      issues.add(kv.first, key, "one of launcher, network, agent, discovery, file_system, hosts", "an unknown key");
   }
   const YAML::Node network = root["network"];
   static const std::regex cidr(R"((\d{1,3}(\.\d{1,3}){3})/(\d{1,2}))");
@@ -159,6 +170,10 @@ HostsPlan read_hosts_file(const std::filesystem::path& file, int solver_ranks) {
     plan.discovery_given = true;
     if (text_of(d) == "server" || text_of(d) == "unicast") plan.discovery_server = text_of(d) == "server";
     else issues.add(d, "discovery", "unicast or server", found(d));
+  }
+  if (const YAML::Node fsys = root["file_system"]; fsys.IsDefined()) {
+    if (text_of(fsys) == "shared" || text_of(fsys) == "separate") plan.shared_file_system = text_of(fsys) == "shared";
+    else issues.add(fsys, "file_system", "shared (every host sees the run folder) or separate", found(fsys));
   }
   const YAML::Node launcher = root["launcher"];
   plan.launcher_host = text_of(launcher);

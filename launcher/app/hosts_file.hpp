@@ -7,14 +7,17 @@
 //   agent: ssh                    # how mpirun reaches the other hosts (plm_rsh_agent; default ssh)
 //   discovery: unicast            # or server: Fast DDS's discovery server on the launcher's host
 //                                 # (default: server for more than 8 hosts)
+//   file_system: shared           # or separate: each host has its own disk (run_staging.hpp)
 //   hosts:
 //     - {name: a, address: 198.51.100.1, ranks: 1, services: [recorder, viewer_svc]}
 //     - {name: b, address: 198.51.100.2, ranks: 1}
 //     - {name: c, address: 198.51.100.3, services: [dynamics_svc, control_svc]}
 //
 // The ranks add up to the scenario's solver.ranks; a service not placed runs on the launcher's
-// host. Every host sees the run folder at the same path (a shared file system), where each
-// process writes its outputs and logs.
+// host. Every host has the run folder at the same path, where each process writes its outputs
+// and logs: one folder on a shared file system, or, with `file_system: separate`, a folder of
+// that path on each host, which the launcher fills with the run's inputs before the processes
+// start and gathers back after (run_staging.hpp).
 #include <filesystem>
 #include <map>
 #include <stdexcept>
@@ -40,12 +43,15 @@ struct HostsPlan {
   std::string agent = "ssh";
   bool discovery_server = false;              // `fastdds discovery` on the launcher's host
   bool discovery_given = false;               // the file says which (else: by the host count)
+  bool shared_file_system = true;             // false: inputs staged to each host, outputs gathered
   std::vector<Host> hosts;                    // in the file's order: ranks are numbered across them
   std::map<std::string, std::string> service_host;  // dynamics_svc, control_svc, recorder, viewer_svc -> host name
 
   [[nodiscard]] const Host& host(const std::string& name) const;
   [[nodiscard]] bool is_local(const std::string& host_name) const { return host_name == launcher_host; }
   [[nodiscard]] std::vector<std::string> addresses() const;
+  // The hosts other than the launcher's that run a rank or a service.
+  [[nodiscard]] std::vector<Host> remote_hosts_in_use() const;
 };
 
 // The services a hosts file places.

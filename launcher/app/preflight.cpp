@@ -1,32 +1,12 @@
 // SPDX-License-Identifier: MIT
 #include "preflight.hpp"
 
-#include <sys/wait.h>
-
 #include <cstdio>
 #include <fstream>
 
+#include "shell_command.hpp"
+
 namespace flightsim::launcher {
-namespace {
-
-std::string quoted(const std::string& s) {
-  std::string out = "'";
-  for (const char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return out + "'";
-}
-
-// The command's output and exit status (127: could not run it).
-std::pair<std::string, int> output_of(const std::string& command) {
-  std::string out;
-  FILE* pipe = ::popen(command.c_str(), "r");
-  if (pipe == nullptr) return {"", 127};
-  char buffer[256];
-  while (std::fgets(buffer, sizeof buffer, pipe) != nullptr) out += buffer;
-  const int status = ::pclose(pipe);
-  return {out, WIFEXITED(status) ? WEXITSTATUS(status) : 128};
-}
-
-}  // namespace
 
 std::string unreachable_host(const HostsPlan& plan, bool oversubscribe) {
   for (const Host& h : plan.hosts) {
@@ -34,7 +14,7 @@ std::string unreachable_host(const HostsPlan& plan, bool oversubscribe) {
     for (const auto& [service, host] : plan.service_host) used = used || host == h.name;
     if (!used || plan.is_local(h.name)) continue;
     const auto [text, status] =
-        output_of("timeout 15 " + quoted(plan.agent) + " " + quoted(h.address) + " nproc 2>&1 < /dev/null");
+        shell_output("timeout 15 " + shell_quoted(plan.agent) + " " + shell_quoted(h.address) + " nproc 2>&1 < /dev/null");
     const std::string said = text.substr(0, text.find_last_not_of("\n") + 1);
     int cores = 0;
     if (status != 0 || std::sscanf(said.c_str(), "%d", &cores) != 1)

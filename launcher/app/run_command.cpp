@@ -11,6 +11,7 @@
 #include "bus/multi_host_profile.hpp"
 #include "hosts_file.hpp"
 #include "preflight.hpp"
+#include "run_staging.hpp"
 #include "prepare_mesh.hpp"
 #include "run_checkpoints.hpp"
 #include "run_folder.hpp"
@@ -118,6 +119,15 @@ int run_command(const RunOptions& options) {
   } catch (const std::exception& e) {
     say(e.what());
     return 2;
+  }
+  if (hosts) {  // the run folder is where every host looks for it, or can be copied there
+    if (const std::string why = hosts->shared_file_system ? unshared_run_folder(*hosts, out) : missing_rsync(*hosts);
+        !why.empty()) {
+      say(why);
+      std::error_code ec;
+      fs::remove_all(out, ec);  // made just now, empty but for its logs folder
+      return 2;
+    }
   }
   if (s.solver.model == scenario::SolverModel::euler && !s.solver.euler.mesh_file.empty()) {
     try {

@@ -46,6 +46,21 @@ std::map<std::string, std::vector<std::string>> list_outputs(const fs::path& dir
   return files;
 }
 
+fs::path keep_earlier_logs(const fs::path& dir) {
+  const fs::path logs = dir / "logs";
+  std::vector<fs::path> files;
+  if (fs::is_directory(logs))
+    for (const auto& entry : fs::directory_iterator(logs))
+      if (entry.is_regular_file() && entry.path().extension() != ".mcap") files.push_back(entry.path());
+  if (files.empty()) return {};
+  int n = 1;
+  while (fs::exists(logs / ("attempt_" + std::to_string(n)))) ++n;
+  const fs::path kept = logs / ("attempt_" + std::to_string(n));
+  fs::create_directory(kept);
+  for (const fs::path& file : files) fs::rename(file, kept / file.filename());
+  return kept;
+}
+
 void write_summary(const fs::path& dir, const RunSummary& s) {
   JsonObject files;
   for (const auto& [kind, list] : s.files) files.add(kind, list);

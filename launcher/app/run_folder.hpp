@@ -42,6 +42,12 @@ struct RunSummary {
 // Lists what the folder holds (logs, trajectory, recording, video, ...) by kind.
 [[nodiscard]] std::map<std::string, std::vector<std::string>> list_outputs(const std::filesystem::path& dir);
 
+// Moves the logs of an earlier attempt of this run (a restart, `flightsim resume`) out of the
+// way before the processes start again and truncate theirs: every file directly in
+// <dir>/logs/ except carried recordings goes to <dir>/logs/attempt_<n>/, n the first free
+// number. Returns that folder, or an empty path when there was nothing to keep.
+std::filesystem::path keep_earlier_logs(const std::filesystem::path& dir);
+
 // Writes summary.json atomically (temporary file + rename).
 void write_summary(const std::filesystem::path& dir, const RunSummary& summary);
 

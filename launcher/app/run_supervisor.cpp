@@ -25,6 +25,7 @@
 #include "program_lookup.hpp"
 #include "progress.hpp"
 #include "run_checkpoints.hpp"
+#include "run_staging.hpp"
 #include "util/checkpoint_file.hpp"
 
 namespace flightsim::launcher {
@@ -83,6 +84,7 @@ void place(ProcessSpec& spec, const HostsPlan* hosts, const std::string& host_na
   argv.insert(argv.end(), spec.argv.begin(), spec.argv.end());
   spec.argv = std::move(argv);
   spec.env.insert(spec.env.end(), {{"OMPI_ALLOW_RUN_AS_ROOT", "1"}, {"OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1"}});
+  spec.relays_signals = true;  // mpirun exits 128 + s when its process dies of signal s
 }
 
 // The services that can be restarted alone into a running run (DESIGN §2).
@@ -269,6 +271,17 @@ std::optional<ProcessSpec> rejoin_spec(const std::vector<ProcessSpec>& specs, co
   return spec;
 }
 
+// Hosts with disks of their own (hosts file `file_system: separate`): the launcher copies the
+// run folder and these inputs to them and the outputs back (run_staging.hpp).
+bool separate_file_systems(const Flight& f) { return f.hosts && !f.hosts->shared_file_system; }
+std::vector<fs::path> run_inputs(const scenario::Scenario& s) {
+  std::vector<fs::path> inputs;
+  if (s.solver.model == scenario::SolverModel::euler && !s.solver.euler.mesh_file.empty())
+    inputs.push_back(s.solver.euler.mesh_file);
+  if (!s.bus.security.empty()) inputs.push_back(s.bus.security);
+  return inputs;
+}
+
 struct Attempt {
   std::string failure;                   // empty: completed, or stopped at a checkpoint as asked
   int exit_code = 0;                     // 1 a process failed, 130 interrupted
@@ -383,6 +396,10 @@ Attempt fly_attempt(Flight& f, std::int64_t resume_at, StopSignals& stop, RunSum
     // (a peer timed out, e.g. behind a rejoin that did not bring the run back) would meet it again.
     if (f.restarts <= 0 || stop.requested() || !rejoins(e.name) || e.signal == 0) return false;
     if (const auto r = rejoined_at.find(e.name); r != rejoined_at.end() && r->second >= progress.step) return false;
+    if (separate_file_systems(f)) {  // its rejoin point is on its host's disk
+      if (const std::string why = gather_outputs(*f.hosts, out, f.hosts->service_host.at(e.name)); !why.empty())
+        say("warning: " + why);
+    }
     std::int64_t point = -1;
     const std::optional<ProcessSpec> spec = rejoin_spec(specs, e.name, out, point);
     if (!spec) return false;
@@ -553,9 +570,20 @@ int supervise(Flight& f, std::int64_t resume_at, RunSummary summary, StopSignals
   bool viewer_failed = false;
   std::string note;
   Attempt a;
-  for (;;) {
+  for (bool first = true;; first = false) {
+    // Each process truncates its log when it starts: an earlier attempt's logs move aside first.
+    if (!first || resume_at >= 0) keep_earlier_logs(f.out);
     try {
+      if (separate_file_systems(f)) stage_inputs(*f.hosts, f.out, run_inputs(s));
       a = fly_attempt(f, resume_at, stop, summary, printer, note);
+      if (separate_file_systems(f)) {
+        if (const std::string why = gather_outputs(*f.hosts, f.out); !why.empty()) say("warning: " + why);
+      }
+    } catch (const StagingError& e) {
+      a = Attempt{};
+      a.failure = e.what();
+      a.exit_code = 1;
+      say(a.failure);
     } catch (const bus::BusError& e) {  // this launcher's own participant (e.g. DDS Security refused it)
       a = Attempt{};
       a.failure = std::string("the launcher cannot join the bus: ") + e.what();

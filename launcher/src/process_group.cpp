@@ -46,7 +46,7 @@ ProcessGroup::~ProcessGroup() {
 
 pid_t ProcessGroup::start(const ProcessSpec& spec) {
   const SpawnedChild c = spawn_child(spec);
-  children_.push_back(Child{spec.name, spec.host, c.pid, c.pidfd, spec.log_file, false});
+  children_.push_back(Child{spec.name, spec.host, c.pid, c.pidfd, spec.log_file, false, spec.relays_signals});
   groups_.push_back(c.pid);  // the child leads its own group: pgid == pid
   return c.pid;
 }
@@ -67,6 +67,10 @@ void ProcessGroup::reap(pid_t which) {
     e.pid = pid;
     e.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
     e.signal = WIFSIGNALED(status) ? WTERMSIG(status) : 0;
+    if (it->relays_signals && e.exit_code > 128 && e.exit_code < 128 + 65) {  // the relayed child's signal
+      e.signal = e.exit_code - 128;
+      e.exit_code = -1;
+    }
     e.stopped_by_us = it->signalled;
     e.cpu_s = static_cast<double>(usage.ru_utime.tv_sec + usage.ru_stime.tv_sec) +
               1e-6 * static_cast<double>(usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);

@@ -59,6 +59,7 @@ class ProcessGroup {
     int pidfd = -1;  // -1 where the kernel has no pidfd_open
     std::filesystem::path log_file;
     bool signalled = false;
+    bool relays_signals = false;  // ProcessSpec::relays_signals
   };
 
   void reap(pid_t which);  // waitpid(which, WNOHANG) until nothing more; fills exited_

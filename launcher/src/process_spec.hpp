@@ -19,6 +19,9 @@ struct ProcessSpec {
   std::vector<std::pair<std::string, std::string>> env;  // added to / overriding the environment
   bool essential = true;             // its failure stops the run (false: reported, the run goes on)
   std::string host{};                // where it runs when the run spans hosts ("" here), for messages
+  // Started through a relay that reports its child's death by signal s as exit code 128 + s
+  // (mpirun placing one process on another host): the exit then reads as that signal.
+  bool relays_signals = false;
 };
 
 struct ProcessExit {

@@ -48,7 +48,7 @@ endif()
 # A run over several hosts: network namespaces stand in for them (issue 21; needs root, else skipped).
 flightsim_add_gtest(test_multi_host_integration
   SOURCES test_multi_host.cpp run_helpers.cpp
-  LIBS flightsim::bus LABELS integration)
+  LIBS flightsim::bus flightsim::util LABELS integration)
 target_compile_definitions(test_multi_host_integration PRIVATE
   FLIGHTSIM_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
   FLIGHTSIM_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}")

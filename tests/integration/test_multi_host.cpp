@@ -18,6 +18,7 @@
 #include <thread>
 
 #include "bus/multi_host_profile.hpp"
+#include "util/checkpoint_file.hpp"
 #include "run_helpers.hpp"
 
 namespace flightsim {
@@ -53,10 +54,11 @@ class MultiHost : public ::testing::Test {
     ::setenv("FLIGHTSIM_NETNS_PREFIX", prefix().c_str(), 1);  // for netns_agent.sh, through mpirun
   }
 
-  static fs::path hosts_file(const fs::path& dir, const std::string& discovery = "unicast") {
+  static fs::path hosts_file(const fs::path& dir, const std::string& discovery = "unicast",
+                             const std::string& file_system = "shared") {
     const fs::path file = dir / "hosts.yaml";
     std::ofstream(file) << "launcher: a\nnetwork: 198.51.100.0/24\nagent: " << (here / "netns_agent.sh").string()
-                        << "\ndiscovery: " << discovery << "\nhosts:\n"
+                        << "\ndiscovery: " << discovery << "\nfile_system: " << file_system << "\nhosts:\n"
                            "  - {name: a, address: 198.51.100.1, ranks: 1, services: [recorder]}\n"
                            "  - {name: b, address: 198.51.100.2, ranks: 1}\n"
                            "  - {name: c, address: 198.51.100.3, services: [dynamics_svc, control_svc]}\n"
@@ -65,8 +67,8 @@ class MultiHost : public ::testing::Test {
   }
   // `flightsim run` started inside host a's namespace.
   static testing::LauncherRun launch(const fs::path& out, const std::string& run_id, const fs::path& hosts,
-                                     const std::vector<std::string>& extra = {}) {
-    std::vector<std::string> argv{"ip", "netns", "exec", ns(1), bin + "/flightsim", "run", scenario.string(), "--out",
+                                     const std::vector<std::string>& extra = {}, const fs::path& file = scenario) {
+    std::vector<std::string> argv{"ip", "netns", "exec", ns(1), bin + "/flightsim", "run", file.string(), "--out",
                                   out.string(), "--run-id", run_id, "--quiet", "--hosts", hosts.string(),
                                   "--set", "output.record=true"};
     argv.insert(argv.end(), extra.begin(), extra.end());
@@ -194,6 +196,87 @@ TEST_F(MultiHost, AProcessKilledOnAHostIsReportedWithTheHostsName) {
   const std::string said = read_file(run.output);
   EXPECT_NE(said.find("dynamics_svc on host c (198.51.100.3)"), std::string::npos) << said;
   EXPECT_TRUE(testing::wait_gone(run_id, 10s).empty()) << said;
+}
+
+// Hosts without a shared file system: b and c each see a disk of their own at the test's
+// folder (netns_agent.sh), so the run folder there, and the DDS Security folder, exist only as
+// the launcher copies them. A closed-loop mission under DDS Security, with dynamics_svc on c killed
+// at a random step: it rejoins from the rejoin point on c's disk, and the run folder on a holds
+// every host's outputs and logs, the trajectory byte-identical to one host's flight.
+class SeparateDisks : public MultiHost {
+ protected:
+  void SetUp() override {
+    MultiHost::SetUp();
+    if (IsSkipped() || HasFatalFailure()) return;
+    dir_ = testing::temp_folder("multi-host-separate-" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    disks_ = dir_.string() + "-disks";
+    fs::create_directories(dir_);
+    ::setenv("FLIGHTSIM_NETNS_PRIVATE", dir_.c_str(), 1);
+    ::setenv("FLIGHTSIM_NETNS_DISKS", disks_.c_str(), 1);
+  }
+  void TearDown() override {
+    ::unsetenv("FLIGHTSIM_NETNS_PRIVATE");
+    ::unsetenv("FLIGHTSIM_NETNS_DISKS");
+  }
+  // What host i (198.51.100.i) finds at `path` under the test's folder.
+  fs::path on_disk(int i, const fs::path& path) const { return disks_ / std::to_string(i) / fs::relative(path, dir_); }
+
+  fs::path dir_, disks_;
+};
+
+TEST_F(SeparateDisks, EveryHostGetsTheInputsAndGivesBackItsOutputsAndARejoinOnAnotherDiskWorks) {
+  const fs::path mission = here / "restart_mission.yaml";
+  const std::string made = testing::command_output(
+      (here.parent_path().parent_path() / "scripts" / "make_test_pki.sh").string() + " " + (dir_ / "pki").string() +
+      " flightsim recorder dynamics_svc control_svc solver_rank_0 solver_rank_1 2>&1");
+  ASSERT_NE(made.find("exit 0"), std::string::npos) << made;
+  const fs::path one = dir_ / "one_host";
+  const auto single = testing::start_launcher(mission, one, testing::unique_run_id("one-host-mission"));
+  ASSERT_EQ(testing::wait_launcher(single, 120s), 0) << read_file(single.output);
+
+  const std::string run_id = testing::unique_run_id("separate");
+  const fs::path out = dir_ / "run";
+  const auto run = launch(out, run_id, hosts_file(dir_, "unicast", "separate"),
+                          {"--set", "bus.security=" + (dir_ / "pki").string(), "--restarts", "2"}, mission);
+  // c's own copy of the trajectory, which dynamics_svc writes there.
+  const std::size_t kill_after = 500 + static_cast<std::size_t>(getpid() % 2000);
+  const auto deadline = std::chrono::steady_clock::now() + 120s;
+  while (testing::line_count(on_disk(3, out / "trajectory.csv")) < kill_after && testing::launcher_running(run) &&
+         std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(5ms);
+  EXPECT_FALSE(fs::exists(out / "trajectory.csv")) << "a's run folder has the trajectory c writes while the run flies";
+  EXPECT_TRUE(fs::exists(on_disk(2, dir_ / "pki" / "identities" / "solver_rank_1.pem"))) << "the PKI was not copied to b";
+  EXPECT_TRUE(fs::exists(on_disk(3, out / "scenario.yaml")));
+  const pid_t victim = testing::find_run_process(run_id, "dynamics_svc");
+  ASSERT_NE(victim, 0) << read_file(run.output);
+  ASSERT_EQ(kill(victim, SIGKILL), 0);
+  const int code = testing::wait_launcher(run, 180s);
+  const std::string said = read_file(run.output);
+  ASSERT_EQ(code, 0) << said;
+  EXPECT_NE(said.find("restart 1: dynamics_svc rejoined at step"), std::string::npos) << said;
+  EXPECT_TRUE(read_file(out / "trajectory.csv") == read_file(one / "trajectory.csv"))
+      << "the trajectory differs from the single-host one (killed after " << kill_after << " rows)\n" << said;
+  EXPECT_TRUE(read_file(out / "control.csv") == read_file(one / "control.csv"));
+  EXPECT_TRUE(fs::exists(out / "logs" / "solver_rank_1.log")) << "b's rank log did not come back";
+  for (const char* log : {"dynamics_svc.log", "control_svc.log"})
+    EXPECT_GT(testing::line_count(out / "logs" / log), 0u) << log << " did not come back from c";
+  EXPECT_EQ(util::checkpoint_steps(util::checkpoint_root(out)).size(), 2u) << "the last two checkpoints are kept";
+  EXPECT_TRUE(fs::exists(out / "plots" / "forces.png")) << "control_svc's plots did not come back from c";
+  EXPECT_FALSE(fs::exists(on_disk(1, out))) << "host a is the launcher's: nothing is copied to it";
+  EXPECT_EQ(testing::recorded_messages(out / "recording.mcap", "state"), 4001);
+  EXPECT_NE(read_file(out / "summary.json").find("\"outcome\": \"completed\""), std::string::npos);
+}
+
+// `file_system: shared` (the default) where the hosts do not share the run folder is refused
+// before anything starts, naming the host (exit 2, no run folder).
+TEST_F(SeparateDisks, ASharedFileSystemThatIsNotThereIsRefusedBeforeAnythingStarts) {
+  const fs::path out = dir_ / "run";
+  const auto run = launch(out, testing::unique_run_id("unshared"), hosts_file(dir_));
+  EXPECT_EQ(testing::wait_launcher(run, 60s), 2);
+  const std::string said = read_file(run.output);
+  EXPECT_NE(said.find("host b (198.51.100.2) does not see the run folder " + out.string()), std::string::npos) << said;
+  EXPECT_NE(said.find("file_system: separate"), std::string::npos) << said;
+  EXPECT_FALSE(fs::exists(out));
 }
 
 }  // namespace

@@ -48,6 +48,11 @@ TEST(HostsFile, PlacesEveryRankAndServiceTheUnplacedOnTheLaunchersHost) {
   EXPECT_EQ(plan.addresses(), (std::vector<std::string>{"198.51.100.1", "198.51.100.2", "198.51.100.3"}));
   EXPECT_FALSE(plan.discovery_server);  // three hosts: each a peer of the others
   EXPECT_TRUE(read_hosts_file(write("server", good + "discovery: server\n"), 3).discovery_server);
+  EXPECT_TRUE(plan.shared_file_system);  // unless the file says separate
+  EXPECT_FALSE(read_hosts_file(write("separate", good + "file_system: separate\n"), 3).shared_file_system);
+  std::vector<std::string> remote;
+  for (const Host& h : plan.remote_hosts_in_use()) remote.push_back(h.name);
+  EXPECT_EQ(remote, (std::vector<std::string>{"b", "c"}));
 }
 
 TEST(HostsFile, ABadFileIsRefusedNamingThePlaceWhatWasExpectedAndFound) {
@@ -72,6 +77,8 @@ TEST(HostsFile, ABadFileIsRefusedNamingThePlaceWhatWasExpectedAndFound) {
   EXPECT_NE(e.find("hosts[3].address: expected an address no other host has"), std::string::npos) << e;
   EXPECT_NE(e.find("hosts[3].services[0]: expected recorder on one host only"), std::string::npos) << e;
   EXPECT_NE(error_of(good + "discovery: gossip\n").find("discovery: expected unicast or server, found 'gossip'"),
+            std::string::npos);
+  EXPECT_NE(error_of(good + "file_system: nfs\n").find("file_system: expected shared (every host sees the run folder) or separate, found 'nfs'"),
             std::string::npos);
   EXPECT_NE(error_of("[1, 2]").find("expected a mapping with launcher, network and hosts, found a list"), std::string::npos);
   EXPECT_NE(error_of("a: [").find("not YAML"), std::string::npos);
