@@ -29,6 +29,11 @@ flightsim_add_gtest(test_launcher_hosts_file
   SOURCES test_hosts_file.cpp
   LIBS flightsim_launcher_app)
 
+# The run folder across attempts: earlier logs kept.
+flightsim_add_gtest(test_launcher_run_folder
+  SOURCES test_run_folder.cpp
+  LIBS flightsim_launcher_app)
+
 # `flightsim study`'s plan over the committed study files (no processes).
 flightsim_add_gtest(test_launcher_study_plan
   SOURCES test_study_plan.cpp

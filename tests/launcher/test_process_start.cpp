@@ -59,6 +59,31 @@ TEST(ProcessStart, KillNineIsReportedAsSignal9WithLastLogLines) {
   EXPECT_NE(text.find("\n    second"), std::string::npos) << text;
 }
 
+// mpirun placing one process on another host exits 128 + s when that process dies of signal s.
+TEST(ProcessStart, ARelaysExitCodeOfASignalReadsAsThatSignalOnlyWhenItRelays) {
+  ScratchDir dir;
+  ProcessGroup group;
+  ProcessSpec relay = sh_child("relay", "exit 137", dir.path / "relay.log");
+  relay.relays_signals = true;
+  group.start(relay);
+  auto exit = group.wait_any(3s);
+  ASSERT_TRUE(exit.has_value());
+  EXPECT_EQ(exit->signal, SIGKILL);
+  EXPECT_EQ(exit->exit_code, -1);
+  group.start(sh_child("plain", "exit 137", dir.path / "plain.log"));
+  exit = group.wait_any(3s);
+  ASSERT_TRUE(exit.has_value());
+  EXPECT_EQ(exit->signal, 0);
+  EXPECT_EQ(exit->exit_code, 137);
+  relay.name = "relay_error";
+  relay.argv.back() = "exit 1";
+  group.start(relay);
+  exit = group.wait_any(3s);
+  ASSERT_TRUE(exit.has_value());
+  EXPECT_EQ(exit->signal, 0);
+  EXPECT_EQ(exit->exit_code, 1);
+}
+
 TEST(ProcessStart, LastLogLinesKeepsTheLastTwenty) {
   ScratchDir dir;
   ProcessGroup group;
