@@ -58,13 +58,16 @@ int run_command(const RunOptions& options) {
       return 2;
     }
   }
-  // `fastdds discovery` runs without DDS Security, and secured clients cannot trust it.
+  // `fastdds discovery` runs without DDS Security, and secured clients cannot trust it: Debian's
+  // Fast DDS 2.9 has no secure discovery server (it came with 2.10, eProsima/Fast-DDS#3283).
   if (hosts && hosts->discovery_server && !s.bus.security.empty()) {
     if (hosts->discovery_given) {
-      say(hosts->file.string() + ": discovery: server cannot serve a run with bus.security (the discovery server runs "
-          "without DDS Security); use discovery: unicast");
+      say(hosts->file.string() + ": discovery: server cannot serve a run with bus.security (Fast DDS 2.9's discovery "
+          "server has no DDS Security); use discovery: unicast");
       return 2;
     }
+    say("bus.security: the " + std::to_string(hosts->hosts.size()) + " hosts discover each other by unicast, not "
+        "through a discovery server (Fast DDS 2.9's has no DDS Security)");
     hosts->discovery_server = false;
   }
   if (hosts) {
