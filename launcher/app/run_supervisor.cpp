@@ -482,8 +482,12 @@ Attempt fly_attempt(Flight& f, std::int64_t resume_at, StopSignals& stop, RunSum
       }
     }
     if (rejoining) {
-      if (progress.step > rejoining->point ||
-          Clock::now() - rejoining->since > std::chrono::duration<double>(s.bus.startup_timeout_s))
+      // Until the killed one's participant is gone too: its readers' lease (4 s, the embedded DDS
+      // profile) keeps the keep-all writers waiting for their acknowledgments once the history
+      // (256) is full, which a fast run reaches first (seen: rank 0 blocked 254 steps on).
+      const auto held = Clock::now() - rejoining->since;
+      if ((progress.step > rejoining->point && held > std::chrono::seconds(6)) ||
+          held > std::chrono::duration<double>(s.bus.startup_timeout_s))
         rejoining.reset(), heartbeat.beat("running", progress.step);
       else
         heartbeat.beat("computing", progress.step, "restarting " + rejoining->name);
