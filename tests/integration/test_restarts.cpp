@@ -76,8 +76,9 @@ TEST_P(KillAndRestart, TheRunGoesOnFromItsCheckpointToTheSameFlight) {
   const fs::path out = testing::temp_folder("restart-" + program);
   // dynamics_svc and control_svc rejoin the running run (DESIGN §2); a solver rank, mpirun or the
   // recorder restart the whole run from its newest checkpoint. A rejoin that does not bring the
-  // run back (seen on a loaded machine: the restarted service waits for the history of a step
-  // and the others time out) falls back to the whole-run restart: a second restart is allowed.
+  // run back (2 of 34 under load before the rejoin left shared memory out and the launcher's
+  // cover outlasted the killed participant's lease, 0 of 30 since; README) falls back to the
+  // whole-run restart: a second restart is allowed, and the test says when it was used.
   const bool rejoins = program == "dynamics_svc" || program == "control_svc";
   const testing::LauncherRun run = testing::start_launcher(mission, out, run_id, {"--restarts", rejoins ? "2" : "1"});
   const auto deadline = std::chrono::steady_clock::now() + 60s;
