@@ -77,7 +77,7 @@ TEST_P(KillAndRestart, TheRunGoesOnFromItsCheckpointToTheSameFlight) {
   // dynamics_svc and control_svc rejoin the running run (DESIGN §2); a solver rank, mpirun or the
   // recorder restart the whole run from its newest checkpoint. A rejoin that does not bring the
   // run back (2 of 34 under load before the rejoin left shared memory out and the launcher's
-  // cover outlasted the killed participant's lease, 0 of 30 since; README) falls back to the
+  // cover outlasted the killed participant's lease, 0 of 50 since; README) falls back to the
   // whole-run restart: a second restart is allowed, and the test says when it was used.
   const bool rejoins = program == "dynamics_svc" || program == "control_svc";
   const testing::LauncherRun run = testing::start_launcher(mission, out, run_id, {"--restarts", rejoins ? "2" : "1"});
