@@ -7,6 +7,8 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "shell_command.hpp"
+
 namespace flightsim::launcher {
 namespace {
 
@@ -67,6 +69,10 @@ std::vector<Host> HostsPlan::remote_hosts_in_use() const {
     if (h.ranks > 0 || serves) out.push_back(h);
   }
   return out;
+}
+
+std::string HostsPlan::agent_command(const Host& h, const std::string& command) const {
+  return shell_quoted(agent) + " " + shell_quoted(h.address) + " " + shell_quoted(command);
 }
 
 HostsPlan read_hosts_file(const std::filesystem::path& file, int solver_ranks) {

@@ -52,6 +52,8 @@ struct HostsPlan {
   [[nodiscard]] std::vector<std::string> addresses() const;
   // The hosts other than the launcher's that run a rank or a service.
   [[nodiscard]] std::vector<Host> remote_hosts_in_use() const;
+  // The /bin/sh line that runs `command` (a shell command) on `h` through the agent.
+  [[nodiscard]] std::string agent_command(const Host& h, const std::string& command) const;
 };
 
 // The services a hosts file places.

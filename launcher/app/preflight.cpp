@@ -9,12 +9,8 @@
 namespace flightsim::launcher {
 
 std::string unreachable_host(const HostsPlan& plan, bool oversubscribe) {
-  for (const Host& h : plan.hosts) {
-    bool used = h.ranks > 0;
-    for (const auto& [service, host] : plan.service_host) used = used || host == h.name;
-    if (!used || plan.is_local(h.name)) continue;
-    const auto [text, status] =
-        shell_output("timeout 15 " + shell_quoted(plan.agent) + " " + shell_quoted(h.address) + " nproc 2>&1 < /dev/null");
+  for (const Host& h : plan.remote_hosts_in_use()) {
+    const auto [text, status] = shell_output("timeout 15 " + plan.agent_command(h, "nproc") + " 2>&1 < /dev/null");
     const std::string said = text.substr(0, text.find_last_not_of("\n") + 1);
     int cores = 0;
     if (status != 0 || std::sscanf(said.c_str(), "%d", &cores) != 1)

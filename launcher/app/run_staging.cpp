@@ -37,13 +37,12 @@ void stage_inputs(const HostsPlan& plan, const fs::path& out, const std::vector<
     const std::string logs = (out / "logs").string();
     // Each remote process's log of an earlier attempt came back already; what a new process
     // fails to write must not be mistaken for this attempt's.
-    std::string why = run(shell_quoted(plan.agent) + " " + shell_quoted(h.address) + " " +
-                              shell_quoted("mkdir -p " + shell_quoted(logs) + " && rm -f " + shell_quoted(logs) +
-                                           "/*.log"),
+    std::string why = run(plan.agent_command(h, "mkdir -p " + shell_quoted(logs) + " && rm -f " + shell_quoted(logs) + "/*.log"),
                           "cannot prepare the run folder on " + on(h));
     if (why.empty())
       why = run(rsync(plan, "--include=/logs/ --include=/logs/recording_before_step_*.mcap --exclude=/logs/* "
-                            "--exclude=/flow/ --exclude=/plots/ --exclude=/recording.mcap --exclude=/*.mp4 " +
+                            "--exclude=/checkpoints/ --exclude=/flow/ --exclude=/plots/ --exclude=/recording.mcap "
+                            "--exclude=/*.mp4 " +
                                 shell_quoted(slash(out)) + " " + remote(h, slash(out))),
                 "cannot copy the run folder " + out.string() + " to " + on(h));
     // The checkpoints as kept here (the last two): older ones a host still has go, so that a
@@ -55,8 +54,7 @@ void stage_inputs(const HostsPlan& plan, const fs::path& out, const std::vector<
     for (const fs::path& input : inputs) {
       if (!why.empty()) break;
       const bool folder = fs::is_directory(input);
-      why = run(shell_quoted(plan.agent) + " " + shell_quoted(h.address) + " " +
-                    shell_quoted("mkdir -p " + shell_quoted((folder ? input : input.parent_path()).string())),
+      why = run(plan.agent_command(h, "mkdir -p " + shell_quoted((folder ? input : input.parent_path()).string())),
                 "cannot make the folder of " + input.string() + " on " + on(h));
       if (why.empty())
         why = run(rsync(plan, shell_quoted(folder ? slash(input) : input.string()) + " " +
@@ -89,8 +87,8 @@ std::string unshared_run_folder(const HostsPlan& plan, const fs::path& out) {
   std::ofstream(file) << token;
   std::string why;
   for (const Host& h : plan.remote_hosts_in_use()) {
-    const auto [text, status] = shell_output("timeout 15 " + shell_quoted(plan.agent) + " " + shell_quoted(h.address) +
-                                             " " + shell_quoted("cat " + shell_quoted(file.string())) + " 2>/dev/null < /dev/null");
+    const auto [text, status] =
+        shell_output("timeout 15 " + plan.agent_command(h, "cat " + shell_quoted(file.string())) + " 2>/dev/null < /dev/null");
     if (status != 0 || text != token) {
       why = plan.file.string() + ": " + on(h) + " does not see the run folder " + out.string() +
             " (expected the shared file system of file_system: shared, found " +
@@ -108,8 +106,7 @@ std::string missing_rsync(const HostsPlan& plan) {
   const std::string advice = " (file_system: separate copies the run folder with it; Debian's rsync package)";
   if (shell_output("rsync --version > /dev/null 2>&1").second != 0) return "rsync not found on this host" + advice;
   for (const Host& h : plan.remote_hosts_in_use()) {
-    const auto [text, status] = shell_output("timeout 15 " + shell_quoted(plan.agent) + " " + shell_quoted(h.address) +
-                                             " " + shell_quoted("rsync --version") + " 2>&1 < /dev/null");
+    const auto [text, status] = shell_output("timeout 15 " + plan.agent_command(h, "rsync --version") + " 2>&1 < /dev/null");
     if (status != 0 || text.find("rsync") == std::string::npos)
       return plan.file.string() + ": rsync does not run on " + on(h) + advice;
   }

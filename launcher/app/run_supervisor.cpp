@@ -381,8 +381,12 @@ Attempt fly_attempt(Flight& f, std::int64_t resume_at, StopSignals& stop, RunSum
   std::map<std::string, std::int64_t> rejoined_at;  // by service: the step it last rejoined at
   // While a service restarted alone finds its way back (a new process, discovery, the history),
   // the launcher says "computing" on the status topic: the other processes' waits stay open
-  // (bus/step_collector.hpp) instead of timing out on a loaded machine. Until the run moves
-  // past the rejoin point, or the startup timeout.
+  // (bus/step_collector.hpp) instead of timing out on a loaded machine. Until the run has moved
+  // past the rejoin point and the killed participant is gone (its readers' 4 s lease, the
+  // embedded DDS profile, keeps the keep-all writers waiting for acknowledgments once their
+  // history of 256 is full, which a fast run reaches first: seen, rank 0 blocked 254 steps on),
+  // or the startup timeout.
+  constexpr auto rejoin_cover_at_least = std::chrono::seconds(6);  // the lease + 2 s
   bus::Heartbeat heartbeat(participant);
   struct Rejoining {
     std::string name;
@@ -482,11 +486,8 @@ Attempt fly_attempt(Flight& f, std::int64_t resume_at, StopSignals& stop, RunSum
       }
     }
     if (rejoining) {
-      // Until the killed one's participant is gone too: its readers' lease (4 s, the embedded DDS
-      // profile) keeps the keep-all writers waiting for their acknowledgments once the history
-      // (256) is full, which a fast run reaches first (seen: rank 0 blocked 254 steps on).
       const auto held = Clock::now() - rejoining->since;
-      if ((progress.step > rejoining->point && held > std::chrono::seconds(6)) ||
+      if ((progress.step > rejoining->point && held > rejoin_cover_at_least) ||
           held > std::chrono::duration<double>(s.bus.startup_timeout_s))
         rejoining.reset(), heartbeat.beat("running", progress.step);
       else

@@ -75,6 +75,13 @@ class MultiHost : public ::testing::Test {
     return testing::start_process(argv, out.string() + ".launcher.txt");
   }
 
+  // A test PKI (scripts/make_test_pki.sh) with a certificate for every participant of the runs
+  // here; returns the script's output, ending in "exit 0" when it made them.
+  static std::string make_pki(const fs::path& folder) {
+    return testing::command_output((here.parent_path().parent_path() / "scripts" / "make_test_pki.sh").string() + " " +
+                                   folder.string() + " flightsim recorder dynamics_svc control_svc solver_rank_0 solver_rank_1 2>&1");
+  }
+
   static bool ready_;
 };
 bool MultiHost::ready_ = false;
@@ -126,9 +133,7 @@ TEST_P(MultiHostDiscovery, RanksSplitOverTwoHostsFlyTheSingleHostTrajectoryAndAn
 TEST_F(MultiHost, UnderDdsSecurityTheRunIsTheSameFlight) {
   const fs::path dir = testing::temp_folder("multi-host-secured");
   fs::create_directories(dir);
-  const std::string made = testing::command_output(
-      (here.parent_path().parent_path() / "scripts" / "make_test_pki.sh").string() + " " + (dir / "pki").string() +
-      " flightsim recorder dynamics_svc control_svc solver_rank_0 solver_rank_1 2>&1");
+  const std::string made = make_pki(dir / "pki");
   ASSERT_NE(made.find("exit 0"), std::string::npos) << made;
   const fs::path one = dir / "one_host";
   const auto single = testing::start_launcher(scenario, one, testing::unique_run_id("one-host-plain"));
@@ -226,9 +231,7 @@ class SeparateDisks : public MultiHost {
 
 TEST_F(SeparateDisks, EveryHostGetsTheInputsAndGivesBackItsOutputsAndARejoinOnAnotherDiskWorks) {
   const fs::path mission = here / "restart_mission.yaml";
-  const std::string made = testing::command_output(
-      (here.parent_path().parent_path() / "scripts" / "make_test_pki.sh").string() + " " + (dir_ / "pki").string() +
-      " flightsim recorder dynamics_svc control_svc solver_rank_0 solver_rank_1 2>&1");
+  const std::string made = make_pki(dir_ / "pki");
   ASSERT_NE(made.find("exit 0"), std::string::npos) << made;
   const fs::path one = dir_ / "one_host";
   const auto single = testing::start_launcher(mission, one, testing::unique_run_id("one-host-mission"));
