@@ -48,6 +48,15 @@ add_dependencies(flightsim_solver flightsim_solver_layers)
 target_include_directories(flightsim_solver PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(flightsim_solver PUBLIC flightsim::solver_numerics flightsim::solver_params flightsim::mesh_naming flightsim::util MPI::MPI_CXX PRIVATE Gmsh::gmsh METIS::metis flightsim::warnings)
 
+# The kernels for the CPU that builds them (FLIGHTSIM_SOLVER_ARCH, default native: +8 % cell
+# updates per second on the sphere mesh here, AVX-512 and FMA against the x86-64 baseline). Hosts
+# of one run share one binary, so build it for the oldest of them (e.g. x86-64-v3), or
+# "baseline" for a binary that runs on any x86-64.
+set(FLIGHTSIM_SOLVER_ARCH "native" CACHE STRING "-march for the solver kernels, or baseline")
+if(NOT FLIGHTSIM_SOLVER_ARCH STREQUAL "baseline")
+  target_compile_options(flightsim_solver PRIVATE -march=${FLIGHTSIM_SOLVER_ARCH})
+endif()
+
 # Parametric aircraft and rotor geometry meshed with Gmsh (issue 4) is common/meshgen.
 
 # The flight: the step protocol written once (src/flight/flight_driver) over a port and a model;

@@ -20,6 +20,7 @@
 #include <unistd.h>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <ctime>
 #include <fstream>
 #include <malloc.h>
@@ -77,6 +78,7 @@ fs::Primitive initial(double x, double y, double z) {
 
 struct Timing {
   double cpu = 0, wall = 0, updates = 0, rss = 0;
+  std::uint64_t state_hash = 0;  // FNV-1a of the final state's bits: any change of a result changes it
 };
 
 // One rank's checkpoint of the solver's state (io/checkpoint.hpp): written, then read back and
@@ -108,7 +110,15 @@ Timing time_solver(fs::FlowSolver& s, const Options& o, std::uint64_t cells) {
   (void)s.advance(0.01, {});  // warm-up: first touch of every work array
   const double c0 = cpu_s(), w0 = wall_s();
   for (int n = 0; n < o.steps; ++n) (void)s.advance(0.01, {});
-  return {cpu_s() - c0, wall_s() - w0, static_cast<double>(cells) * 2.0 * o.inner * o.steps, 0};
+  Timing t{cpu_s() - c0, wall_s() - w0, static_cast<double>(cells) * 2.0 * o.inner * o.steps, 0};
+  t.state_hash = 14695981039346656037ull;
+  for (const auto& c : s.conserved().c)
+    for (fs::CellIdx i = 0; i < s.mesh().n_owned; ++i) {
+      std::uint64_t bits = 0;
+      std::memcpy(&bits, &c[i], sizeof bits);
+      t.state_hash = (t.state_hash ^ bits) * 1099511628211ull;
+    }
+  return t;
 }
 
 const fs::DualTimeParams time_params(const Options& o) { return {.cfl = 2.5, .max_inner = o.inner, .tolerance = 0.0}; }
@@ -209,10 +219,10 @@ int main(int argc, char** argv) {
         "\"updates_per_s_per_core_2rank\": %.4g, \"parallel_efficiency_2rank\": %.4f, \"bytes_per_cell\": %.0f, "
         "\"bytes_per_owned_cell_2rank\": %.0f, \"wall_s_1rank\": %.3f, \"wall_s_2rank\": %.3f, "
         "\"speedup_wall_2rank\": %.3f, \"checkpoint_bytes_per_cell\": %.1f, \"checkpoint_write_s\": %.4f, "
-        "\"checkpoint_read_s\": %.4f, \"load_average\": %.2f, \"mesh\": \"%s\"}\n",
+        "\"checkpoint_read_s\": %.4f, \"state_hash_1rank\": \"%016llx\", \"load_average\": %.2f, \"mesh\": \"%s\"}\n",
         static_cast<unsigned long long>(cells), rate1, rate2, rate2 / rate1, one.rss / static_cast<double>(cells),
         per_cell2, one.wall, wall2, one.wall / wall2, checkpoint.bytes / static_cast<double>(cells), checkpoint.write_s,
-        checkpoint.read_s, load_average(), o.mesh.empty() ? "kuhn_box" : o.mesh.c_str());
+        checkpoint.read_s, static_cast<unsigned long long>(one.state_hash), load_average(), o.mesh.empty() ? "kuhn_box" : o.mesh.c_str());
     return 0;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "solver_bench: %s\n", e.what());

@@ -8,7 +8,7 @@
 
 namespace flightsim::solver {
 
-LimiterWork::LimiterWork(const Mesh& mesh) : offset(mesh.n_owned + 1, 0) {
+CellFaces::CellFaces(const Mesh& mesh) : offset(mesh.n_owned + 1, 0) {
   const FaceSoA& F = mesh.faces;
   auto owned = [&](CellIdx c) { return c < mesh.n_owned; };
   for (FaceIdx f = 0; f < mesh.n_faces(); ++f) {
@@ -18,16 +18,21 @@ LimiterWork::LimiterWork(const Mesh& mesh) : offset(mesh.n_owned + 1, 0) {
   std::partial_sum(offset.begin(), offset.end(), offset.begin());
   faces.resize(offset.back());
   across.resize(offset.back());
+  is_owner.resize(offset.back());
   std::vector<std::uint32_t> fill(offset.begin(), offset.end() - 1);
   for (FaceIdx f = 0; f < mesh.n_faces(); ++f) {
     const bool interior = f < F.n_interior;
     if (owned(F.owner[f])) {
-      across[fill[F.owner[f]]] = interior ? F.neighbour[f] : boundary;
-      faces[fill[F.owner[f]]++] = f;
+      const std::uint32_t k = fill[F.owner[f]]++;
+      across[k] = interior ? F.neighbour[f] : boundary;
+      faces[k] = f;
+      is_owner[k] = 1;
     }
     if (interior && owned(F.neighbour[f])) {
-      across[fill[F.neighbour[f]]] = F.owner[f];
-      faces[fill[F.neighbour[f]]++] = f;
+      const std::uint32_t k = fill[F.neighbour[f]]++;
+      across[k] = F.owner[f];
+      faces[k] = f;
+      is_owner[k] = 0;
     }
   }
   kind.resize(mesh.n_faces() - F.n_interior);
@@ -35,43 +40,51 @@ LimiterWork::LimiterWork(const Mesh& mesh) : offset(mesh.n_owned + 1, 0) {
     for (FaceIdx f = p.begin; f < p.end; ++f) kind[f - F.n_interior] = p.kind;
 }
 
+namespace {
+
+FaceFrame frame(const GridGeometry& g, FaceIdx f) { return {{g.nx[f], g.ny[f], g.nz[f]}, g.area[f], g.vn_grid[f]}; }
+
+void widen_bounds(Primitive& lo, Primitive& hi, const Primitive& qj) {
+  for_each_primitive(lo, qj, [](double& a, double v) { a = std::min(a, v); });
+  for_each_primitive(hi, qj, [](double& a, double v) { a = std::max(a, v); });
+}
+
+// grad_i *= phi_i from the extreme increments to the cell's face centroids (cell_limiter).
+void limit_cell(const GridGeometry& geo, const CellFaces& cf, std::uint32_t b, std::uint32_t e, const Primitive& qi,
+                const Primitive& lo, const Primitive& hi, PrimitiveGradient& g) {
+  Primitive d_pos{}, d_neg{};
+  for (std::uint32_t k = b; k < e; ++k) {
+    const FaceIdx f = cf.faces[k];
+    const Vec3& dx = cf.is_owner[k] ? geo.owner_offset[f] : geo.neighbour_offset[f];
+    const Primitive d{dot(g.rho, dx), dot(g.u, dx), dot(g.v, dx), dot(g.w, dx), dot(g.p, dx)};
+    for_each_primitive(d_pos, d, [](double& a, double v) { a = std::max(a, v); });
+    for_each_primitive(d_neg, d, [](double& a, double v) { a = std::min(a, v); });
+  }
+  const Primitive phi{cell_limiter(d_pos.rho, d_neg.rho, hi.rho - qi.rho, lo.rho - qi.rho),
+                      cell_limiter(d_pos.u, d_neg.u, hi.u - qi.u, lo.u - qi.u),
+                      cell_limiter(d_pos.v, d_neg.v, hi.v - qi.v, lo.v - qi.v),
+                      cell_limiter(d_pos.w, d_neg.w, hi.w - qi.w, lo.w - qi.w),
+                      cell_limiter(d_pos.p, d_neg.p, hi.p - qi.p, lo.p - qi.p)};
+  g.rho = phi.rho * g.rho, g.u = phi.u * g.u, g.v = phi.v * g.v, g.w = phi.w * g.w, g.p = phi.p * g.p;
+}
+
+}  // namespace
+
 void limit_gradients(const Mesh& mesh, const GridGeometry& geo, const PrimitiveField& prim, const BoundaryData& bc,
-                     const GasParams& gas, const LimiterWork& work, GradientField& grad, const LsqMatrices* solve_first) {
-  const FaceSoA& F = mesh.faces;
+                     const GasParams& gas, const CellFaces& cf, GradientField& grad, const LsqMatrices* solve_first) {
+  const FaceIdx n_interior = mesh.faces.n_interior;
   for (CellIdx i = 0; i < mesh.n_owned; ++i) {
     const Primitive qi = prim.q[i];
     Primitive lo = qi, hi = qi;
-    const std::uint32_t b = work.offset[i], e = work.offset[i + 1];
+    const std::uint32_t b = cf.offset[i], e = cf.offset[i + 1];
     for (std::uint32_t k = b; k < e; ++k) {  // bounds: face neighbours and boundary ghosts
-      const CellIdx j = work.across[k];
-      Primitive qj;
-      if (j != LimiterWork::boundary) {
-        qj = prim.q[j];
-      } else {
-        const FaceIdx f = work.faces[k];
-        const FaceFrame fr{{geo.nx[f], geo.ny[f], geo.nz[f]}, geo.area[f], geo.vn_grid[f]};
-        qj = ghost_state(work.kind[f - F.n_interior], f, qi, fr, bc, gas);
-      }
-      for_each_primitive(lo, qj, [](double& a, double v) { a = std::min(a, v); });
-      for_each_primitive(hi, qj, [](double& a, double v) { a = std::max(a, v); });
+      const CellIdx j = cf.across[k];
+      const FaceIdx f = cf.faces[k];
+      widen_bounds(lo, hi, j != CellFaces::boundary ? prim.q[j]
+                                                    : ghost_state(cf.kind[f - n_interior], f, qi, frame(geo, f), bc, gas));
     }
-    PrimitiveGradient& g = grad.g[i];
-    if (solve_first != nullptr) lsq_solve_cell(*solve_first, i, g);
-    Primitive d_pos{}, d_neg{};  // extreme increments to the face centroids (cell_limiter)
-    const Vec3 xi{geo.cx[i], geo.cy[i], geo.cz[i]};
-    for (std::uint32_t k = b; k < e; ++k) {
-      const FaceIdx f = work.faces[k];
-      const Vec3 dx = Vec3{geo.fx[f], geo.fy[f], geo.fz[f]} - xi;
-      const Primitive d{dot(g.rho, dx), dot(g.u, dx), dot(g.v, dx), dot(g.w, dx), dot(g.p, dx)};
-      for_each_primitive(d_pos, d, [](double& a, double v) { a = std::max(a, v); });
-      for_each_primitive(d_neg, d, [](double& a, double v) { a = std::min(a, v); });
-    }
-    const Primitive phi{cell_limiter(d_pos.rho, d_neg.rho, hi.rho - qi.rho, lo.rho - qi.rho),
-                        cell_limiter(d_pos.u, d_neg.u, hi.u - qi.u, lo.u - qi.u),
-                        cell_limiter(d_pos.v, d_neg.v, hi.v - qi.v, lo.v - qi.v),
-                        cell_limiter(d_pos.w, d_neg.w, hi.w - qi.w, lo.w - qi.w),
-                        cell_limiter(d_pos.p, d_neg.p, hi.p - qi.p, lo.p - qi.p)};
-    g.rho = phi.rho * g.rho, g.u = phi.u * g.u, g.v = phi.v * g.v, g.w = phi.w * g.w, g.p = phi.p * g.p;
+    if (solve_first != nullptr) lsq_solve_cell(*solve_first, i, grad.g[i]);
+    limit_cell(geo, cf, b, e, qi, lo, hi, grad.g[i]);
   }
 }
 

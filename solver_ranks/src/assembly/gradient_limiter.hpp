@@ -4,7 +4,9 @@
 // bounds over its face neighbours (and boundary ghosts), the factor phi_i for each primitive
 // from every face of the cell, and the scaling grad_i *= phi_i. Cell by cell through a
 // cell-to-face list, so bounds and factors stay in registers (a face loop scattering them to
-// per-cell arrays took half of a limited second-order residual).
+// per-cell arrays took half of a limited second-order residual). The least-squares sums stay a
+// face loop: summed cell by cell (each face's difference twice, its weights gathered) they cost
+// more than the scatter they save (measured: 10 % slower on the sphere mesh).
 #include "assembly/boundary_conditions.hpp"
 #include "mesh/fields.hpp"
 #include "assembly/least_squares.hpp"
@@ -14,19 +16,20 @@ namespace flightsim::solver {
 
 // Faces of each owned cell (CSR), in increasing face order, with the cell across each
 // (read in order, instead of owner and neighbour by face index).
-struct LimiterWork {
+struct CellFaces {
   static constexpr CellIdx boundary = ~CellIdx{0};
-  std::vector<std::uint32_t> offset;  // n_owned + 1
+  std::vector<std::uint32_t> offset;   // n_owned + 1
   std::vector<FaceIdx> faces;
-  std::vector<CellIdx> across;        // per entry: the other cell of the face, or `boundary`
-  std::vector<BoundaryKind> kind;     // per boundary face (index f - n_interior)
-  explicit LimiterWork(const Mesh& mesh);
+  std::vector<CellIdx> across;         // per entry: the other cell of the face, or `boundary`
+  std::vector<std::uint8_t> is_owner;  // per entry: 1 if the cell is the face's owner
+  std::vector<BoundaryKind> kind;      // per boundary face (index f - n_interior)
+  explicit CellFaces(const Mesh& mesh);
 };
 
 // `solve_first`: grad holds least-squares right-hand sides, solved cell by cell here (one pass
 // over the gradients instead of two).
 void limit_gradients(const Mesh& mesh, const GridGeometry& geo, const PrimitiveField& prim, const BoundaryData& bc,
-                     const GasParams& gas, const LimiterWork& work, GradientField& grad,
+                     const GasParams& gas, const CellFaces& cf, GradientField& grad,
                      const LsqMatrices* solve_first = nullptr);
 
 }  // namespace flightsim::solver

@@ -36,9 +36,14 @@ constexpr double face_limiter(double d_f, double dmax, double dmin) noexcept {
 // (bound dmax) or the most negative one d_neg (bound dmin): two divisions per cell and
 // quantity instead of one per face. d_pos >= 0 >= d_neg (0: no face increment of that sign).
 constexpr double cell_limiter(double d_pos, double d_neg, double dmax, double dmin) noexcept {
-  const double y_pos = d_pos > 0.0 ? dmax / d_pos : 1.5;
-  const double y_neg = d_neg < 0.0 ? dmin / d_neg : 1.5;
-  return smooth_limiter_psi(y_pos < y_neg ? y_pos : y_neg);
+  // Both divisions always (by 1 where there is no increment) and selects after them, so that
+  // the compiler need not branch on the signs.
+  const bool pos = d_pos > 0.0, neg = d_neg < 0.0;
+  const double q_pos = dmax / (pos ? d_pos : 1.0), q_neg = dmin / (neg ? d_neg : 1.0);
+  const double y_pos = pos ? q_pos : 1.5, y_neg = neg ? q_neg : 1.5;
+  const double y = y_pos < y_neg ? y_pos : y_neg;
+  const double psi = y - (4.0 / 27.0) * y * y * y;
+  return y < 1.5 ? psi : 1.0;
 }
 
 }  // namespace flightsim::solver

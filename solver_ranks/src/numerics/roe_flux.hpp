@@ -27,22 +27,39 @@ constexpr double harten_abs(double lambda, double delta) noexcept {
   return a >= delta ? a : 0.5 * (lambda * lambda + delta * delta) / delta;
 }
 
+// One side's physical flux per unit area and its total enthalpy, from the reciprocals the Roe
+// flux needs anyway (1/(gamma - 1), 1/rho: one division per side instead of three).
+struct SideFlux {
+  Conserved f;
+  double h;
+};
+inline SideFlux side_flux(const Primitive& q, const Vec3& n, double vn_grid, double gamma, double inv_gm1) noexcept {
+  const double kinetic = 0.5 * (q.u * q.u + q.v * q.v + q.w * q.w);
+  const double p_gm1 = q.p * inv_gm1;  // p / (gamma - 1)
+  const double un = q.u * n.x + q.v * n.y + q.w * n.z;
+  const double ur = un - vn_grid;
+  const double m = q.rho * ur;
+  return {{m, m * q.u + q.p * n.x, m * q.v + q.p * n.y, m * q.w + q.p * n.z, (p_gm1 + q.rho * kinetic) * ur + q.p * un},
+          gamma * p_gm1 / q.rho + kinetic};
+}
+
 [[nodiscard]] inline FaceFlux roe_flux(const Primitive& left, const Primitive& right, const FaceFrame& face,
                                        const RoeParams& prm) noexcept {
-  const GasParams gas{prm.gamma};
   const Vec3& n = face.n;
-  const Conserved fl = euler_flux(left, n, face.vn_grid, gas);
-  const Conserved fr = euler_flux(right, n, face.vn_grid, gas);
+  const double inv_gm1 = 1.0 / (prm.gamma - 1.0);  // loop-invariant in a face loop: hoisted
+  const SideFlux fl = side_flux(left, n, face.vn_grid, prm.gamma, inv_gm1);
+  const SideFlux fr = side_flux(right, n, face.vn_grid, prm.gamma, inv_gm1);
 
   // Roe averages.
   const double sl = std::sqrt(left.rho), sr = std::sqrt(right.rho);
   const double wl = sl / (sl + sr), wr = 1.0 - wl;
   const double rho = sl * sr;
   const Vec3 u{wl * left.u + wr * right.u, wl * left.v + wr * right.v, wl * left.w + wr * right.w};
-  const double h = wl * total_enthalpy(left, gas) + wr * total_enthalpy(right, gas);
+  const double h = wl * fl.h + wr * fr.h;
   const double q2 = dot(u, u);
   const double c2 = (prm.gamma - 1.0) * (h - 0.5 * q2);
   const double c = std::sqrt(c2);
+  const double inv_c2 = 1.0 / c2;
   const double un = dot(u, n);
   const double ur = un - face.vn_grid;
 
@@ -56,9 +73,9 @@ constexpr double harten_abs(double lambda, double delta) noexcept {
   const Vec3 d_u{right.u - left.u, right.v - left.v, right.w - left.w};
   const double d_un = dot(d_u, n);
 
-  const double a1 = l1 * (d_p - rho * c * d_un) / (2.0 * c2);
-  const double a3 = l3 * (d_p + rho * c * d_un) / (2.0 * c2);
-  const double a2 = l2 * (d_rho - d_p / c2);
+  const double a1 = l1 * (d_p - rho * c * d_un) * (0.5 * inv_c2);
+  const double a3 = l3 * (d_p + rho * c * d_un) * (0.5 * inv_c2);
+  const double a2 = l2 * (d_rho - d_p * inv_c2);
   const Vec3 d_ut = d_u - d_un * n;  // shear part of the velocity jump
   const double l2_rho = l2 * rho;
 
@@ -70,7 +87,7 @@ constexpr double harten_abs(double lambda, double delta) noexcept {
   diss.rho_E = a1 * (h - c * un) + a2 * 0.5 * q2 + l2_rho * dot(u, d_ut) + a3 * (h + c * un);
 
   const double half_area = 0.5 * face.area;
-  return {half_area * (fl + fr - diss), (ur < 0.0 ? -ur : ur) + c};
+  return {half_area * (fl.f + fr.f - diss), l2 + c};
 }
 
 }  // namespace flightsim::solver

@@ -23,9 +23,9 @@ FlowSolver::FlowSolver(const Mesh& mesh, const SchemeParams& scheme, const DualT
       res_(mesh.n_cells()),
       prim_(mesh.n_cells()),
       grad_(mesh.n_cells()),
-      grad_lsq_(mesh.n_cells()),
+      grad_lsq_(scheme.gradients == GradientScheme::green_gauss_lsq_corrected ? mesh.n_cells() : 0),
       lsq_(mesh.n_cells(), mesh.faces.n_interior),
-      limiter_(mesh),
+      cell_faces_(mesh),
       spectral_(mesh.n_cells()),
       dtau_(mesh.n_cells()),
       forces_(mesh.patches.size()),
@@ -114,6 +114,7 @@ void FlowSolver::finish_exchange() {
 }
 
 void FlowSolver::compute_gradients() {
+  const bool limited = scheme_.reconstruction == Reconstruction::limited;
   const FaceIdx inner = mesh_.faces.n_inner, interior = mesh_.faces.n_interior;
   switch (scheme_.gradients) {
     case GradientScheme::green_gauss:
@@ -126,8 +127,8 @@ void FlowSolver::compute_gradients() {
       finish_exchange();
       lsq_add_interior(mesh_, lsq_, prim_, inner, interior, grad_);
       lsq_add_boundary(mesh_, geo_, prim_, bc_, gas_, grad_);
-      if (scheme_.reconstruction == Reconstruction::limited) {  // the limiter solves as it goes
-        limit_gradients(mesh_, geo_, prim_, bc_, gas_, limiter_, grad_, &lsq_);
+      if (limited) {  // the limiter solves as it goes
+        limit_gradients(mesh_, geo_, prim_, bc_, gas_, cell_faces_, grad_, &lsq_);
         start_exchange(grad_);
         return;
       }
@@ -141,7 +142,7 @@ void FlowSolver::compute_gradients() {
       green_gauss_gradients(mesh_, geo_, prim_, bc_, gas_, &grad_lsq_, grad_);
       break;
   }
-  if (scheme_.reconstruction == Reconstruction::limited) limit_gradients(mesh_, geo_, prim_, bc_, gas_, limiter_, grad_);
+  if (limited) limit_gradients(mesh_, geo_, prim_, bc_, gas_, cell_faces_, grad_);
   start_exchange(grad_);
 }
 
@@ -150,8 +151,9 @@ const GradientField& FlowSolver::state_gradients() {
   finish_exchange();
   refresh_interface_ghosts(false);
   bad_.reset();  // output shows a failed state as it is
-  least_squares_gradients(mesh_, geo_, lsq_, prim_, bc_, gas_, grad_lsq_);
-  return grad_lsq_;
+  // Into the residual's work gradients: every residual evaluation computes them afresh.
+  least_squares_gradients(mesh_, geo_, lsq_, prim_, bc_, gas_, grad_);
+  return grad_;
 }
 
 std::span<const PatchForce> FlowSolver::wall_forces(const Vec3& cg_inertial) {
@@ -265,7 +267,7 @@ InnerStats FlowSolver::advance_zones(double dt, std::span<const RigidPose> next)
   const double alpha[2] = {time_.rk_alpha1, 1.0};
   bool converged = false;
   for (int k = 0; k < time_.max_inner && !converged; ++k) {
-    q_stage_ = q_;  // q^(0): copies into preallocated storage
+    std::swap(q_stage_, q_);  // q^(0); stage 0 overwrites every owned cell of q_
     for (int s = 0; s < 2; ++s) {
       const ResidualStats rs = unsteady_residual(s == 0 ? q_stage_ : q_, bdf, dt);
       st.first_order_faces += rs.first_order_faces;
@@ -285,7 +287,10 @@ InnerStats FlowSolver::advance_zones(double dt, std::span<const RigidPose> next)
         st.residual_last = rms;
         st.iterations = k + 1;
         converged = k > 0 && rms <= time_.tolerance * st.residual_first;
-        if (converged) break;  // q_ already holds the last iterate
+        if (converged) {
+          std::swap(q_stage_, q_);  // back to the last iterate
+          break;
+        }
       }
       for (int c = 0; c < 5; ++c) {
         const auto& q0 = q_stage_.c[c];

@@ -141,9 +141,9 @@ class FlowSolver {
   GridGeometry geo_;
   Field5 q_, q_n_, q_nm1_, q_stage_, res_;
   PrimitiveField prim_;
-  GradientField grad_, grad_lsq_;
+  GradientField grad_, grad_lsq_;  // grad_lsq_: the corrected Green-Gauss scheme's only
   LsqMatrices lsq_;
-  LimiterWork limiter_;
+  CellFaces cell_faces_;
   std::vector<double> spectral_, dtau_;
   std::vector<PatchForce> forces_;
   std::vector<CellSource> sources_;
