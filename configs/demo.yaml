@@ -20,7 +20,8 @@ solver:
     mesh_preset: coarse                      # meshed (and cached) by the launcher; or mesh_file: FILE.msh
     reconstruction: limited                  # limited | unlimited | first_order
     gradients: least_squares                 # least_squares | green_gauss (the studies') | green_gauss_lsq_corrected
-    cfl: 2.5                                 # pseudo-time CFL of the inner iterations
+    inner: rk2                               # rk2 | lusgs: inner solver (lusgs with max_inner 2, cfl 1000: half the wall time)
+    cfl: 2.5                                 # pseudo-time CFL of the inner iterations (lusgs: 1000)
     max_inner: 4                             # inner iterations per step, at most
     tolerance: 1e-2                          # inner residual drop that ends a step early
     output_every: 25                         # VTU/PVTU of the flow every K steps (flow/flow.pvd)

@@ -35,6 +35,7 @@ add_library(flightsim_solver STATIC
   src/assembly/wall_forces.cpp
   src/assembly/sliding_interface.cpp
   src/time/flow_solver.cpp
+  src/time/lusgs.cpp
   src/rotor/polar_file.cpp
   src/rotor/actuator_disk.cpp
   src/rotor/actuator_disk_set.cpp

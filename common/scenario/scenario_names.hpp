@@ -35,6 +35,8 @@ inline constexpr std::array<EnumName<Reconstruction>, 3> reconstruction{
 inline constexpr std::array<EnumName<Gradients>, 3> gradients{
     {{Gradients::least_squares, "least_squares"}, {Gradients::green_gauss, "green_gauss"},
      {Gradients::green_gauss_lsq_corrected, "green_gauss_lsq_corrected"}}};
+inline constexpr std::array<EnumName<solver::InnerScheme>, 2> inner_scheme{
+    {{solver::InnerScheme::rk2, "rk2"}, {solver::InnerScheme::lusgs, "lusgs"}}};
 inline constexpr std::array<EnumName<ControlLaw>, 3> control_law{
     {{ControlLaw::open_loop, "open_loop"},
      {ControlLaw::octorotor_pd, "octorotor_pd"},
@@ -66,6 +68,7 @@ template <> constexpr std::span<const EnumName<RotorModel>> enum_names() noexcep
 template <> constexpr std::span<const EnumName<ControlLaw>> enum_names() noexcept { return names::control_law; }
 template <> constexpr std::span<const EnumName<Reconstruction>> enum_names() noexcept { return names::reconstruction; }
 template <> constexpr std::span<const EnumName<Gradients>> enum_names() noexcept { return names::gradients; }
+template <> constexpr std::span<const EnumName<solver::InnerScheme>> enum_names() noexcept { return names::inner_scheme; }
 template <> constexpr std::span<const EnumName<DofMode>> enum_names() noexcept { return names::dof_mode; }
 template <> constexpr std::span<const EnumName<LogLevel>> enum_names() noexcept { return names::log_level; }
 template <> constexpr std::span<const EnumName<Allocation>> enum_names() noexcept { return names::allocation; }

@@ -40,6 +40,10 @@ struct Options {
   int steps = 4;  // enough that one slow moment of a shared machine does not set the figure
   int inner = 5;
   std::string mpirun = MPIEXEC_EXECUTABLE_PATH;
+  double dt = 0.05;          // physical step of the inner-solver comparison (acoustic CFL about 3 on the box)
+  double lusgs_cfl = fs::DualTimeParams::lusgs_default_cfl;
+  double lusgs_omega = fs::DualTimeParams{}.lusgs_omega;
+  bool inner_only = false;
 };
 
 double cpu_s() {
@@ -121,8 +125,55 @@ Timing time_solver(fs::FlowSolver& s, const Options& o, std::uint64_t cells) {
   return t;
 }
 
+// The inner solvers side by side: from the same state (after one converged step), the CPU time of
+// one physical step (BDF2) whose inner iterations stop at a residual drop of 1e-1, 1e-2, 1e-3.
+struct InnerRun {
+  int iterations = 0;
+  double drop = 0, cpu = 0;
+};
+InnerRun time_inner(const fs::Mesh& mesh, const fs::DualTimeParams& base, double dt, double target);
+
+std::string inner_json(const fs::Mesh& mesh, const Options& o) {
+  std::ostringstream js;
+  js << "{";
+  const char* sep = "";
+  for (const auto scheme : {fs::InnerScheme::rk2, fs::InnerScheme::lusgs}) {
+    fs::DualTimeParams p{.inner = scheme, .cfl = scheme == fs::InnerScheme::lusgs ? o.lusgs_cfl : 2.5, .max_inner = 400};
+    p.lusgs_omega = o.lusgs_omega;
+    const char* name = scheme == fs::InnerScheme::lusgs ? "lusgs" : "rk2";
+    js << sep << "\"" << name << "\": {\"cfl\": " << p.cfl;
+    for (const double target : {1e-1, 1e-2, 1e-3}) {
+      const InnerRun r = time_inner(mesh, p, o.dt, target);
+      std::fprintf(stderr, "solver_bench: %s to a drop of %.0e: %d iterations, %.2f s, drop %.2e\n", name, target,
+                   r.iterations, r.cpu, r.drop);
+      char buf[200];
+      std::snprintf(buf, sizeof buf, ", \"drop_%.0e\": {\"iterations\": %d, \"cpu_s\": %.3f, \"orders_per_s\": %.3f}",
+                    target, r.iterations, r.cpu, -std::log10(r.drop) / r.cpu);
+      js << buf;
+    }
+    js << "}";
+    sep = ", ";
+  }
+  js << ", \"dt\": " << o.dt << "}";
+  return js.str();
+}
+
 const fs::DualTimeParams time_params(const Options& o) { return {.cfl = 2.5, .max_inner = o.inner, .tolerance = 0.0}; }
 const fs::BoundaryData bc{{1.0, 0.3, 0.1, 0.0, 1.0 / 1.4}};
+
+InnerRun time_inner(const fs::Mesh& mesh, const fs::DualTimeParams& base, double dt, double target) {
+  fs::DualTimeParams p = base;
+  p.tolerance = 1e-3;
+  fs::FlowSolver s(mesh, {}, p, bc);
+  s.set_pose({});
+  s.set_state(initial);
+  (void)s.advance(dt, {});
+  fs::FlowSolver timed(mesh, {}, [&] { p.tolerance = target; return p; }(), bc);
+  timed.restore(std::span<const fs::RigidPose>(&s.pose(), 1), s.steps(), s.conserved(), s.previous(), s.swept_volumes());
+  const double c0 = cpu_s();
+  const fs::InnerStats st = timed.advance(dt, {});
+  return {st.iterations, st.residual_last / st.residual_first, cpu_s() - c0};
+}
 
 // Under mpirun: prints "cells updates cpu_sum cpu_max wall rss_max_per_owned_cell" on rank 0.
 int worker(const Options& o) {
@@ -165,6 +216,10 @@ int main(int argc, char** argv) {
   app.add_option("--steps", o.steps, "timed physical steps");
   app.add_option("--inner", o.inner, "inner iterations per step (2 stages each)");
   app.add_option("--mpirun", o.mpirun, "mpirun for the 2-rank run");
+  app.add_option("--dt", o.dt, "physical step of the inner-solver comparison");
+  app.add_option("--lusgs-cfl", o.lusgs_cfl, "pseudo-time CFL of LU-SGS in the comparison");
+  app.add_option("--lusgs-omega", o.lusgs_omega, "LU-SGS spectral radius factor in the comparison");
+  app.add_flag("--inner-only", o.inner_only, "only the inner-solver comparison (1 rank)");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -173,11 +228,16 @@ int main(int argc, char** argv) {
   if (o.quick) o.n = std::min(o.n, 16), o.inner = std::min(o.inner, 3), o.steps = std::min(o.steps, 2);
   try {
     if (o.worker) return worker(o);
+    if (o.inner_only) {
+      std::printf("{\"inner_solvers\": %s}\n", inner_json(make_mesh(o), o).c_str());
+      return 0;
+    }
 
     std::fprintf(stderr, "solver_bench: building the mesh (%s)\n", o.mesh.empty() ? "Kuhn box" : o.mesh.c_str());
     const double rss0 = rss_bytes();
     Timing one;
     CheckpointTiming checkpoint;
+    std::string inner;
     std::uint64_t cells = 0;
     {
       const fs::Mesh mesh = make_mesh(o);
@@ -189,6 +249,7 @@ int main(int argc, char** argv) {
       one = time_solver(s, o, cells);
       one.rss = rss_bytes() - rss0;
       checkpoint = time_checkpoint(s, mesh);
+      inner = inner_json(mesh, o);
     }
     const double rate1 = one.updates / one.cpu;
     std::fprintf(stderr, "solver_bench: 1 rank %.3g updates/s (cpu %.2f s, wall %.2f s); 2 ranks next\n", rate1, one.cpu,
@@ -219,10 +280,10 @@ int main(int argc, char** argv) {
         "\"updates_per_s_per_core_2rank\": %.4g, \"parallel_efficiency_2rank\": %.4f, \"bytes_per_cell\": %.0f, "
         "\"bytes_per_owned_cell_2rank\": %.0f, \"wall_s_1rank\": %.3f, \"wall_s_2rank\": %.3f, "
         "\"speedup_wall_2rank\": %.3f, \"checkpoint_bytes_per_cell\": %.1f, \"checkpoint_write_s\": %.4f, "
-        "\"checkpoint_read_s\": %.4f, \"state_hash_1rank\": \"%016llx\", \"load_average\": %.2f, \"mesh\": \"%s\"}\n",
+        "\"checkpoint_read_s\": %.4f, \"state_hash_1rank\": \"%016llx\", \"inner_solvers\": %s, \"load_average\": %.2f, \"mesh\": \"%s\"}\n",
         static_cast<unsigned long long>(cells), rate1, rate2, rate2 / rate1, one.rss / static_cast<double>(cells),
         per_cell2, one.wall, wall2, one.wall / wall2, checkpoint.bytes / static_cast<double>(cells), checkpoint.write_s,
-        checkpoint.read_s, static_cast<unsigned long long>(one.state_hash), load_average(), o.mesh.empty() ? "kuhn_box" : o.mesh.c_str());
+        checkpoint.read_s, static_cast<unsigned long long>(one.state_hash), inner.c_str(), load_average(), o.mesh.empty() ? "kuhn_box" : o.mesh.c_str());
     return 0;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "solver_bench: %s\n", e.what());

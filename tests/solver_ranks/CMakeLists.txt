@@ -49,6 +49,11 @@ if(NOT FLIGHTSIM_SANITIZE)
   target_compile_definitions(test_solver_no_allocation PRIVATE FLIGHTSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
 
+flightsim_add_gtest(test_solver_lusgs
+  SOURCES time/test_lusgs.cpp
+  LIBS flightsim::solver flightsim_solver_test_support
+  LABELS verification)
+
 flightsim_add_gtest(test_solver_galilean
   SOURCES time/test_galilean.cpp
   LIBS flightsim::solver flightsim_solver_test_support

@@ -80,8 +80,8 @@ void read_solver(const Field& field, SolverConfig& solver) {
     (void)fixture.boolean("rotor_thrust", solver.fixture.rotor_thrust);
   }
   if (const auto f = map.get("euler")) {
-    const MapReader euler(*f, {"mesh_file", "mesh_preset", "reconstruction", "gradients", "cfl", "max_inner", "tolerance",
-                                "output_every"});
+    const MapReader euler(*f, {"mesh_file", "mesh_preset", "reconstruction", "gradients", "inner", "cfl", "max_inner",
+                                "tolerance", "output_every"});
     (void)euler.enumeration("reconstruction", solver.euler.reconstruction);
     (void)euler.enumeration("gradients", solver.euler.gradients);
     std::string mesh;
@@ -90,6 +90,9 @@ void read_solver(const Field& field, SolverConfig& solver) {
       if (p.is_relative() && f->source) p = std::filesystem::absolute(f->source->path).parent_path() / p;
       solver.euler.mesh_file = p.lexically_normal();
     }
+    (void)euler.enumeration("inner", solver.euler.dual_time.inner);
+    if (solver.euler.dual_time.inner == solver::InnerScheme::lusgs)  // rk2's CFL would throw LU-SGS's gain away
+      solver.euler.dual_time.cfl = solver::DualTimeParams::lusgs_default_cfl;
     (void)euler.number("cfl", solver.euler.dual_time.cfl, Range::positive());
     (void)euler.integer("max_inner", solver.euler.dual_time.max_inner, 1, 100000);
     (void)euler.number("tolerance", solver.euler.dual_time.tolerance, Range::positive());

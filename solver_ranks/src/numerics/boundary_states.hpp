@@ -3,6 +3,7 @@
 // Ghost states for physical boundaries; the face flux is then the same Roe flux as inside.
 #include "numerics/euler_flux.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace flightsim::solver {
@@ -33,10 +34,18 @@ inline Primitive farfield_ghost(const Primitive& inside, const Primitive& freest
   // (0.5 (a + a) == a), which keeps a uniform flow exactly uniform at the far field.
   const double ur_b = 0.5 * (ur_i + ur_inf) + (c_i - c_inf) / g1;
   const double c_b = 0.5 * (c_i + c_inf) + 0.25 * g1 * (ur_i - ur_inf);
-  const bool inflow = ur_b < 0.0;
-  const Primitive& up = inflow ? freestream : inside;
-  const double ur_up = inflow ? ur_inf : ur_i;
-  const double c_up = inflow ? c_inf : c_i;
+  // Entropy and tangential velocity from upwind: the free stream on inflow, the inside on
+  // outflow, blended across |ur_b| < band c_b. A hard switch at ur_b = 0 lets faces with
+  // tangential flow (still air, side faces) flip at every iteration, and the inner iterations
+  // then stall at a residual drop of about 0.1 (tests/solver_ranks/time/test_lusgs.cpp).
+  constexpr double band = 0.05;
+  const double t = std::clamp(0.5 - 0.5 * ur_b / (band * c_b), 0.0, 1.0);
+  const double w = t * t * (3.0 - 2.0 * t);  // smoothstep: 1 on inflow, 0 on outflow
+  auto upwind = [&](double from_inside, double from_inf) { return from_inside + w * (from_inf - from_inside); };
+  const Primitive up{upwind(inside.rho, freestream.rho), upwind(inside.u, freestream.u), upwind(inside.v, freestream.v),
+                     upwind(inside.w, freestream.w), upwind(inside.p, freestream.p)};
+  const double ur_up = upwind(ur_i, ur_inf);
+  const double c_up = std::sqrt(gas.gamma * up.p / up.rho);
   const Vec3 u_b = velocity(up) + (ur_b - ur_up) * n;
   // Isentropic from the upwind state: rho ~ c^(2/(gamma-1)), p ~ c^(2 gamma/(gamma-1)).
   const double ratio = c_b / c_up;

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "time/flow_solver.hpp"
 
+#include "time/lusgs.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <sstream>
@@ -242,6 +244,64 @@ ResidualStats FlowSolver::unsteady_residual(const Field5& q, const BdfCoefficien
   return stats;
 }
 
+bool FlowSolver::note_inner_residual(int k, InnerStats& st) {
+  // One reduction per inner iteration: the residual, the cell count and the breakdown flag of
+  // the evaluations since the last one (a bad cell keeps its last good primitives until then).
+  const CellIdx n = mesh_.n_owned;
+  double sums[3] = {0.0, static_cast<double>(n), bad_ ? 1.0 : 0.0};
+  for (CellIdx i = 0; i < n; ++i) {
+    const double r = res_.c[0][i] / geo_.volume[i];
+    sums[0] += r * r;
+  }
+  if (exchange_) exchange_->sum(sums);
+  throw_if_broken(sums[2] > 0.0);
+  const double rms = std::sqrt(sums[0] / sums[1]);
+  if (k == 0) st.residual_first = rms;
+  st.residual_last = rms;
+  st.iterations = k + 1;
+  return k > 0 && rms <= time_.tolerance * st.residual_first;
+}
+
+void FlowSolver::rk2_iterations(double dt, const BdfCoefficients& bdf, InnerStats& st) {
+  const CellIdx n = mesh_.n_owned;
+  const double alpha[2] = {time_.rk_alpha1, 1.0};
+  for (int k = 0; k < time_.max_inner; ++k) {
+    std::swap(q_stage_, q_);  // q^(0); stage 0 overwrites every owned cell of q_
+    for (int s = 0; s < 2; ++s) {
+      st.first_order_faces += unsteady_residual(s == 0 ? q_stage_ : q_, bdf, dt).first_order_faces;
+      if (s == 0) {
+        if (note_inner_residual(k, st)) {
+          std::swap(q_stage_, q_);  // back to the last iterate
+          return;
+        }
+        for (CellIdx i = 0; i < n; ++i) dtau_[i] = time_.cfl * geo_.volume[i] / spectral_[i];
+      }
+      for (int c = 0; c < 5; ++c) {
+        const auto& q0 = q_stage_.c[c];
+        const auto& r = res_.c[c];
+        auto& q = q_.c[c];
+        for (CellIdx i = 0; i < n; ++i) {
+          const double damp = 1.0 + alpha[s] * bdf.a0 * dtau_[i] / dt;
+          q[i] = q0[i] - alpha[s] * dtau_[i] / geo_.volume[i] * r[i] / damp;
+        }
+      }
+    }
+  }
+}
+
+void FlowSolver::lusgs_iterations(double dt, const BdfCoefficients& bdf, InnerStats& st) {
+  const CellIdx n = mesh_.n_owned;
+  const LusgsParams prm{.cfl = time_.cfl, .a0_over_dt = bdf.a0 / dt, .omega = time_.lusgs_omega, .gas = gas_};
+  Field5& dq = q_stage_;  // work storage: RK2's stage state is not needed here
+  for (int k = 0; k < time_.max_inner; ++k) {
+    st.first_order_faces += unsteady_residual(q_, bdf, dt).first_order_faces;  // prim_ is then q_'s
+    if (note_inner_residual(k, st)) return;
+    lusgs_update(mesh_, geo_, cell_faces_, prim_, spectral_, res_, prm, dq);
+    for (int c = 0; c < 5; ++c)
+      for (CellIdx i = 0; i < n; ++i) q_.c[c][i] += dq.c[c][i];
+  }
+}
+
 InnerStats FlowSolver::advance(double dt, const RigidPose& next) {
   return advance_zones(dt, std::span<const RigidPose>(&next, 1));
 }
@@ -263,46 +323,10 @@ InnerStats FlowSolver::advance_zones(double dt, std::span<const RigidPose> next)
   if (interfaces_) interfaces_->update(zone_poses_, geo_);
   if (scheme_.gradients != GradientScheme::green_gauss) update_lsq_matrices(mesh_, geo_, lsq_);
   InnerStats st;
-  const CellIdx n = mesh_.n_owned;
-  const double alpha[2] = {time_.rk_alpha1, 1.0};
-  bool converged = false;
-  for (int k = 0; k < time_.max_inner && !converged; ++k) {
-    std::swap(q_stage_, q_);  // q^(0); stage 0 overwrites every owned cell of q_
-    for (int s = 0; s < 2; ++s) {
-      const ResidualStats rs = unsteady_residual(s == 0 ? q_stage_ : q_, bdf, dt);
-      st.first_order_faces += rs.first_order_faces;
-      if (s == 0) {
-        // One reduction per inner iteration: the residual, the cell count and the breakdown flag
-        // of the stages since the last one (a bad cell keeps its last good primitives until then).
-        double sums[3] = {0.0, static_cast<double>(n), bad_ ? 1.0 : 0.0};
-        for (CellIdx i = 0; i < n; ++i) {
-          dtau_[i] = time_.cfl * geo_.volume[i] / spectral_[i];
-          const double r = res_.c[0][i] / geo_.volume[i];
-          sums[0] += r * r;
-        }
-        if (exchange_) exchange_->sum(sums);
-        throw_if_broken(sums[2] > 0.0);
-        const double rms = std::sqrt(sums[0] / sums[1]);
-        if (k == 0) st.residual_first = rms;
-        st.residual_last = rms;
-        st.iterations = k + 1;
-        converged = k > 0 && rms <= time_.tolerance * st.residual_first;
-        if (converged) {
-          std::swap(q_stage_, q_);  // back to the last iterate
-          break;
-        }
-      }
-      for (int c = 0; c < 5; ++c) {
-        const auto& q0 = q_stage_.c[c];
-        const auto& r = res_.c[c];
-        auto& q = q_.c[c];
-        for (CellIdx i = 0; i < n; ++i) {
-          const double damp = 1.0 + alpha[s] * bdf.a0 * dtau_[i] / dt;
-          q[i] = q0[i] - alpha[s] * dtau_[i] / geo_.volume[i] * r[i] / damp;
-        }
-      }
-    }
-  }
+  if (time_.inner == InnerScheme::lusgs)
+    lusgs_iterations(dt, bdf, st);
+  else
+    rk2_iterations(dt, bdf, st);
   update_primitives(q_);  // the new state must be valid too
   finish_exchange();
   check_breakdown();

@@ -5,9 +5,10 @@
 //
 // Unsteady residual (BDF, rigid cells so V is constant):
 //   R*(q) = V (a0 q - a1 q^n + a2 q^{n-1}) / dt + R(q) = 0,
-// solved in pseudo-time tau by two-stage Runge-Kutta with local steps and the physical-time
-// term treated point-implicitly (Melson, Sanetrik & Atkins 1993):
-//   q^(s) = q^(0) - alpha_s dtau / V R*(q^(s-1)) / (1 + alpha_s a0 dtau / dt).
+// solved in pseudo-time tau (DualTimeParams::inner) either by two-stage Runge-Kutta with local
+// steps and the physical-time term treated point-implicitly (Melson, Sanetrik & Atkins 1993):
+//   q^(s) = q^(0) - alpha_s dtau / V R*(q^(s-1)) / (1 + alpha_s a0 dtau / dt),
+// or by matrix-free LU-SGS (time/lusgs.hpp): one residual and two sweeps an iteration.
 #include "assembly/cell_sources.hpp"
 #include "assembly/gradient_limiter.hpp"
 #include "assembly/least_squares.hpp"
@@ -129,6 +130,12 @@ class FlowSolver {
   void check_zone_poses(std::span<const RigidPose> zone_poses) const;
   // zone_poses_ and pose_ from one pose for all zones or one per zone (checked).
   void assign_zone_poses(std::span<const RigidPose> poses);
+  // The inner iterations of one physical step (DualTimeParams::inner), from q_ to q_.
+  void rk2_iterations(double dt, const BdfCoefficients& bdf, InnerStats& st);
+  void lusgs_iterations(double dt, const BdfCoefficients& bdf, InnerStats& st);
+  // Records inner iteration k's residual (res_, collective, throws on a breakdown anywhere);
+  // true once it has dropped by the tolerance.
+  bool note_inner_residual(int k, InnerStats& st);
   // res_ = R*(q) for the current step; returns the stats of the residual assembly.
   ResidualStats unsteady_residual(const Field5& q, const BdfCoefficients& bdf, double dt);
 

@@ -44,6 +44,21 @@ TEST_F(Overrides, SetReplacesAValueAndCreatesMissingSections) {
   EXPECT_EQ(s.wind.velocity_m_s, (Vec3{1.0, 0.0, 0.0}));
 }
 
+TEST_F(Overrides, TheInnerSchemeIsAnEnumerationAndLusgsTakesItsOwnDefaultCfl) {
+  const Scenario rk = load_scenario(file);
+  EXPECT_EQ(rk.solver.euler.dual_time.inner, solver::InnerScheme::rk2);
+  EXPECT_EQ(rk.solver.euler.dual_time.cfl, solver::DualTimeParams{}.cfl);
+  const Scenario lu = load_scenario(file, {.sets = {"solver.euler.inner=lusgs"}});
+  EXPECT_EQ(lu.solver.euler.dual_time.inner, solver::InnerScheme::lusgs);
+  EXPECT_EQ(lu.solver.euler.dual_time.cfl, solver::DualTimeParams::lusgs_default_cfl);
+  EXPECT_EQ(load_scenario(file, {.sets = {"solver.euler.inner=lusgs", "solver.euler.cfl=200"}}).solver.euler.dual_time.cfl,
+            200.0);
+  const auto found = issues({.sets = {"solver.euler.inner=newton"}});
+  ASSERT_EQ(found.size(), 1u);
+  EXPECT_EQ(found[0].key, "solver.euler.inner");
+  EXPECT_NE(found[0].expected.find("lusgs"), std::string::npos) << found[0].expected;
+}
+
 TEST_F(Overrides, AnEmptyValueRemovesTheKey) {
   // The file's `time.steps: 10` gone, duration_s may take its place (the two exclude each other).
   const Scenario s = load_scenario(file, {.sets = {"time.steps=", "time.duration_s=0.006"}});

@@ -132,3 +132,38 @@ TEST(Partition, RanksGiveTheSerialFieldAndForcesTo1e12) {
   EXPECT_GT(f_scale, 1e-3);
   EXPECT_LE(f_diff, 1e-12 * f_scale);
 }
+
+// LU-SGS sweeps each rank's own cells (block Jacobi across ranks), so partitioned iterates are
+// not the serial ones; converged, both solve the same step equations and must agree to about
+// the tolerance.
+TEST(Partition, LusgsConvergedOnRanksGivesTheSerialField) {
+  const fs::Mesh& g = global_mesh();
+  fs::DualTimeParams lusgs{.inner = fs::InnerScheme::lusgs, .cfl = fs::DualTimeParams::lusgs_default_cfl,
+                           .max_inner = 2000, .tolerance = 1e-9};
+  const fs::BoundaryData bc{{1.0, 0.1, 0.0, 0.0, 1.0 / 1.4}};
+  auto three_steps = [&](fs::FlowSolver& s) {
+    s.set_pose(pose_at(0.0));
+    s.set_state(initial);
+    fs::InnerStats st;
+    for (int n = 0; n < 3; ++n) st = s.advance(dt, pose_at(dt * (n + 1)));
+    return st;
+  };
+  fs::RankMesh rm = fs::distribute_mesh(g, MPI_COMM_WORLD);
+  fs::FlowSolver par(rm.mesh, {}, lusgs, bc, rm.exchange.get());
+  const fs::InnerStats st_par = three_steps(par);
+  const std::vector<double> q_par = fs::gather_to_root(rm.mesh, par.conserved(), MPI_COMM_WORLD);
+  if (world_rank() != 0) return;
+  fs::FlowSolver ser(g, {}, lusgs, bc);
+  const fs::InnerStats st_ser = three_steps(ser);
+  double scale = 0.0, diff = 0.0;
+  for (fs::CellIdx c = 0; c < g.n_cells(); ++c)
+    for (int k = 0; k < 5; ++k) {
+      const double s = ser.conserved().c[k][c];
+      scale = std::max(scale, std::abs(s));
+      diff = std::max(diff, std::abs(q_par[5 * c + k] - s));
+    }
+  std::printf("ranks %d, LU-SGS to 1e-9: %d / %d iterations (ranks / serial), max |q_N - q_1| / max |q_1| = %.3e\n",
+              world_size(), st_par.iterations, st_ser.iterations, diff / scale);
+  ASSERT_LE(st_par.residual_last, 1e-9 * st_par.residual_first);
+  EXPECT_LE(diff / scale, 1e-8);
+}
