@@ -20,9 +20,9 @@ solver:
     mesh_preset: coarse                      # meshed (and cached) by the launcher; or mesh_file: FILE.msh
     reconstruction: limited                  # limited | unlimited | first_order
     gradients: least_squares                 # least_squares | green_gauss (the studies') | green_gauss_lsq_corrected
-    inner: rk2                               # rk2 | lusgs: inner solver (lusgs with max_inner 2, cfl 1000: half the wall time)
-    cfl: 2.5                                 # pseudo-time CFL of the inner iterations (lusgs: 1000)
-    max_inner: 4                             # inner iterations per step, at most
+    inner: lusgs                             # rk2 | lusgs: inner solver (LU-SGS x2 takes half rk2 x4's time, nearer converged)
+    cfl: 1000                                # pseudo-time CFL of the inner iterations (rk2: 2.5)
+    max_inner: 2                             # inner iterations per step, at most (rk2: 4)
     tolerance: 1e-2                          # inner residual drop that ends a step early
     output_every: 25                         # VTU/PVTU of the flow every K steps (flow/flow.pvd)
   actuator_disk:
