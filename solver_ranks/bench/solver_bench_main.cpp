@@ -125,13 +125,25 @@ Timing time_solver(fs::FlowSolver& s, const Options& o, std::uint64_t cells) {
   return t;
 }
 
+const fs::DualTimeParams time_params(const Options& o) { return {.cfl = 2.5, .max_inner = o.inner, .tolerance = 0.0}; }
+const fs::BoundaryData bc{{1.0, 0.3, 0.1, 0.0, 1.0 / 1.4}};
+
 // The inner solvers side by side: from the same state (after one converged step), the CPU time of
 // one physical step (BDF2) whose inner iterations stop at a residual drop of 1e-1, 1e-2, 1e-3.
 struct InnerRun {
   int iterations = 0;
   double drop = 0, cpu = 0;
 };
-InnerRun time_inner(const fs::Mesh& mesh, const fs::DualTimeParams& base, double dt, double target);
+// One step from `start`'s state with inner iterations that stop at a drop of `target`.
+InnerRun time_inner(const fs::Mesh& mesh, const fs::FlowSolver& start, fs::DualTimeParams p, double dt, double target) {
+  p.tolerance = target;
+  fs::FlowSolver timed(mesh, {}, p, bc);
+  timed.restore(std::span<const fs::RigidPose>(&start.pose(), 1), start.steps(), start.conserved(), start.previous(),
+                start.swept_volumes());
+  const double c0 = cpu_s();
+  const fs::InnerStats st = timed.advance(dt, {});
+  return {st.iterations, st.residual_last / st.residual_first, cpu_s() - c0};
+}
 
 std::string inner_json(const fs::Mesh& mesh, const Options& o) {
   std::ostringstream js;
@@ -142,8 +154,14 @@ std::string inner_json(const fs::Mesh& mesh, const Options& o) {
     p.lusgs_omega = o.lusgs_omega;
     const char* name = scheme == fs::InnerScheme::lusgs ? "lusgs" : "rk2";
     js << sep << "\"" << name << "\": {\"cfl\": " << p.cfl;
+    fs::DualTimeParams warm = p;
+    warm.tolerance = 1e-3;
+    fs::FlowSolver start(mesh, {}, warm, bc);
+    start.set_pose({});
+    start.set_state(initial);
+    (void)start.advance(o.dt, {});  // a converged first step, so the timed one is BDF2
     for (const double target : {1e-1, 1e-2, 1e-3}) {
-      const InnerRun r = time_inner(mesh, p, o.dt, target);
+      const InnerRun r = time_inner(mesh, start, p, o.dt, target);
       std::fprintf(stderr, "solver_bench: %s to a drop of %.0e: %d iterations, %.2f s, drop %.2e\n", name, target,
                    r.iterations, r.cpu, r.drop);
       char buf[200];
@@ -156,23 +174,6 @@ std::string inner_json(const fs::Mesh& mesh, const Options& o) {
   }
   js << ", \"dt\": " << o.dt << "}";
   return js.str();
-}
-
-const fs::DualTimeParams time_params(const Options& o) { return {.cfl = 2.5, .max_inner = o.inner, .tolerance = 0.0}; }
-const fs::BoundaryData bc{{1.0, 0.3, 0.1, 0.0, 1.0 / 1.4}};
-
-InnerRun time_inner(const fs::Mesh& mesh, const fs::DualTimeParams& base, double dt, double target) {
-  fs::DualTimeParams p = base;
-  p.tolerance = 1e-3;
-  fs::FlowSolver s(mesh, {}, p, bc);
-  s.set_pose({});
-  s.set_state(initial);
-  (void)s.advance(dt, {});
-  fs::FlowSolver timed(mesh, {}, [&] { p.tolerance = target; return p; }(), bc);
-  timed.restore(std::span<const fs::RigidPose>(&s.pose(), 1), s.steps(), s.conserved(), s.previous(), s.swept_volumes());
-  const double c0 = cpu_s();
-  const fs::InnerStats st = timed.advance(dt, {});
-  return {st.iterations, st.residual_last / st.residual_first, cpu_s() - c0};
 }
 
 // Under mpirun: prints "cells updates cpu_sum cpu_max wall rss_max_per_owned_cell" on rank 0.

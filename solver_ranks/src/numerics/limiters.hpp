@@ -41,9 +41,7 @@ constexpr double cell_limiter(double d_pos, double d_neg, double dmax, double dm
   const bool pos = d_pos > 0.0, neg = d_neg < 0.0;
   const double q_pos = dmax / (pos ? d_pos : 1.0), q_neg = dmin / (neg ? d_neg : 1.0);
   const double y_pos = pos ? q_pos : 1.5, y_neg = neg ? q_neg : 1.5;
-  const double y = y_pos < y_neg ? y_pos : y_neg;
-  const double psi = y - (4.0 / 27.0) * y * y * y;
-  return y < 1.5 ? psi : 1.0;
+  return smooth_limiter_psi(y_pos < y_neg ? y_pos : y_neg);
 }
 
 }  // namespace flightsim::solver

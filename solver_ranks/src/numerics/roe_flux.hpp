@@ -27,22 +27,6 @@ constexpr double harten_abs(double lambda, double delta) noexcept {
   return a >= delta ? a : 0.5 * (lambda * lambda + delta * delta) / delta;
 }
 
-// One side's physical flux per unit area and its total enthalpy, from the reciprocals the Roe
-// flux needs anyway (1/(gamma - 1), 1/rho: one division per side instead of three).
-struct SideFlux {
-  Conserved f;
-  double h;
-};
-inline SideFlux side_flux(const Primitive& q, const Vec3& n, double vn_grid, double gamma, double inv_gm1) noexcept {
-  const double kinetic = 0.5 * (q.u * q.u + q.v * q.v + q.w * q.w);
-  const double p_gm1 = q.p * inv_gm1;  // p / (gamma - 1)
-  const double un = q.u * n.x + q.v * n.y + q.w * n.z;
-  const double ur = un - vn_grid;
-  const double m = q.rho * ur;
-  return {{m, m * q.u + q.p * n.x, m * q.v + q.p * n.y, m * q.w + q.p * n.z, (p_gm1 + q.rho * kinetic) * ur + q.p * un},
-          gamma * p_gm1 / q.rho + kinetic};
-}
-
 [[nodiscard]] inline FaceFlux roe_flux(const Primitive& left, const Primitive& right, const FaceFrame& face,
                                        const RoeParams& prm) noexcept {
   const Vec3& n = face.n;

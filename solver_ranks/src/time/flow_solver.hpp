@@ -100,7 +100,8 @@ class FlowSolver {
   [[nodiscard]] Exchange* exchange() const noexcept { return exchange_; }
 
   // Unlimited least-squares gradients of the current state (owned cells), e.g. for the
-  // Q-criterion in output. Collective; no allocation.
+  // Q-criterion in output; held in the residual's work gradients, so valid until the next call
+  // that computes. Collective; no allocation.
   const GradientField& state_gradients();
 
   // Everything a restart needs besides the mesh and parameters: q^{n-1} (q^n is conserved()),
