@@ -16,6 +16,8 @@ packages=(
   libopencv-core-dev libopencv-imgproc-dev libopencv-imgcodecs-dev libopencv-videoio-dev
   # configuration, logging, CLI, compression, tests
   libyaml-cpp-dev libspdlog-dev libcli11-dev libzstd-dev zstd libgtest-dev libgmock-dev
+  # the Foxglove bridge: WebSocket (Boost.Beast) and JSON
+  libboost-dev nlohmann-json3-dev
   # tools the tests use: headless browser for the live page and the study reports, ffprobe for
   # videos, python for MCAP checks, VTK's readers (those ParaView uses) for the solver's VTU
   chromium ffmpeg python3 python3-vtk9 iproute2 openssl

@@ -331,6 +331,9 @@ struct FieldPlane {
 struct OutputConfig {
   bool record = true;               // MCAP recording of every topic
   bool video = true;
+  // The Foxglove WebSocket bridge (`recorder bridge`) on this local port, 0: none. The
+  // launcher's --foxglove [PORT] sets it.
+  int foxglove_port = 0;
   LogLevel log_level = LogLevel::info;
   // Flow sampled for the viewer (field_slice) every K steps, 0: never; on a body-axes lattice
   // of field_dims points from field_origin_m (the corner of lowest x, y, z) at field_spacing_m.

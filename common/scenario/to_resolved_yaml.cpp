@@ -290,6 +290,7 @@ std::string to_resolved_yaml(const Scenario& s) {
   out << YAML::Key << "output" << YAML::Value << YAML::BeginMap;
   boolean(out, "record", s.output.record);
   boolean(out, "video", s.output.video);
+  out << YAML::Key << "foxglove_port" << YAML::Value << s.output.foxglove_port;
   enumeration(out, "log_level", s.output.log_level);
   out << YAML::Key << "field_every" << YAML::Value << s.output.field_every;
   out << YAML::Key << "field_dims" << YAML::Value << YAML::Flow << YAML::BeginSeq << s.output.field_dims[0]

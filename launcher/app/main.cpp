@@ -30,6 +30,10 @@ int main(int argc, char** argv) {
   run_cmd->add_flag("--oversubscribe", run.oversubscribe, "allow more solver ranks than this machine has cores");
   run_cmd->add_option("--hosts", run.hosts, "a hosts file: the run's hosts, their addresses, and where the ranks and "
                       "services go (launcher/app/hosts_file.hpp)")->check(CLI::ExistingFile);
+  std::string foxglove_port;
+  CLI::Option* foxglove = run_cmd->add_option("--foxglove", foxglove_port, "serve the run to Foxglove (WebSocket bridge) on "
+                                              "this local port, 8765 if none is given (as output.foxglove_port)")
+                              ->expected(0, 1);
   int run_restarts = -1;
   run_cmd->add_option("--restarts", run_restarts, "after a process dies, go on by itself from the newest checkpoint, "
                                                   "up to N times (default: the scenario's run.restarts)")
@@ -68,6 +72,8 @@ int main(int argc, char** argv) {
     if (ranks != -1) run.ranks = ranks;
     if (domain >= 0) run.domain_id = domain;
     if (run_restarts >= 0) run.restarts = run_restarts;
+    // An override like any other, so the port is validated as the file's key is.
+    if (foxglove->count() > 0) run.load.sets.push_back("output.foxglove_port=" + (foxglove_port.empty() ? "8765" : foxglove_port));
     return run_command(run);
   }
   if (resume_cmd->parsed()) {

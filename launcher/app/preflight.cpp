@@ -1,7 +1,15 @@
 // SPDX-License-Identifier: MIT
 #include "preflight.hpp"
 
+#include <arpa/inet.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdint>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
 
 #include "shell_command.hpp"
@@ -33,6 +41,22 @@ std::string missing_identity(const std::filesystem::path& security, const std::v
     }
   }
   return {};
+}
+
+std::string port_in_use(int port) {
+  if (port <= 0) return {};
+  const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
+  if (fd < 0) return std::string("cannot make a socket: ") + std::strerror(errno);
+  const int on = 1;
+  ::setsockopt(fd, SOL_SOCKET, SO_REUSEADDR, &on, sizeof on);  // as the bridge will
+  sockaddr_in at{};
+  at.sin_family = AF_INET;
+  at.sin_port = htons(static_cast<std::uint16_t>(port));
+  at.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  const bool ok = ::bind(fd, reinterpret_cast<const sockaddr*>(&at), sizeof at) == 0 && ::listen(fd, 1) == 0;
+  const int err = errno;
+  ::close(fd);
+  return ok ? std::string() : "port " + std::to_string(port) + " on 127.0.0.1 is in use (" + std::strerror(err) + ")";
 }
 
 }  // namespace flightsim::launcher

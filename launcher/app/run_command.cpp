@@ -78,7 +78,7 @@ int run_command(const RunOptions& options) {
   }
   if (!s.bus.security.empty()) {  // every participant of the run, by the name it authenticates with
     std::vector<std::string> names{"flightsim", "dynamics_svc", "control_svc"};
-    if (s.output.record && !options.no_record) names.push_back("recorder");
+    if ((s.output.record && !options.no_record) || s.output.foxglove_port > 0) names.push_back("recorder");
     if (s.output.video) names.push_back("viewer_svc");
     for (int r = 0; r < s.solver.ranks; ++r) names.push_back("solver_rank_" + std::to_string(r));
     if (const std::string why = missing_identity(s.bus.security, names); !why.empty()) {
@@ -103,6 +103,10 @@ int run_command(const RunOptions& options) {
     check_run_folder_free(out);  // before meshing, which can take minutes
   } catch (const std::exception& e) {
     say(e.what());
+    return 2;
+  }
+  if (const std::string why = port_in_use(s.output.foxglove_port); !why.empty()) {
+    say("--foxglove / output.foxglove_port: " + why);
     return 2;
   }
   // The flow solver's mesh, before the run folder or any process exists: a mesh_preset becomes

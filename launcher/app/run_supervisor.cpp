@@ -163,6 +163,24 @@ ProcessSpec recorder_spec(const scenario::Scenario& s, const std::string& run_id
   return spec;
 }
 
+// The Foxglove WebSocket bridge of the run (issue 24): every topic of run/<run-id> and the
+// scene to Foxglove on output.foxglove_port, on the launcher's host. Under bus.security it
+// reads with the recorder's identity (what the recorder may read, it may).
+ProcessSpec bridge_spec(const scenario::Scenario& s, const std::string& run_id, const fs::path& out) {
+  char dt[32];
+  std::snprintf(dt, sizeof dt, "%.17g", s.time.dt_s);
+  ProcessSpec spec{"foxglove_bridge",
+                   {sibling_executable("recorder").string(), "--log-file", (out / "logs" / "foxglove_bridge.log").string(),
+                    "bridge", "--domain", std::to_string(s.bus.domain_id), "--partition", "run/" + run_id, "--port",
+                    std::to_string(s.output.foxglove_port), "--info", std::string("dt_s=") + dt, "--info",
+                    "steps=" + std::to_string(s.time.steps)},
+                   out / "logs" / "foxglove_bridge.out",
+                   {}};
+  if (!s.bus.security.empty()) spec.env.emplace_back("FLIGHTSIM_DDS_IDENTITY", "recorder");
+  spec.essential = false;
+  return spec;
+}
+
 // A viewer that died leaves flight.mp4 without its index (a killed MP4 does not play): the
 // recording has every sample it drew from, so the video is drawn again, whole, from it.
 // Returns an empty string or why it could not.
@@ -192,9 +210,10 @@ std::string rerender_video(const scenario::Scenario& s, const std::string& run_i
   return stop.requested() ? "interrupted" : "it took too long and was stopped";
 }
 
-// Starts the recorder and waits for its status "ready": from then on every writer the run
-// creates is discovered by it, and the lock-step topics (reliable, transient-local) hand it
-// whatever they wrote before it matched. Returns an empty string or why it failed.
+// Starts the recorder (or the Foxglove bridge, which subscribes as it does) and waits for its
+// status "ready": from then on every writer the run creates is discovered by it, and the
+// lock-step topics (reliable, transient-local) hand it whatever they wrote before it matched.
+// Returns an empty string or why it failed.
 std::string start_recorder(ProcessGroup& group, const ProcessSpec& spec, bus::Reader<msg::Status>& status,
                            double timeout_s, const StopSignals& stop) {
   try {
@@ -207,10 +226,10 @@ std::string start_recorder(ProcessGroup& group, const ProcessSpec& spec, bus::Re
     if (auto exited = group.wait_any(std::chrono::milliseconds(0))) return describe(*exited);
     if (stop.requested()) return "interrupted by signal " + std::to_string(stop.signal());
     if (auto st = status.pop(std::chrono::milliseconds(50))) {
-      if (st->who() == "recorder" && (st->state() == "ready" || st->state() == "recording")) return {};
+      if (st->who() == spec.name && (st->state() == "ready" || st->state() == "recording")) return {};
     }
   }
-  return "the recorder did not report ready within " + std::to_string(static_cast<int>(timeout_s)) + " s";
+  return "the " + spec.name + " did not report ready within " + std::to_string(static_cast<int>(timeout_s)) + " s";
 }
 
 class ProgressPrinter {
@@ -353,6 +372,8 @@ Attempt fly_attempt(Flight& f, std::int64_t resume_at, StopSignals& stop, RunSum
   ProcessGroup group(std::chrono::seconds(3), SIGUSR1);
   // The recorder starts first and stops last, with time to write what it holds.
   ProcessGroup recorder_group(std::chrono::seconds(30));
+  // The Foxglove bridge: started with the recorder, not essential (its end is reported).
+  ProcessGroup bridge_group(std::chrono::seconds(3));
   say("run " + f.run_id + ": " + std::to_string(s.solver.ranks) + " solver ranks, dynamics_svc, control_svc" +
       (s.output.video ? ", viewer_svc" : "") + (recording ? ", recorder" : "") + "; folder " + out.string() +
       (resume_at >= 0 ? "; from the checkpoint of step " + std::to_string(resume_at) : std::string{}));
@@ -365,6 +386,14 @@ Attempt fly_attempt(Flight& f, std::int64_t resume_at, StopSignals& stop, RunSum
   if (recording && a.failure.empty())
     a.failure = start_recorder(recorder_group, *recording, status, s.bus.startup_timeout_s, stop);
   if (!a.failure.empty()) a.failure = "recorder: " + a.failure, a.restartable = !stop.requested();
+  if (s.output.foxglove_port > 0 && a.failure.empty()) {
+    if (const std::string why = start_recorder(bridge_group, bridge_spec(s, f.run_id, out), status, s.bus.startup_timeout_s, stop);
+        !why.empty())
+      a.failure = "foxglove_bridge: " + why;
+    else
+      say("Foxglove: open a connection to ws://localhost:" + std::to_string(s.output.foxglove_port) + " (log " +
+          (out / "logs" / "foxglove_bridge.log").string() + ")");
+  }
   try {
     if (a.failure.empty()) {
       for (const auto& spec : specs) group.start(spec);
@@ -454,6 +483,11 @@ Attempt fly_attempt(Flight& f, std::int64_t resume_at, StopSignals& stop, RunSum
       a.failure = "the discovery server stopped during the run: " + describe(*exited);
       break;
     }
+    if (auto exited = bridge_group.wait_any(std::chrono::milliseconds(0))) {
+      summary.cpu_s[exited->name] += exited->cpu_s;
+      printer.end_line();
+      say("the Foxglove bridge stopped; the flight goes on without it: " + first_line(describe(*exited)));
+    }
     if (auto exited = recorder_group.wait_any(std::chrono::milliseconds(0))) {
       summary.cpu_s[exited->name] += exited->cpu_s;
       // Signalled with every process of the run, it recorded through the stop and closed the file.
@@ -518,6 +552,7 @@ Attempt fly_attempt(Flight& f, std::int64_t resume_at, StopSignals& stop, RunSum
   }
   a.step = a.failure.empty() && !stop.requested() ? s.time.steps : progress.step;
   if (a.stopped_at) a.step = *a.stopped_at;
+  for (const auto& e : bridge_group.stop_all()) summary.cpu_s[e.name] += e.cpu_s;
   // Everyone else has ended (their writers waited for acknowledgments): the recorder has
   // received everything; SIGTERM makes it write the rest and close the file.
   for (const auto& e : recorder_group.stop_all()) {

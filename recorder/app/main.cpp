@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // recorder: archives every topic of a run to MCAP, and reads recordings back (DESIGN §1).
-//   record, info, recover, play, export, and the benchmark with its load generator.
+//   record, info, recover, play, export, the Foxglove bridge (bridge: a live run; serve: a
+//   recording), and the benchmark with its load generator.
 // Exit status: 0 done, 1 a failure (damaged file, bus), 2 bad command line, 130 stopped.
 #include <unistd.h>
 
@@ -13,6 +14,7 @@
 #include <CLI/CLI.hpp>
 #include <spdlog/spdlog.h>
 
+#include "bridge_command.hpp"
 #include "bus/step_collector.hpp"
 #include "bus_player.hpp"
 #include "csv_export.hpp"
@@ -109,6 +111,28 @@ int main(int argc, char** argv) {
   export_cmd->add_option("--topic", topic, "topic, e.g. state or rt/flightsim/state")->required();
   export_cmd->add_flag("--csv", csv, "CSV (the only format so far)")->required();
 
+  // The Foxglove WebSocket bridge (issue 24).
+  recorder::BridgeCommandOptions bridge;
+  double max_queue_mb = 64.0;
+  auto add_ws_options = [&](CLI::App* cmd) {
+    cmd->add_option("--port", bridge.ws.port, "TCP port of the WebSocket server (0: any free one)")->check(CLI::Range(0, 65535));
+    cmd->add_option("--bind", bridge.ws.bind_address, "address to listen on (0.0.0.0: every interface)");
+    cmd->add_option("--max-queue-mb", max_queue_mb, "a client further behind than this is dropped")->check(CLI::PositiveNumber);
+  };
+  auto* bridge_cmd = app.add_subcommand("bridge", "serve a live run to Foxglove (WebSocket, foxglove.websocket.v1) until Ctrl-C / SIGTERM");
+  bridge_cmd->add_option("--domain", bridge.domain_id, "DDS domain id")->check(CLI::Range(0, 232));
+  bridge_cmd->add_option("--partition", bridge.partition, "DDS partition, e.g. run/<run-id>");
+  bridge_cmd->add_option("--topics", bridge.topics, "regex on topic names (default: all)");
+  std::vector<std::string> bridge_info;
+  bridge_cmd->add_option("--info", bridge_info, "KEY=VALUE for the server's metadata (the launcher's dt_s, steps)");
+  add_ws_options(bridge_cmd);
+  foxglove::PlaybackOptions playback;
+  auto* serve_cmd = app.add_subcommand("serve", "serve a recording to Foxglove, with play, pause, speed and seek");
+  serve_cmd->add_option("file", file, "MCAP file")->required()->check(CLI::ExistingFile);
+  serve_cmd->add_option("--speed", playback.speed, "factor on simulated time")->check(CLI::PositiveNumber);
+  serve_cmd->add_flag("--paused", playback.paused, "start paused (playback.paused = false plays)");
+  add_ws_options(serve_cmd);
+
   recorder::LoadOptions load;
   fs::path load_report;
   auto* loadgen = app.add_subcommand("loadgen", "publish a run's heaviest load (for the bench and the no-loss test)");
@@ -138,6 +162,17 @@ int main(int argc, char** argv) {
       if (!carry_from.empty()) rec.carry = recorder::CarryOver{carry_from, carry_before};
       return recorder::record_command(rec, duration_s);
     }
+    bridge.ws.max_queued_bytes = static_cast<std::size_t>(max_queue_mb * 1e6);
+    for (const std::string& kv : bridge_info) {
+      const std::size_t eq = kv.find('=');
+      if (eq == std::string::npos || eq == 0) {
+        spdlog::error("--info: expected KEY=VALUE, found '{}'", kv);
+        return 2;
+      }
+      bridge.info[kv.substr(0, eq)] = kv.substr(eq + 1);
+    }
+    if (bridge_cmd->parsed()) return recorder::bridge_command(bridge);
+    if (serve_cmd->parsed()) return recorder::serve_command(file, bridge.ws, playback);
     if (info->parsed()) {
       std::cout << mcap::render_info(mcap::info(file));
       return 0;

@@ -113,7 +113,8 @@ struct BusRecorder::Impl : dds::DomainParticipantListener {
 
   RecordOptions opt;
   std::regex topics;
-  mcap::McapWriter mcap;
+  std::shared_ptr<MessageSink> owned_sink;
+  MessageSink& mcap;  // the file or the given sink
   bus::Participant status_participant;  // loads the project's DDS profile; the app's status
   dds::DomainParticipant* participant = nullptr;
   dds::Subscriber* subscriber = nullptr;
@@ -150,13 +151,16 @@ struct BusRecorder::Impl : dds::DomainParticipantListener {
   explicit Impl(RecordOptions o)
       : opt(std::move(o)),
         topics(opt.topics),
-        mcap(opt.out, opt.mcap),
+        owned_sink(opt.sink ? opt.sink : std::make_shared<McapFileSink>(opt.out, opt.mcap)),
+        mcap(*owned_sink),
         status_participant({opt.domain_id,
                             opt.partition.rfind("run/", 0) == 0 ? opt.partition.substr(4) : "recorder-status",
-                            "recorder"}) {
+                            opt.process_name}) {
     if (!opt.provenance.empty()) mcap.write_metadata("recorder.provenance", opt.provenance);
     if (opt.carry) {
-      CarryReport r = carry_over(*opt.carry, mcap, [this](const std::string& type) { return schema_for(type); });
+      auto* file = dynamic_cast<McapFileSink*>(owned_sink.get());
+      if (file == nullptr) throw std::invalid_argument("recorder: a carry-over needs an MCAP file to write");
+      CarryReport r = carry_over(*opt.carry, file->writer(), [this](const std::string& type) { return schema_for(type); });
       spdlog::info("recorder: carried {} messages from {} (before step {}), left {} out{}", r.kept,
                    opt.carry->from.string(), opt.carry->before_step, r.dropped,
                    r.damage.empty() ? std::string{} : "; it was cut short: " + r.damage);
@@ -169,13 +173,13 @@ struct BusRecorder::Impl : dds::DomainParticipantListener {
     if (factory->get_participant_qos_from_profile("flightsim_participant", pqos) != ReturnCode_t::RETCODE_OK) {
       throw bus::BusError("DDS profile 'flightsim_participant' not loaded");
     }
-    pqos.name("recorder");
+    pqos.name(opt.process_name);
     // Under a discovery server a client learns only of the topics it has endpoints on; the
     // recorder subscribes to what it discovers, so it must hear of everything.
     auto& discovery = pqos.wire_protocol().builtin.discovery_config.discoveryProtocol;
     if (discovery == eprosima::fastrtps::rtps::DiscoveryProtocol_t::CLIENT)
       discovery = eprosima::fastrtps::rtps::DiscoveryProtocol_t::SUPER_CLIENT;
-    bus::apply_security(pqos, "recorder");
+    bus::apply_security(pqos, "recorder");  // the recorder's identity: the bridge reads what it may
     // The listener is attached at creation, so no writer can be announced before it listens.
     participant = factory->create_participant(opt.domain_id, pqos, this, dds::StatusMask::none());
     if (participant == nullptr) throw bus::BusError("recorder: could not join DDS domain " + std::to_string(opt.domain_id));

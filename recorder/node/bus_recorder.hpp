@@ -21,6 +21,7 @@
 
 #include "carry_over.hpp"
 #include "mcap/mcap_writer.hpp"
+#include "message_sink.hpp"
 
 namespace flightsim::bus {
 class Participant;
@@ -32,8 +33,10 @@ struct RecordOptions {
   int domain_id = 0;
   std::string partition;        // DDS partition to record ("" = the default partition); may use * and ?
   std::string topics = ".*";    // ECMAScript regex, whole topic name
-  std::filesystem::path out;
+  std::filesystem::path out;   // the MCAP file, unless `sink` is given
   mcap::WriterOptions mcap;
+  std::shared_ptr<MessageSink> sink;
+  std::string process_name = "recorder";  // who its status messages name  // instead of a file (the Foxglove bridge); no carry-over then
   mcap::StringMap provenance;   // written as Metadata "recorder.provenance" (scenario, run id ...)
   std::optional<CarryOver> carry;  // a resumed run: the old recording's messages before its step first
   // The run's checkpoint interval in steps (0: none): on the state of each step after a

@@ -9,6 +9,7 @@
 #include <fastdds/rtps/common/SerializedPayload.h>
 #include <spdlog/spdlog.h>
 
+#include "bus/cdr_decode.hpp"
 #include "bus/topics.hpp"
 #include "mcap/mcap_reader.hpp"
 #include "util/stop_flag.hpp"
@@ -17,19 +18,10 @@ namespace flightsim::viewer {
 namespace {
 
 template <class Msg>
-bool decode(std::span<const std::uint8_t> data, Msg& out) {
-  typename bus::Wire<Msg>::PubSub type;
-  eprosima::fastrtps::rtps::SerializedPayload_t payload(static_cast<std::uint32_t>(data.size()));
-  std::memcpy(payload.data, data.data(), data.size());
-  payload.length = static_cast<std::uint32_t>(data.size());
-  return type.deserialize(&payload, &out);
-}
-
-template <class Msg>
 std::function<bool(std::span<const std::uint8_t>)> handler(void (ViewerPipeline::*on)(const Msg&), ViewerPipeline& p) {
   return [on, &p](std::span<const std::uint8_t> data) {
     Msg m;
-    if (!decode(data, m)) return false;
+    if (!bus::decode_cdr(data, m)) return false;
     (p.*on)(m);
     return true;
   };

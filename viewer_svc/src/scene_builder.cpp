@@ -26,13 +26,6 @@ std::string format(const char* fmt, auto... args) {
   return text;
 }
 
-// Two unit vectors spanning the plane normal to `axis`.
-void plane_basis(const Vec3& axis, Vec3& a, Vec3& b) {
-  const Vec3 helper = std::abs(axis[0]) < 0.9 ? Vec3{1.0, 0.0, 0.0} : Vec3{0.0, 0.0, 1.0};
-  a = normalized_or_zero(cross(axis, helper));
-  b = cross(axis, a);
-}
-
 }  // namespace
 
 int rotor_of_part(const std::string& part, const std::vector<RotorGeometry>& rotors) {

@@ -45,4 +45,11 @@ inline Mat4 pose_matrix(const Vec3& position, const Quat& q) {
           static_cast<float>(position[0]), static_cast<float>(position[1]), static_cast<float>(position[2]), 1.0f};
 }
 
+// Two unit vectors spanning the plane normal to the unit `axis`.
+inline void plane_basis(const Vec3& axis, Vec3& a, Vec3& b) {
+  const Vec3 helper = std::abs(axis[0]) < 0.9 ? Vec3{1.0, 0.0, 0.0} : Vec3{0.0, 0.0, 1.0};
+  a = normalized_or_zero(cross(axis, helper));
+  b = cross(axis, a);
+}
+
 }  // namespace flightsim::viewer

@@ -259,7 +259,7 @@ void read_wind(const Field& field, WindConfig& wind) {
 
 OutputRefs read_output(const Field& field, OutputConfig& output) {
   const MapReader map(field, {"record", "video", "log_level", "field_every", "field_dims", "field_origin_m",
-                              "field_spacing_m", "field_planes"});
+                              "field_spacing_m", "field_planes", "foxglove_port"});
   if (const auto f = map.get("field_planes")) {
     if (!f->node.IsSequence()) {
       f->report("a sequence of {normal: x | y | z, offset_m, dims: [n1, n2]}", describe(f->node));
@@ -310,6 +310,7 @@ OutputRefs read_output(const Field& field, OutputConfig& output) {
   }
   (void)map.boolean("record", output.record);
   (void)map.boolean("video", output.video);
+  (void)map.integer("foxglove_port", output.foxglove_port, 0, 65535);
   (void)map.enumeration("log_level", output.log_level);
   return given;
 }

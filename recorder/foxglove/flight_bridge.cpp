@@ -1,0 +1,165 @@
+// SPDX-License-Identifier: MIT
+#include "flight_bridge.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <spdlog/spdlog.h>
+
+#include "bus/cdr_decode.hpp"
+#include "bus/cdr_step.hpp"
+#include "scene_json.hpp"
+#include "viewer_svc/node/msg_convert.hpp"
+
+namespace flightsim::foxglove {
+
+namespace {
+
+std::uint64_t to_ns(double seconds) { return seconds > 0.0 ? static_cast<std::uint64_t>(std::llround(seconds * 1e9)) : 0; }
+
+viewer::ViewerConfig bridge_view() {
+  viewer::ViewerConfig c;
+  c.hud = false;  // the HUD and charts are the video's; Foxglove has its own panels
+  return c;
+}
+
+// Without a field stream, the scene follows the state at about 10 Hz of simulated time.
+constexpr double scene_interval_s = 0.1;
+
+}  // namespace
+
+FlightBridge::FlightBridge(FoxgloveServer& server, double dt_s) : server_(server), dt_s_(dt_s), builder_(bridge_view()) {
+  scene_channel_ = server_.add_channel({scene_topic, "json", scene_update_schema_name, scene_update_json_schema(), "jsonschema"},
+                                       /*latched=*/true);
+  transforms_channel_ = server_.add_channel(
+      {transforms_topic, "json", frame_transforms_schema_name, frame_transforms_json_schema(), "jsonschema"}, true);
+}
+
+std::uint32_t FlightBridge::add_topic(const std::string& dds_type_name, const ChannelSpec& channel) {
+  Topic t;
+  const std::string prefix = "flightsim::msg::dds_::";
+  if (dds_type_name == prefix + "RunInfo_") t.kind = Kind::run_info;
+  else if (dds_type_name == prefix + "SurfaceMesh_") t.kind = Kind::surface_mesh;
+  else if (dds_type_name == prefix + "State_") t.kind = Kind::state;
+  else if (dds_type_name == prefix + "RotorCmd_") t.kind = Kind::rotor_cmd;
+  else if (dds_type_name == prefix + "FieldSlice_") t.kind = Kind::field_slice;
+  t.stepped = bus::has_step_field(dds_type_name);
+  // The once-only messages reach clients that subscribe later.
+  t.channel = server_.add_channel(channel, t.kind == Kind::run_info || t.kind == Kind::surface_mesh);
+  topics_.push_back(t);
+  return static_cast<std::uint32_t>(topics_.size() - 1);
+}
+
+std::uint64_t FlightBridge::stamp(const Topic& t, std::span<const std::uint8_t> cdr) const {
+  if (t.stepped && dt_s_ > 0.0) {
+    const std::int64_t step = bus::step_of(cdr);
+    if (step >= 0 && step < (std::int64_t{1} << 40)) return to_ns(static_cast<double>(step) * dt_s_);
+  }
+  return now_ns_;
+}
+
+void FlightBridge::on_message(std::uint32_t topic, std::span<const std::uint8_t> cdr) {
+  if (topic >= topics_.size()) return;
+  const Topic& t = topics_[topic];
+  ++stats_.messages;
+  if (t.kind == Kind::state) {
+    msg::State s;
+    if (bus::decode_cdr(cdr, s)) {
+      now_ns_ = to_ns(s.time_s());
+      server_.publish(t.channel, now_ns_, cdr);
+      const viewer::BodySample body = viewer::from_msg(s);
+      history_.add(body);
+      const std::string tf = frame_transforms_json(body, now_ns_);
+      server_.publish(transforms_channel_, now_ns_, {reinterpret_cast<const std::uint8_t*>(tf.data()), tf.size()});
+      server_.broadcast_time(now_ns_);
+      // A field waiting for this state, or (no field stream) the scene at its interval.
+      if (auto it = waiting_fields_.find(s.step()); it != waiting_fields_.end()) {
+        publish_scene(s.step(), &it->second);
+        waiting_fields_.erase(waiting_fields_.begin(), std::next(it));
+      } else if (!field_stream_) {
+        const std::int64_t every = dt_s_ > 0.0 ? std::max<std::int64_t>(1, std::llround(scene_interval_s / dt_s_)) : 5;
+        if (last_scene_step_ < 0 || s.step() - last_scene_step_ >= every) publish_scene(s.step(), nullptr);
+      }
+      return;
+    }
+    ++stats_.undecodable;
+  }
+  server_.publish(t.channel, stamp(t, cdr), cdr);
+  take(t.kind, cdr);
+}
+
+void FlightBridge::take(Kind kind, std::span<const std::uint8_t> cdr) {
+  bool ok = true;
+  switch (kind) {
+    case Kind::run_info: {
+      msg::RunInfo info;
+      if ((ok = bus::decode_cdr(cdr, info))) {
+        dt_s_ = info.dt_s();
+        rotors_ = viewer::rotors_from_msg(info);
+        run_info_ = std::move(info);
+      }
+      break;
+    }
+    case Kind::surface_mesh: {
+      msg::SurfaceMesh m;
+      if ((ok = bus::decode_cdr(cdr, m))) surface_ = viewer::from_msg(m);
+      break;
+    }
+    case Kind::rotor_cmd: {
+      msg::RotorCmd c;
+      if ((ok = bus::decode_cdr(cdr, c))) history_.add(viewer::from_msg(c), rotors_);
+      break;
+    }
+    case Kind::field_slice: {
+      msg::FieldSlice f;
+      if (!(ok = bus::decode_cdr(cdr, f))) break;
+      field_stream_ = true;
+      try {
+        if (std::optional<viewer::CompleteField> field = assembler_.add(f)) {
+          assembler_.drop_before(field->step);
+          const std::int64_t step = field->step;
+          if (history_.body_at(step) != nullptr) publish_scene(step, &*field);
+          else waiting_fields_.emplace(step, std::move(*field));
+        }
+      } catch (const std::invalid_argument& e) {
+        spdlog::warn("foxglove bridge: field slice refused: {}", e.what());
+      }
+      break;
+    }
+    default:
+      break;
+  }
+  if (!ok) ++stats_.undecodable;
+}
+
+void FlightBridge::publish_scene(std::int64_t step, const viewer::CompleteField* field) {
+  const viewer::BodySample* body = history_.body_at(step);
+  if (body == nullptr) return;
+  viewer::SceneInputs in;
+  in.step = step;
+  in.lattice = field != nullptr ? &field->lattice : nullptr;
+  in.planes = field != nullptr ? &field->planes : nullptr;
+  in.history = &history_;
+  in.rotors = &rotors_;
+  in.surface = surface_ ? &*surface_ : nullptr;
+  if (run_info_ && run_info_->reference_length_m() > 0.0) in.aircraft_size_m = run_info_->reference_length_m();
+  const viewer::SceneFrame frame = builder_.build(in);
+  RotorDiscs discs{&rotors_, history_.rotors_at(step), 0.0};
+  std::vector<std::string> ids;
+  const std::uint64_t ns = to_ns(body->time_s);
+  const std::string json = scene_update_json(frame, discs, ns, entities_, ids);
+  entities_ = std::move(ids);
+  server_.publish(scene_channel_, ns, {reinterpret_cast<const std::uint8_t*>(json.data()), json.size()});
+  last_scene_step_ = step;
+  ++stats_.scenes;
+  stats_.scene_bytes += json.size();
+}
+
+void FlightBridge::restart() {
+  history_ = viewer::FlightHistory(60.0);
+  assembler_ = viewer::FieldAssembler();
+  waiting_fields_.clear();
+  last_scene_step_ = -1;
+}
+
+}  // namespace flightsim::foxglove
