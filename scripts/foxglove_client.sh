@@ -5,12 +5,14 @@
 #   scripts/foxglove_client.sh --url ws://127.0.0.1:8765 [--expect-steps N] ...   (foxglove_check.mjs)
 #   scripts/foxglove_client.sh --bench --url ws://127.0.0.1:8765 --clients 4 --seconds 10
 #   scripts/foxglove_client.sh --fixture [--port 8765] [--steps 500] ...         (a stand-in server)
+#   scripts/foxglove_client.sh --misbehave --url ws://127.0.0.1:8765             (protocol breakers)
 set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
 src="$here/../tests/recorder/foxglove"
 tool=foxglove_check.mjs
 case "${1:-}" in
   --bench) tool=bench.mjs; shift ;;
+  --misbehave) tool=misbehave.mjs; shift ;;
   --fixture) tool=fixture_server.mjs; shift; set -- --idl-dir "$(cd "$here/../idl" && pwd)" "$@" ;;
 esac
 if ! command -v node >/dev/null || ! command -v npm >/dev/null; then
@@ -22,6 +24,9 @@ fi
 packages="@foxglove/ws-protocol@0.8.0 ws@8.18.0 @foxglove/omgidl-parser@1.1.0 @foxglove/omgidl-serialization@1.0.3"
 cache="${XDG_CACHE_HOME:-$HOME/.cache}/flightsim/foxglove-client"
 mkdir -p "$cache"
+# Several clients start at once in the tests: one installs, the others wait for it.
+exec 9>"$cache/.lock"
+flock 9
 if [ "$(cat "$cache/.installed" 2>/dev/null)" != "$packages" ]; then
   # shellcheck disable=SC2086
   if ! (cd "$cache" && { [ -f package.json ] || npm init -y >/dev/null; } &&
@@ -32,5 +37,6 @@ if [ "$(cat "$cache/.installed" 2>/dev/null)" != "$packages" ]; then
   fi
   echo "$packages" >"$cache/.installed"
 fi
-cp "$src/foxglove_check.mjs" "$src/bench.mjs" "$src/fixture_server.mjs" "$cache/"
+cp "$src/foxglove_check.mjs" "$src/bench.mjs" "$src/fixture_server.mjs" "$src/misbehave.mjs" "$cache/"
+flock -u 9
 exec node "$cache/$tool" "$@"

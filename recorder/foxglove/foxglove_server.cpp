@@ -89,6 +89,14 @@ bool FoxgloveServer::has_subscribers(std::uint32_t channel) const {
   return false;
 }
 
+bool FoxgloveServer::has_any_subscription() const {
+  const std::lock_guard lock(mutex_);
+  for (const auto& [client, c] : clients_) {
+    if (!c.subscription_of.empty()) return true;
+  }
+  return false;
+}
+
 FoxgloveStats FoxgloveServer::stats() const {
   FoxgloveStats s;
   s.ws = ws_.stats();

@@ -54,6 +54,7 @@ class FoxgloveServer final : private WsHandler {
   void update_parameter(const std::string& name, const nlohmann::json& value);  // tells subscribers
 
   [[nodiscard]] bool has_subscribers(std::uint32_t channel) const;
+  [[nodiscard]] bool has_any_subscription() const;
   [[nodiscard]] FoxgloveStats stats() const;
 
  private:

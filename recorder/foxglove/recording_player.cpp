@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <map>
 #include <set>
+#include <thread>
 
 #include <spdlog/spdlog.h>
 
@@ -95,6 +96,7 @@ void RecordingPlayer::run(const std::function<bool()>& stop) {
   Clock::time_point anchor_wall;
   double anchor_speed = speed_;
   bool ended = false;
+  while (!stop() && !server_.has_any_subscription()) std::this_thread::sleep_for(std::chrono::milliseconds(20));
   while (!stop()) {
     std::unique_lock lock(mutex_);
     if (seek_s_) {

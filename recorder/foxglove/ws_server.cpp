@@ -97,7 +97,7 @@ struct WsServer::Impl : std::enable_shared_from_this<WsServer::Impl> {
     http::request<http::string_body> request;
     std::deque<Outgoing> queue;
     std::size_t queued_bytes = 0;
-    bool writing = false, open = false, closed = false;
+    bool writing = false, open = false, closed = false, closing = false;
 
     Session(Impl& s, ClientId i, tcp::socket socket) : server(s), id(i), ws(std::move(socket)) {}
 
@@ -161,7 +161,7 @@ struct WsServer::Impl : std::enable_shared_from_this<WsServer::Impl> {
       if (ec == websocket::error::message_too_big) {
         ++server.oversized;
         spdlog::warn("foxglove bridge: client {} sent a message over {} bytes; closed", id, server.opt.max_message_bytes);
-        return abort();
+        return close_with(websocket::close_code::too_big, "message over " + std::to_string(server.opt.max_message_bytes) + " bytes");
       }
       if (ec) return finish();
       const auto data = buffer.cdata();
@@ -170,11 +170,11 @@ struct WsServer::Impl : std::enable_shared_from_this<WsServer::Impl> {
       } else {
         server.handler.on_binary(id, std::span(static_cast<const std::uint8_t*>(data.data()), data.size()));
       }
-      if (!closed) read();
+      if (!closed && !closing) read();
     }
 
     void enqueue(Outgoing m) {
-      if (!open || closed) return;
+      if (!open || closed || closing) return;
       const auto now = Clock::now();
       if (queued_bytes + m.size() > server.opt.max_queued_bytes ||
           (!queue.empty() && now - queue.front().queued_at > server.opt.max_lag)) {
@@ -209,6 +209,15 @@ struct WsServer::Impl : std::enable_shared_from_this<WsServer::Impl> {
       queued_bytes -= queue.front().size();
       queue.pop_front();
       write_next();
+    }
+
+    // The closing handshake with a reason (a client that breaks the protocol but reads);
+    // the connection ends when it is done or fails, or within the stream's idle timeout.
+    void close_with(websocket::close_code code, const std::string& why) {
+      if (closed || closing) return;
+      closing = true;
+      ws.async_close(websocket::close_reason(code, why.substr(0, 120)),
+                     [self = shared_from_this()](beast::error_code) { self->abort(); });
     }
 
     // Closes the connection without the closing handshake (the client is not reading).
@@ -276,7 +285,7 @@ void WsServer::close_client(ClientId client, std::string why) {
   impl_->on_session(client, [impl = impl_.get(), client, why = std::move(why)](Impl::Session& s) {
     ++impl->closed_by_server;
     spdlog::warn("foxglove bridge: client {} closed: {}", client, why);
-    s.abort();
+    s.close_with(websocket::close_code::policy_error, why);
   });
 }
 

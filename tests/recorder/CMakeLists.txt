@@ -47,3 +47,13 @@ if(Python3_Interpreter_FOUND)
                    --file "${PROJECT_SOURCE_DIR}/tests/replay/fixture/loop_50.mcap")
   set_tests_properties(mcap_independent_check_recording PROPERTIES LABELS unit SKIP_RETURN_CODE 77 TIMEOUT 60)
 endif()
+
+# The Foxglove bridge (issue 24): the protocol and scene as data, then the real processes with
+# Foxglove's own client from npm (scripts/foxglove_client.sh installs it into a cache folder).
+if(TARGET flightsim_foxglove)
+  flightsim_add_gtest(test_foxglove_protocol SOURCES foxglove/test_foxglove_protocol.cpp LIBS flightsim::foxglove)
+  add_test(NAME foxglove_bridge_with_foxglove_client
+           COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/foxglove/bridge_with_foxglove_client.sh" "${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
+                   "${PROJECT_SOURCE_DIR}" "${CMAKE_CURRENT_BINARY_DIR}/foxglove_bridge")
+  set_tests_properties(foxglove_bridge_with_foxglove_client PROPERTIES LABELS integration RUN_SERIAL TRUE TIMEOUT 600)
+endif()
