@@ -37,6 +37,6 @@ if [ "$(cat "$cache/.installed" 2>/dev/null)" != "$packages" ]; then
   fi
   echo "$packages" >"$cache/.installed"
 fi
-cp "$src/foxglove_check.mjs" "$src/bench.mjs" "$src/fixture_server.mjs" "$src/misbehave.mjs" "$cache/"
+cp "$src"/*.mjs "$cache/"
 flock -u 9
 exec node "$cache/$tool" "$@"

@@ -160,7 +160,15 @@ int bench_flight(bool quick) {
   return 0;
 }
 
-constexpr std::array<Bench, 7> benches{{
+// The Foxglove bridge's: a script, since its clients are Foxglove's own (npm).
+int bench_foxglove(bool quick) {
+  const std::string command = (fs::path(FLIGHTSIM_SOURCE_DIR) / "scripts" / "bench_foxglove.sh").string() + " " +
+                              sibling_executable("flightsim").parent_path().string() + (quick ? " --quick" : "");
+  const int status = std::system(command.c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 1;
+}
+
+constexpr std::array<Bench, 8> benches{{
     {"loop", "lock-step loop through DDS with the solver fixture (2 ranks)", bench_loop, nullptr, nullptr},
     {"solver", "flow solver cell-stage updates per second per core, 1 and 2 ranks (issue 3)", nullptr, "solver_bench", nullptr},
     {"interface", "sliding-interface share of a step, octorotor coarse, 8 turning zones (issue 4)", nullptr, "interface_bench", nullptr},
@@ -168,6 +176,7 @@ constexpr std::array<Bench, 7> benches{{
     {"flight", "wall time per simulated second, octorotor hover on actuator disks (issue 5)", bench_flight, nullptr, nullptr},
     {"recorder", "recorder write rate without loss on loopback (issue 7)", nullptr, "recorder", "bench"},
     {"viewer", "ms per frame at 1280x720, 128x96x128 lattice (issue 8)", nullptr, "bench_viewer", nullptr},
+    {"foxglove", "Foxglove bridge: messages and MB/s to 1 and 4 clients, a flight's slowdown (issue 24)", bench_foxglove, nullptr, nullptr},
 }};
 }  // namespace
 

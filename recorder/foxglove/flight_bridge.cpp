@@ -33,6 +33,8 @@ FlightBridge::FlightBridge(FoxgloveServer& server, double dt_s) : server_(server
                                        /*latched=*/true);
   transforms_channel_ = server_.add_channel(
       {transforms_topic, "json", frame_transforms_schema_name, frame_transforms_json_schema(), "jsonschema"}, true);
+  aircraft_channel_ = server_.add_channel({aircraft_topic, "json", scene_update_schema_name, scene_update_json_schema(), "jsonschema"},
+                                          true);
 }
 
 std::uint32_t FlightBridge::add_topic(const std::string& dds_type_name, const ChannelSpec& channel) {
@@ -69,8 +71,11 @@ void FlightBridge::on_message(std::uint32_t topic, std::span<const std::uint8_t>
       server_.publish(t.channel, now_ns_, cdr);
       const viewer::BodySample body = viewer::from_msg(s);
       history_.add(body);
-      const std::string tf = frame_transforms_json(body, now_ns_);
-      server_.publish(transforms_channel_, now_ns_, {reinterpret_cast<const std::uint8_t*>(tf.data()), tf.size()});
+      // JSON only for someone: a bridge nobody watches costs the flight little.
+      if (server_.has_subscribers(transforms_channel_)) {
+        const std::string tf = frame_transforms_json(body, now_ns_);
+        server_.publish(transforms_channel_, now_ns_, {reinterpret_cast<const std::uint8_t*>(tf.data()), tf.size()});
+      }
       server_.broadcast_time(now_ns_);
       // A field waiting for this state, or (no field stream) the scene at its interval.
       if (auto it = waiting_fields_.find(s.step()); it != waiting_fields_.end()) {
@@ -102,7 +107,12 @@ void FlightBridge::take(Kind kind, std::span<const std::uint8_t> cdr) {
     }
     case Kind::surface_mesh: {
       msg::SurfaceMesh m;
-      if ((ok = bus::decode_cdr(cdr, m))) surface_ = viewer::from_msg(m);
+      if ((ok = bus::decode_cdr(cdr, m))) {
+        surface_ = viewer::from_msg(m);
+        aircraft_sent_ = false;
+        aircraft_turns_ = std::any_of(surface_->parts.begin(), surface_->parts.end(),
+                                      [&](const std::string& p) { return viewer::rotor_of_part(p, rotors_) >= 0; });
+      }
       break;
     }
     case Kind::rotor_cmd: {
@@ -135,6 +145,10 @@ void FlightBridge::take(Kind kind, std::span<const std::uint8_t> cdr) {
 void FlightBridge::publish_scene(std::int64_t step, const viewer::CompleteField* field) {
   const viewer::BodySample* body = history_.body_at(step);
   if (body == nullptr) return;
+  last_scene_step_ = step;
+  const bool want_scene = server_.has_subscribers(scene_channel_);
+  const bool want_aircraft = server_.has_subscribers(aircraft_channel_) && (!aircraft_sent_ || aircraft_turns_);
+  if (!want_scene && !want_aircraft) return;  // the isosurfaces are the bridge's dearest work
   viewer::SceneInputs in;
   in.step = step;
   in.lattice = field != nullptr ? &field->lattice : nullptr;
@@ -144,18 +158,35 @@ void FlightBridge::publish_scene(std::int64_t step, const viewer::CompleteField*
   in.surface = surface_ ? &*surface_ : nullptr;
   if (run_info_ && run_info_->reference_length_m() > 0.0) in.aircraft_size_m = run_info_->reference_length_m();
   const viewer::SceneFrame frame = builder_.build(in);
-  RotorDiscs discs{&rotors_, history_.rotors_at(step), 0.0};
-  std::vector<std::string> ids;
+  // The contour plane and its vectors are the video's view of the flow; Foxglove gets the
+  // isosurfaces (in 3-D, from any side).
+  SceneSelection scene{{}, {}, RotorDiscs{&rotors_, history_.rotors_at(step), 0.0}};
+  SceneSelection aircraft;
+  for (const viewer::DrawMesh& m : frame.meshes) {
+    if (m.name == "aircraft") aircraft.meshes.push_back(&m);
+    else if (m.name != "plane") scene.meshes.push_back(&m);
+  }
+  for (const viewer::LineSet& l : frame.lines) {
+    if (l.name != "vectors") scene.lines.push_back(&l);
+  }
   const std::uint64_t ns = to_ns(body->time_s);
-  const std::string json = scene_update_json(frame, discs, ns, entities_, ids);
-  entities_ = std::move(ids);
-  server_.publish(scene_channel_, ns, {reinterpret_cast<const std::uint8_t*>(json.data()), json.size()});
-  last_scene_step_ = step;
+  auto send = [&](std::uint32_t channel, const SceneSelection& what, std::vector<std::string>& previous) {
+    std::vector<std::string> ids;
+    const std::string json = scene_update_json(what, ns, previous, ids);
+    previous = std::move(ids);
+    server_.publish(channel, ns, {reinterpret_cast<const std::uint8_t*>(json.data()), json.size()});
+    stats_.scene_bytes += json.size();
+  };
+  if (want_aircraft && !aircraft.meshes.empty()) {
+    send(aircraft_channel_, aircraft, aircraft_entities_);
+    aircraft_sent_ = true;
+  }
+  if (want_scene) send(scene_channel_, scene, entities_);
   ++stats_.scenes;
-  stats_.scene_bytes += json.size();
 }
 
 void FlightBridge::restart() {
+  aircraft_sent_ = false;
   history_ = viewer::FlightHistory(60.0);
   assembler_ = viewer::FieldAssembler();
   waiting_fields_.clear();

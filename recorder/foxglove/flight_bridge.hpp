@@ -3,9 +3,10 @@
 // channel with its OMG IDL schema and the CDR bytes as they came, stamped with simulated
 // time (a state: its time_s; another lock-step sample: its step times dt; the rest: the
 // newest state's time); a Time message after each state; and, made from the same messages
-// with the viewer's scene builder, the scene (foxglove.SceneUpdate: the aircraft surface with
-// its rotors turned, each rotor's disc coloured by its speed, the flow's isosurfaces) and the
-// body pose (foxglove.FrameTransforms). One thread calls it.
+// with the viewer's scene builder, the scene (foxglove.SceneUpdate: each rotor's disc coloured
+// by its speed, its blades, the flow's isosurfaces, the ground grid), the aircraft surface on a
+// channel of its own (sent once, or with each scene when it has turning rotor parts: it is
+// most of the bytes) and the body pose (foxglove.FrameTransforms). One thread calls it.
 #pragma once
 
 #include <cstdint>
@@ -25,6 +26,7 @@ namespace flightsim::foxglove {
 
 inline constexpr const char* scene_topic = "flightsim/scene";
 inline constexpr const char* transforms_topic = "flightsim/tf";
+inline constexpr const char* aircraft_topic = "flightsim/aircraft";
 
 struct BridgeStats {
   std::uint64_t messages = 0;
@@ -62,7 +64,7 @@ class FlightBridge {
 
   FoxgloveServer& server_;
   std::vector<Topic> topics_;
-  std::uint32_t scene_channel_ = 0, transforms_channel_ = 0;
+  std::uint32_t scene_channel_ = 0, transforms_channel_ = 0, aircraft_channel_ = 0;
   std::uint64_t now_ns_ = 0;
   double dt_s_ = 0.0;
 
@@ -75,7 +77,9 @@ class FlightBridge {
   bool field_stream_ = false;
   std::int64_t last_scene_step_ = -1;
   viewer::SceneBuilder builder_;
-  std::vector<std::string> entities_;
+  std::vector<std::string> entities_, aircraft_entities_;
+  bool aircraft_sent_ = false;
+  bool aircraft_turns_ = false;  // the surface has rotor parts, turned every frame
   BridgeStats stats_;
 };
 

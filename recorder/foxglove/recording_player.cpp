@@ -96,7 +96,9 @@ void RecordingPlayer::run(const std::function<bool()>& stop) {
   Clock::time_point anchor_wall;
   double anchor_speed = speed_;
   bool ended = false;
+  // From the first subscription, and a moment more: a client subscribes channel by channel.
   while (!stop() && !server_.has_any_subscription()) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
   while (!stop()) {
     std::unique_lock lock(mutex_);
     if (seek_s_) {

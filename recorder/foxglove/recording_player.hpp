@@ -51,7 +51,7 @@ class RecordingPlayer {
   // Advertises the recording's channels and declares the playback parameters on `server`.
   RecordingPlayer(Recording recording, FoxgloveServer& server, PlaybackOptions options);
 
-  // Plays until `stop()` is true (checked at least every 50 ms), from the moment the first
+  // Plays until `stop()` is true (checked at least every 50 ms), from 0.3 s after the first
   // client subscribes to something (so that it sees the flight from its start).
   void run(const std::function<bool()>& stop);
 

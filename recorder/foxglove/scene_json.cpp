@@ -79,6 +79,14 @@ void entity_head(Json& j, const std::string& id, const char* frame, std::uint64_
         "\"spheres\":[],\"cylinders\":[],\"texts\":[],\"models\":[],");
 }
 
+// Whether every vertex has the first one's colour (then `color` alone says it).
+bool uniform(const std::vector<float>& colours) {
+  for (std::size_t i = 3; i + 2 < colours.size(); i += 3) {
+    if (colours[i] != colours[0] || colours[i + 1] != colours[1] || colours[i + 2] != colours[2]) return false;
+  }
+  return true;
+}
+
 void triangles(Json& j, const std::vector<float>& positions, const std::vector<float>& colours,
                const std::vector<std::uint32_t>& indices, float alpha) {
   j.raw("{");
@@ -89,13 +97,19 @@ void triangles(Json& j, const std::vector<float>& positions, const std::vector<f
     if (v > 0) j.raw(",");
     j.vec(positions[3 * v], positions[3 * v + 1], positions[3 * v + 2]);
   }
-  j.raw("],\"color\":{\"r\":0.8,\"g\":0.8,\"b\":0.8,\"a\":1},\"colors\":[");
-  for (std::size_t v = 0; v < n && 3 * v + 2 < colours.size(); ++v) {
+  j.raw("],\"color\":");
+  const bool one_colour = colours.size() < 3 || uniform(colours);
+  if (colours.size() >= 3) j.colour(colours[0], colours[1], colours[2], alpha);
+  else j.colour(0.8f, 0.8f, 0.8f, alpha);
+  j.raw(",\"colors\":[");
+  for (std::size_t v = 0; !one_colour && v < n && 3 * v + 2 < colours.size(); ++v) {
     if (v > 0) j.raw(",");
     j.colour(colours[3 * v], colours[3 * v + 1], colours[3 * v + 2], alpha);
   }
   j.raw("],\"indices\":[");
-  for (std::size_t i = 0; i < indices.size(); ++i) {
+  bool in_order = indices.size() == n;
+  for (std::size_t i = 0; in_order && i < indices.size(); ++i) in_order = indices[i] == i;
+  for (std::size_t i = 0; !in_order && i < indices.size(); ++i) {
     if (i > 0) j.raw(",");
     j.s += std::to_string(indices[i]);
   }
@@ -165,7 +179,7 @@ std::string frame_transforms_json_schema() {
   return R"({"title":"foxglove.FrameTransforms","type":"object","properties":{"transforms":{"type":"array","items":{"type":"object","properties":{"timestamp":{"type":"object"},"parent_frame_id":{"type":"string"},"child_frame_id":{"type":"string"},"translation":{"type":"object"},"rotation":{"type":"object"}}}}}})";
 }
 
-std::string scene_update_json(const viewer::SceneFrame& frame, const RotorDiscs& discs, std::uint64_t timestamp_ns,
+std::string scene_update_json(const SceneSelection& selection, std::uint64_t timestamp_ns,
                               const std::vector<std::string>& previous_entities, std::vector<std::string>& entities) {
   entities.clear();
   Json j;
@@ -176,31 +190,33 @@ std::string scene_update_json(const viewer::SceneFrame& frame, const RotorDiscs&
     if (!first) j.raw(",");
     first = false;
   };
-  for (std::size_t m = 0; m < frame.meshes.size(); ++m) {
-    const viewer::DrawMesh& mesh = frame.meshes[m];
-    if (mesh.indices.empty()) continue;
+  auto id_of = [&](const std::string& name, const char* kind) {
+    return name.empty() ? kind + std::to_string(entities.size()) : name;
+  };
+  for (const viewer::DrawMesh* mesh : selection.meshes) {
+    if (mesh->indices.empty()) continue;
     next();
-    entities.push_back("mesh_" + std::to_string(m));
-    entity_head(j, entities.back(), mesh.inertial ? "world" : "body", timestamp_ns);
+    entities.push_back(id_of(mesh->name, "mesh_"));
+    entity_head(j, entities.back(), mesh->inertial ? "world" : "body", timestamp_ns);
     j.raw("\"lines\":[],\"triangles\":[");
-    triangles(j, mesh.positions, mesh.colours, mesh.indices, mesh.opacity);
+    triangles(j, mesh->positions, mesh->colours, mesh->indices, mesh->opacity);
     j.raw("]}");
   }
-  for (std::size_t l = 0; l < frame.lines.size(); ++l) {
-    if (frame.lines[l].positions.empty()) continue;
+  for (const viewer::LineSet* set : selection.lines) {
+    if (set->positions.empty()) continue;
     next();
-    entities.push_back("lines_" + std::to_string(l));
-    entity_head(j, entities.back(), frame.lines[l].inertial ? "world" : "body", timestamp_ns);
+    entities.push_back(id_of(set->name, "lines_"));
+    entity_head(j, entities.back(), set->inertial ? "world" : "body", timestamp_ns);
     j.raw("\"triangles\":[],\"lines\":[");
-    lines(j, frame.lines[l]);
+    lines(j, *set);
     j.raw("]}");
   }
-  if (discs.rotors != nullptr && !discs.rotors->empty()) {
+  if (selection.discs.rotors != nullptr && !selection.discs.rotors->empty()) {
     next();
-    entities.push_back("rotor_discs");
+    entities.push_back("rotor_disc_fill");
     entity_head(j, entities.back(), "body", timestamp_ns);
     j.raw("\"lines\":[],\"triangles\":[");
-    rotor_discs(j, discs);
+    rotor_discs(j, selection.discs);
     j.raw("]}");
   }
   j.raw("],\"deletions\":[");

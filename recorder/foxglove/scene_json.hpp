@@ -28,10 +28,19 @@ struct RotorDiscs {
   double rpm_full_scale = 0.0;                 // the colour map's top (0: the largest rpm now)
 };
 
-// `previous_entities`: the entity ids of the last update, so that those no longer drawn are
-// deleted; returns the new ids in `entities`.
-[[nodiscard]] std::string scene_update_json(const viewer::SceneFrame& frame, const RotorDiscs& discs,
-                                            std::uint64_t timestamp_ns, const std::vector<std::string>& previous_entities,
+// What goes into one SceneUpdate: meshes and line sets of a SceneFrame (each an entity named
+// by its name), and the rotor discs if `discs.rotors` is set.
+struct SceneSelection {
+  std::vector<const viewer::DrawMesh*> meshes;
+  std::vector<const viewer::LineSet*> lines;
+  RotorDiscs discs;
+};
+
+// `previous_entities`: the entity ids of the last update on the same channel, so that those no
+// longer drawn are deleted; returns the new ids in `entities`. A uniform colour is written once,
+// and the indices of a mesh whose vertices are its triangles' in order are left out.
+[[nodiscard]] std::string scene_update_json(const SceneSelection& selection, std::uint64_t timestamp_ns,
+                                            const std::vector<std::string>& previous_entities,
                                             std::vector<std::string>& entities);
 
 // map -> world (fixed) and world -> body (the state's pose).

@@ -54,6 +54,7 @@ SceneFrame SceneBuilder::build(const SceneInputs& in) {
 
   // Ground grid (inertial, y = 0) around the aircraft, so that motion and altitude show.
   LineSet ground;
+  ground.name = "ground";
   ground.inertial = true;
   const double cell = std::max(0.5, std::pow(10.0, std::floor(std::log10(distance))) / 2.0);
   const int half = 20;
@@ -88,6 +89,7 @@ void SceneBuilder::add_field(const Lattice& lattice, SceneFrame& frame) {
     const auto colour = lattice.find(layer.colour_by);
     extract_isosurface(g, field, layer.value, colour, iso_, scratch_);
     DrawMesh mesh;
+    mesh.name = "isosurface_" + layer.quantity + "_" + format("%g", layer.value);
     mesh.opacity = layer.opacity;
     mesh.positions = iso_.positions;
     mesh.normals = iso_.normals;
@@ -133,6 +135,7 @@ void SceneBuilder::add_plane(const Lattice& lattice, SceneFrame& frame) const {
     return std::array<int, 3>{p[0], p[1], p[2]};
   };
   DrawMesh plane;
+  plane.name = "plane";
   plane.lit = false;
   plane.opacity = pc.opacity;
   const int n1 = g.dims[a1], n2 = g.dims[a2];
@@ -156,6 +159,7 @@ void SceneBuilder::add_plane(const Lattice& lattice, SceneFrame& frame) const {
   const float length = pc.vector_length_m > 0.0f ? pc.vector_length_m : 2.5f * pc.vector_stride * g.spacing_m[a1];
   const float scale = length / std::max(1e-6f, pc.colour_range.max);
   LineSet vectors;
+  vectors.name = "vectors";
   for (int t = pc.vector_stride / 2; t < n2; t += pc.vector_stride)
     for (int s = pc.vector_stride / 2; s < n1; s += pc.vector_stride) {
       const auto p = point(s, t);
@@ -186,6 +190,7 @@ void SceneBuilder::add_aircraft(const SceneInputs& in, const RotorSample* rotor_
     std::vector<int> part_rotor(s.parts.size());
     for (std::size_t p = 0; p < s.parts.size(); ++p) part_rotor[p] = rotor_of_part(s.parts[p], rotors);
     DrawMesh mesh;  // flat shaded: three vertices of its own per triangle
+    mesh.name = "aircraft";
     const std::size_t triangles = s.triangles.size() / 3;
     for (std::size_t t = 0; t < triangles; ++t) {
       const std::size_t part = t < s.part_of_triangle.size() ? s.part_of_triangle[t] : 0;
@@ -213,6 +218,7 @@ void SceneBuilder::add_aircraft(const SceneInputs& in, const RotorSample* rotor_
   }
   // Rotor discs and blade lines, always drawn: they show the rotors turn even without a mesh.
   LineSet discs;
+  discs.name = "rotor_discs";
   for (std::size_t r = 0; r < rotors.size(); ++r) {
     const RotorGeometry& rg = rotors[r];
     const bool stopped = rotor_state != nullptr && r < rotor_state->stopped.size() && rotor_state->stopped[r];

@@ -16,6 +16,7 @@ namespace flightsim::viewer {
 // Triangles with per-vertex normals and colours (RGB in [0, 1]), in body axes unless
 // `inertial` is set.
 struct DrawMesh {
+  std::string name;            // what it shows: aircraft, isosurface_<k>, plane (for other sinks)
   std::vector<float> positions;
   std::vector<float> normals;
   std::vector<float> colours;
@@ -27,6 +28,7 @@ struct DrawMesh {
 
 // Line segments (two points each) with per-point colours.
 struct LineSet {
+  std::string name;            // ground, vectors, rotor_discs
   std::vector<float> positions;
   std::vector<float> colours;
   bool inertial = false;

@@ -11,7 +11,6 @@
 //     [--out summary.json] [--svg scene.svg] [--view xz|xy|yz] [--stall-after K] [--seek S]
 //     [--pause-test] [--require-topics a,b,c] [--no-scene] [--connect-timeout S]
 import { writeFileSync } from "node:fs";
-import { connect } from "node:net";
 import { readFile } from "node:fs/promises";
 import WebSocket from "ws";
 // The package is CommonJS without named exports Node can see: take the default.
@@ -19,6 +18,7 @@ import wsProtocol from "@foxglove/ws-protocol";
 const { FoxgloveClient } = wsProtocol;
 import { parseIDL } from "@foxglove/omgidl-parser";
 import { MessageReader } from "@foxglove/omgidl-serialization";
+import { waitForServer } from "./wait_for_server.mjs";
 
 // ---- command line (no argument-parsing package: one fewer thing to pin) ----
 const valued = { "--url": "url", "--expect-steps": "expectSteps", "--timeout": "timeout", "--out": "out", "--svg": "svg",
@@ -65,6 +65,7 @@ const states = { count: 0, first_step: null, last_step: null, gaps: [], time_mis
 let prevStep = null, lastStateTs = null;
 const times = { count: 0, backwards: 0, backwards_after_seek: 0, equal_to_last_state: 0, last: null };
 let lastScene = null, lastSceneTs = null, lastTf = null, sceneMessages = 0, tfMessages = 0;
+const lastScenes = new Map();  // topic -> the last SceneUpdate on it (the bridge sends the aircraft on a channel of its own)
 let dtS = null;
 let finished = false, stalled = null;
 
@@ -75,18 +76,7 @@ const pause = opt.pauseTest ? { started: false, paused_at_s: null, resumed_at_s:
 
 // --connect-timeout: the server may not listen yet (a bridge starting with its run): wait for it.
 const connectTimeoutS = num("--connect-timeout", opt.connectTimeout) ?? 0;
-if (connectTimeoutS > 0) {
-  const { hostname, port } = new URL(opt.url);
-  const deadline = performance.now() + connectTimeoutS * 1000;
-  for (;;) {
-    const up = await new Promise((resolve) => {
-      const socket = connect({ host: hostname, port: Number(port) }, () => { socket.destroy(); resolve(true); });
-      socket.on("error", () => resolve(false));
-    });
-    if (up || performance.now() > deadline) break;
-    await new Promise((resolve) => setTimeout(resolve, 100));
-  }
-}
+if (connectTimeoutS > 0) await waitForServer(opt.url, connectTimeoutS);
 const ws = new WebSocket(opt.url, [FoxgloveClient.SUPPORTED_SUBPROTOCOL], { maxPayload: 1 << 30 });
 const client = new FoxgloveClient({ ws });
 
@@ -192,7 +182,12 @@ const isState = (ch) => ch.schemaName === "flightsim::msg::State" || ch.topic.en
 
 function onDecoded(entry, ts, value) {
   const ch = entry.channel;
-  if (ch.schemaName === "foxglove.SceneUpdate") { lastScene = value; lastSceneTs = ts; ++sceneMessages; return; }
+  if (ch.schemaName === "foxglove.SceneUpdate") {
+    lastScenes.set(ch.topic, value);
+    if (ch.topic === "flightsim/scene" || lastScene === null) { lastScene = value; lastSceneTs = ts; }
+    ++sceneMessages;
+    return;
+  }
   if (ch.schemaName === "foxglove.FrameTransforms") { lastTf = value; ++tfMessages; return; }
   if (isState(ch)) { onState(entry, ts, value); return; }
   // Other lock-step topics carry simulated time step x dt (the contract); report any that do not.
@@ -446,9 +441,10 @@ const rot = (q, v) => {  // rotate v by unit quaternion q {x,y,z,w}
 };
 const add = (a, b) => ({ x: (a.x ?? 0) + (b?.x ?? 0), y: (a.y ?? 0) + (b?.y ?? 0), z: (a.z ?? 0) + (b?.z ?? 0) });
 const applyPose = (pose, p) => add(rot(pose?.orientation, { x: p.x ?? 0, y: p.y ?? 0, z: p.z ?? 0 }), pose?.position);
-// The pose of frame `id` in world, from the last FrameTransforms (chains of parents followed).
+// The pose of frame `id` in the root frame (the bridge's z-up "map"), from the last
+// FrameTransforms (chains of parents followed).
 function frameToWorld(id, p, depth = 0) {
-  if (!id || id === "world" || depth > 16) return p;
+  if (!id || depth > 16) return p;
   const tr = lastTf?.transforms?.find((t) => t.child_frame_id === id);
   if (!tr) return p;
   return frameToWorld(tr.parent_frame_id, add(rot(tr.rotation, p), tr.translation), depth + 1);
@@ -469,7 +465,7 @@ function writeSvg(path) {
   const cross = { xz: ["y", -1], xy: ["z", 1], yz: ["x", 1] }[opt.view];
   const depthOf = (p) => cross[1] * p[cross[0]];
   const tris = [], segs = [];
-  for (const e of lastScene?.entities ?? []) {
+  for (const e of [...lastScenes.values()].flatMap((s) => s?.entities ?? [])) {
     const toWorld = (prim, p) => frameToWorld(e.frame_id, applyPose(prim.pose, p));
     for (const prim of e.triangles ?? []) {
       const pts = (prim.points ?? []).map((p) => toWorld(prim, p));
@@ -493,7 +489,9 @@ function writeSvg(path) {
     }
   }
   tris.sort((a, b) => a.depth - b.depth);
-  const all = [...tris.flatMap((t) => t.p), ...segs.flatMap((s) => [s.a, s.b])];
+  // Framed on the triangles (the aircraft, the flow) when there are any: the ground grid's
+  // lines reach far beyond them and are cut at the picture's edge.
+  const all = tris.length > 0 ? tris.flatMap((t) => t.p) : segs.flatMap((s) => [s.a, s.b]);
   const W = 900, H = 640, M = 40, TOP = 50;
   // A loop, not Math.min(...all): a big mesh would overflow the argument list.
   let minH = Infinity, maxH = -Infinity, minV = Infinity, maxV = -Infinity;

@@ -92,18 +92,17 @@ TEST(FoxgloveProtocol, ServerMessagesAreTheSpecsJson) {
 }
 
 TEST(FoxgloveScene, SceneUpdateHoldsTheMeshesLinesAndDiscsAndDeletesWhatWent) {
-  flightsim::viewer::SceneFrame frame;
   flightsim::viewer::DrawMesh mesh;
+  mesh.name = "isosurface_q_1";
   mesh.positions = {0.f, 0.f, 0.f, 1.23456f, 0.f, 0.f, 0.f, 1.f, 0.f};
   mesh.colours = {1.f, 0.f, 0.f, 0.f, 1.f, 0.f, 0.f, 0.f, 1.f};
   mesh.indices = {0, 1, 2};
   mesh.opacity = 0.5f;
-  frame.meshes.push_back(mesh);
   flightsim::viewer::LineSet lines;
+  lines.name = "ground";
   lines.inertial = true;
   lines.positions = {0.f, 0.f, 0.f, 1.f, 1.f, 1.f};
   lines.colours = {1.f, 1.f, 1.f, 1.f, 1.f, 1.f};
-  frame.lines.push_back(lines);
   std::vector<flightsim::viewer::RotorGeometry> rotors(2);
   rotors[0].radius_m = rotors[1].radius_m = 0.5;
   rotors[1].hub_body_m = {1.0, 0.0, 0.0};
@@ -111,8 +110,9 @@ TEST(FoxgloveScene, SceneUpdateHoldsTheMeshesLinesAndDiscsAndDeletesWhatWent) {
   state.rpm = {1000.0, 2000.0};
   state.stopped = {false, false};
   std::vector<std::string> ids;
-  const json j = json::parse(fg::scene_update_json(frame, {&rotors, &state, 0.0}, 1'500'000'000ull, {"mesh_0", "old"}, ids));
-  EXPECT_EQ(ids, (std::vector<std::string>{"mesh_0", "lines_0", "rotor_discs"}));
+  const json j = json::parse(
+      fg::scene_update_json({{&mesh}, {&lines}, {&rotors, &state, 0.0}}, 1'500'000'000ull, {"isosurface_q_1", "old"}, ids));
+  EXPECT_EQ(ids, (std::vector<std::string>{"isosurface_q_1", "ground", "rotor_disc_fill"}));
   ASSERT_EQ(j["entities"].size(), 3u);
   const json& m = j["entities"][0];
   EXPECT_EQ(m["frame_id"], "body");
@@ -121,6 +121,7 @@ TEST(FoxgloveScene, SceneUpdateHoldsTheMeshesLinesAndDiscsAndDeletesWhatWent) {
   EXPECT_EQ(m["triangles"][0]["colors"].size(), 3u);
   EXPECT_DOUBLE_EQ(m["triangles"][0]["points"][1]["x"].get<double>(), 1.2346);  // to 0.1 mm
   EXPECT_DOUBLE_EQ(m["triangles"][0]["colors"][0]["a"].get<double>(), 0.5);
+  EXPECT_TRUE(m["triangles"][0]["indices"].empty());  // 0, 1, 2: the points in threes
   EXPECT_EQ(j["entities"][1]["frame_id"], "world");
   EXPECT_EQ(j["entities"][1]["lines"][0]["type"], 2);
   const json& discs = j["entities"][2]["triangles"][0];
@@ -131,6 +132,19 @@ TEST(FoxgloveScene, SceneUpdateHoldsTheMeshesLinesAndDiscsAndDeletesWhatWent) {
   EXPECT_LT(discs["colors"][0]["r"].get<double>(), discs["colors"][25]["r"].get<double>());
   ASSERT_EQ(j["deletions"].size(), 1u);
   EXPECT_EQ(j["deletions"][0]["id"], "old");
+}
+
+TEST(FoxgloveScene, AUniformColourIsWrittenOnceAndIndicesOutOfOrderKept) {
+  flightsim::viewer::DrawMesh mesh;
+  mesh.name = "aircraft";
+  mesh.positions = {0.f, 0.f, 0.f, 1.f, 0.f, 0.f, 0.f, 1.f, 0.f, 1.f, 1.f, 0.f};
+  mesh.colours = {0.5f, 0.5f, 0.5f, 0.5f, 0.5f, 0.5f, 0.5f, 0.5f, 0.5f, 0.5f, 0.5f, 0.5f};
+  mesh.indices = {0, 1, 2, 1, 3, 2};
+  std::vector<std::string> ids;
+  const json t = json::parse(fg::scene_update_json({{&mesh}, {}, {}}, 0, {}, ids))["entities"][0]["triangles"][0];
+  EXPECT_TRUE(t["colors"].empty());
+  EXPECT_DOUBLE_EQ(t["color"]["g"].get<double>(), 0.5);
+  EXPECT_EQ(t["indices"], json::array({0, 1, 2, 1, 3, 2}));
 }
 
 TEST(FoxgloveScene, TransformsPutTheInertialUpAlongTheMapsZAndTheBodyAtItsPose) {
