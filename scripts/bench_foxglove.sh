@@ -2,17 +2,19 @@
 # SPDX-License-Identifier: MIT
 # `flightsim bench foxglove` (issue 24): what the Foxglove bridge serves, and what it costs a flight.
 #  - the flight's slowdown: the demo (Euler solver, actuator disks, 2 ranks, field slices every
-#    5 steps; shortened to 4 s, videos off) alternately without and with `--foxglove` and one of
-#    Foxglove's clients reading and decoding everything (scene included), `repeats` times each;
-#    the flight's time is dynamics_svc's, from the state of step 0 to the last (no start-up);
-#    medians. --quick: the fixture loop instead (all bus, no solver: the worst case);
+#    5 steps; shortened to 4 s, videos off) in turn without the bridge, with `--foxglove` and no
+#    client, and with one of Foxglove's clients reading and decoding everything (scene
+#    included; on this machine, so it takes cores from the flight as a local viewer would),
+#    `repeats` times each after one flight to warm up; the flight's time is dynamics_svc's, from
+#    the state of step 0 to the last (no start-up); medians. --quick: the fixture loop instead
+#    (all bus, no solver: the worst case);
 #  - throughput: the first flight's recording served unpaced (`recorder serve --speed 1e9`,
 #    queues unbounded) to 1 and to 4 clients (bench.mjs): messages and MB per second.
 # Last line: one JSON object.   scripts/bench_foxglove.sh BIN_DIR [--quick]
 set -euo pipefail
 bin="$(cd "${1:?usage: bench_foxglove.sh BIN_DIR [--quick]}" && pwd)"; shift
 here="$(cd "$(dirname "$0")" && pwd)"
-repeats=2; seconds=30
+repeats=3; seconds=30
 scenario="$here/../configs/demo.yaml"; sets=(--set time.duration_s=4 --set output.video=false)
 if [ "${1:-}" = "--quick" ]; then
   repeats=1; seconds=5
@@ -40,10 +42,13 @@ fly() {  # fly NAME [ARGS...]
 }
 "$client" --url ws://127.0.0.1:1 --timeout 1 >/dev/null 2>&1 || true  # the npm packages, once
 
-without=(); with=()
+without=(); idle=(); with=()
+[ "$repeats" -gt 1 ] && fly warm_up
 for ((i = 0; i < repeats; ++i)); do
   fly "plain_$i"
   without+=("$(flight_s "$work/plain_$i")")
+  fly "idle_$i" --foxglove "$(free_port)"
+  idle+=("$(flight_s "$work/idle_$i")")
   port=$(free_port)
   "$client" --url "ws://127.0.0.1:$port" --connect-timeout 600 --timeout 900 --out "$work/reader_$i.json" \
     >"$work/reader_$i.out" 2>&1 &
@@ -66,18 +71,19 @@ for n in 1 4; do
   kill "${pids[-1]}" 2>/dev/null || true
 done
 python3 - "$scenario" "$(du -b "$recording" | cut -f1)" "${throughput[0]}" "${throughput[1]}" "${without[*]}" "${with[*]}" \
-  "$work/reader_0.json" <<'PY'
+  "$work/reader_0.json" "${idle[*]}" <<'PY'
 import json, statistics, sys
-scenario, size, one, four, without, with_, reader = sys.argv[1:8]
+scenario, size, one, four, without, with_, reader, idle_ = sys.argv[1:9]
 plain = [float(x) for x in without.split()]
 bridged = [float(x) for x in with_.split()]
-m0, m1 = statistics.median(plain), statistics.median(bridged)
+idle = [float(x) for x in idle_.split()]
+m0, m1, mi = statistics.median(plain), statistics.median(bridged), statistics.median(idle)
 r = json.load(open(reader))
 print(json.dumps({
     "bench": "foxglove", "flight": scenario, "recording_bytes": int(size),
     "one_client": json.loads(one), "four_clients": json.loads(four),
-    "flight_s_without_bridge": plain, "flight_s_with_bridge_and_a_client": bridged,
-    "flight_slowdown": round(m1 / m0 - 1.0, 4),
+    "flight_s_without_bridge": plain, "flight_s_with_bridge_no_client": idle, "flight_s_with_bridge_and_a_client": bridged,
+    "flight_slowdown_bridge_alone": round(mi / m0 - 1.0, 4), "flight_slowdown_with_a_client": round(m1 / m0 - 1.0, 4),
     "client_during_flight": {"messages": r.get("messages"), "mb": round(r.get("bytes", 0) / 1e6, 3),
                              "states": r.get("states", {}).get("count"), "scene_messages": r.get("scene", {}).get("scene_messages")},
 }))

@@ -1,11 +1,11 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: MIT
 # The Foxglove bridge against Foxglove's own protocol client (issue 24), on loopback:
-#  1. live: `recorder bridge` on a run's partition, three clients connected before the flight:
-#     one reads everything (every state step in order, every message decoded by Foxglove's OMG
+#  1. live: `recorder bridge` on a run's partition, clients connected before the flight: one
+#     reads everything (every state step in order, every message decoded by Foxglove's OMG
 #     IDL/CDR reader, the scene and the transforms), one stops reading after 300 messages and
-#     must be dropped by the bridge, one set of protocol breakers that must each be closed
-#     while the others go on; the bridge's log must count them;
+#     must be dropped by the bridge, one vanishes mid-flight (kill -9), and protocol breakers
+#     must each be closed while the others go on; the bridge's log must count them;
 #  2. the recording of that flight by `recorder serve`: seek, pause and resume, all steps
 #     decoded;
 #  3. `flightsim run --foxglove PORT` with the port taken: exit 2, nothing written; with it
@@ -42,6 +42,11 @@ stalled=$!
 # The breakers once the good client is in: every one closed, the good one unaffected.
 (sleep 2; "$client" --misbehave --url "ws://127.0.0.1:$port" >"$work/misbehave.json" 2>&1) &
 breakers=$!
+# One that vanishes without a word, a second into the flight.
+"$client" --url "ws://127.0.0.1:$port" --connect-timeout 30 --timeout 120 --no-scene --out "$work/vanished.json" \
+  >"$work/vanished.out" 2>&1 &
+vanishing=$!
+(sleep 4; pkill -KILL -P "$vanishing" node 2>/dev/null; kill -KILL "$vanishing" 2>/dev/null) &
 sleep 3  # the clients connect and subscribe before the flight's first step
 (cd "$work" && "$bin/flightsim" run "$scenario" --out "$work/run" --run-id "$run_id" --quiet \
   --set time.steps=$steps --set output.record=true >"$work/run.log" 2>&1) || { cat "$work/run.log"; fail "the flight failed"; }
@@ -55,7 +60,8 @@ kill "${pids[0]}"; wait "${pids[0]}" || true
 [ "$(field "$work/stalled.json" "d['stall']['dropped_by_server']")" = "True" ] || fail "stalled client not dropped"
 grep -q "dropped slow 1, closed for oversized 1 and malformed 3 requests" "$work/bridge.log" ||
   { tail -n 5 "$work/bridge.log"; fail "the bridge's log does not count 1 dropped, 1 oversized and 3 malformed"; }
-echo "live: $steps states in order, stalled client dropped after $(field "$work/stalled.json" "d['stall']['stall_to_close_s']") s, 4 breakers closed"
+grep -q "(7 in all, 0 refused)" "$work/bridge.log" || { tail -n 3 "$work/bridge.log"; fail "the bridge did not see 7 clients"; }
+echo "live: $steps states in order, stalled client dropped after $(field "$work/stalled.json" "d['stall']['stall_to_close_s']") s, a vanished one let go, 4 breakers closed"
 
 # ---- 2. the recording ----
 port=$(free_port)
