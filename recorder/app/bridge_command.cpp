@@ -75,7 +75,13 @@ int bridge_command(const BridgeCommandOptions& options) {
 }
 
 int serve_command(const std::filesystem::path& file, const foxglove::WsServerOptions& ws, foxglove::PlaybackOptions playback) {
-  foxglove::Recording recording = foxglove::load_recording(file);
+  foxglove::Recording recording;
+  try {
+    recording = foxglove::load_recording(file);
+  } catch (const std::exception& e) {
+    spdlog::error("{}: {}", file.string(), e.what());
+    return 1;
+  }
   foxglove::ServerInfo info{"flightsim " + file.filename().string(), {"time", "parameters", "parametersSubscribe"},
                             recording.info};
   info.metadata["source"] = "recording";

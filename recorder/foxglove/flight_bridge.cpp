@@ -130,6 +130,8 @@ void FlightBridge::take(Kind kind, std::span<const std::uint8_t> cdr) {
           const std::int64_t step = field->step;
           if (history_.body_at(step) != nullptr) publish_scene(step, &*field);
           else waiting_fields_.emplace(step, std::move(*field));
+          // A state that never comes (a lost sample) must not hold fields without end.
+          while (waiting_fields_.size() > 4) waiting_fields_.erase(waiting_fields_.begin());
         }
       } catch (const std::invalid_argument& e) {
         spdlog::warn("foxglove bridge: field slice refused: {}", e.what());
@@ -149,14 +151,7 @@ void FlightBridge::publish_scene(std::int64_t step, const viewer::CompleteField*
   const bool want_scene = server_.has_subscribers(scene_channel_);
   const bool want_aircraft = server_.has_subscribers(aircraft_channel_) && (!aircraft_sent_ || aircraft_turns_);
   if (!want_scene && !want_aircraft) return;  // the isosurfaces are the bridge's dearest work
-  viewer::SceneInputs in;
-  in.step = step;
-  in.lattice = field != nullptr ? &field->lattice : nullptr;
-  in.planes = field != nullptr ? &field->planes : nullptr;
-  in.history = &history_;
-  in.rotors = &rotors_;
-  in.surface = surface_ ? &*surface_ : nullptr;
-  if (run_info_ && run_info_->reference_length_m() > 0.0) in.aircraft_size_m = run_info_->reference_length_m();
+  const viewer::SceneInputs in = viewer::scene_inputs(step, field, history_, rotors_, surface_, run_info_);
   const viewer::SceneFrame frame = builder_.build(in);
   // The contour plane and its vectors are the video's view of the flow; Foxglove gets the
   // isosurfaces (in 3-D, from any side).

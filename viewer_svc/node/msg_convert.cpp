@@ -94,4 +94,18 @@ msg::FieldSlice to_field_slice(const Lattice& lattice, std::int64_t step, double
   return s;
 }
 
+SceneInputs scene_inputs(std::int64_t step, const CompleteField* field, const FlightHistory& history,
+                         const std::vector<RotorGeometry>& rotors, const std::optional<AircraftSurface>& surface,
+                         const std::optional<msg::RunInfo>& run_info) {
+  SceneInputs in;
+  in.step = step;
+  in.lattice = field != nullptr ? &field->lattice : nullptr;
+  in.planes = field != nullptr ? &field->planes : nullptr;
+  in.history = &history;
+  in.rotors = &rotors;
+  in.surface = surface ? &*surface : nullptr;
+  if (run_info && run_info->reference_length_m() > 0.0) in.aircraft_size_m = run_info->reference_length_m();
+  return in;
+}
+
 }  // namespace flightsim::viewer

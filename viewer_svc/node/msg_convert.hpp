@@ -2,6 +2,7 @@
 // Wire samples -> the viewer's domain types (no DDS entities here, only the generated types).
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -10,6 +11,7 @@
 #include "flightsim/msg/RunInfo.h"
 #include "flightsim/msg/State.h"
 #include "flightsim/msg/SurfaceMesh.h"
+#include "viewer_svc/node/field_assembler.hpp"
 #include "viewer_svc/src/flight_history.hpp"
 #include "viewer_svc/src/scene_builder.hpp"
 #include "viewer_svc/src/vortex_ring.hpp"
@@ -20,6 +22,13 @@ namespace flightsim::viewer {
 [[nodiscard]] RotorSample from_msg(const msg::RotorCmd& c);
 [[nodiscard]] AircraftSurface from_msg(const msg::SurfaceMesh& m);
 [[nodiscard]] std::vector<RotorGeometry> rotors_from_msg(const msg::RunInfo& info);
+
+// What the scene builder draws for step n from what a consumer of the run's messages holds
+// (the viewer, the Foxglove bridge); pointers into the arguments.
+[[nodiscard]] SceneInputs scene_inputs(std::int64_t step, const CompleteField* field, const FlightHistory& history,
+                                       const std::vector<RotorGeometry>& rotors,
+                                       const std::optional<AircraftSurface>& surface,
+                                       const std::optional<msg::RunInfo>& run_info);
 
 // One rank's block of `lattice` as a FieldSlice (quantised to 16 bits between each
 // quantity's min and max), for fixtures and the benchmark. Blocks split z into rank_count slabs.

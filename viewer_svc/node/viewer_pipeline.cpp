@@ -152,14 +152,7 @@ void ViewerPipeline::pump(bool flush) {
 
 void ViewerPipeline::draw(std::int64_t step, const CompleteField* field) {
   const auto start = std::chrono::steady_clock::now();
-  SceneInputs in;
-  in.step = step;
-  in.lattice = field != nullptr ? &field->lattice : nullptr;
-  in.planes = field != nullptr ? &field->planes : nullptr;
-  in.history = &history_;
-  in.rotors = &rotors_;
-  in.surface = surface_ ? &*surface_ : nullptr;
-  if (run_info_ && run_info_->reference_length_m() > 0.0) in.aircraft_size_m = run_info_->reference_length_m();
+  const SceneInputs in = scene_inputs(step, field, history_, rotors_, surface_, run_info_);
   const SceneFrame scene = builder_.build(in);
   renderer_->render(scene, frame_);
   draw_overlays(scene, frame_);
