@@ -5,7 +5,8 @@
 #    5 steps; shortened to 4 s, videos off) in turn without the bridge, with `--foxglove` and no
 #    client, and with one of Foxglove's clients reading and decoding everything (scene
 #    included; on this machine, so it takes cores from the flight as a local viewer would),
-#    `repeats` times each after one flight to warm up; the flight's time is dynamics_svc's, from
+#    and with a client that stops reading after 100 messages (the bridge drops it), `repeats`
+#    times each after one flight to warm up; the flight's time is dynamics_svc's, from
 #    the state of step 0 to the last (no start-up); medians. --quick: the fixture loop instead
 #    (all bus, no solver: the worst case);
 #  - throughput: the first flight's recording served unpaced (`recorder serve --speed 1e9`,
@@ -42,7 +43,7 @@ fly() {  # fly NAME [ARGS...]
 }
 "$client" --url ws://127.0.0.1:1 --timeout 1 >/dev/null 2>&1 || true  # the npm packages, once
 
-without=(); idle=(); with=()
+without=(); idle=(); with=(); stalled=()
 [ "$repeats" -gt 1 ] && fly warm_up
 for ((i = 0; i < repeats; ++i)); do
   fly "plain_$i"
@@ -56,6 +57,13 @@ for ((i = 0; i < repeats; ++i)); do
   fly "bridged_$i" --foxglove "$port"
   wait "$reader" || { tail -n 5 "$work/reader_$i.out" >&2; echo "bench_foxglove: the reading client failed" >&2; exit 1; }
   with+=("$(flight_s "$work/bridged_$i")")
+  port=$(free_port)
+  "$client" --url "ws://127.0.0.1:$port" --connect-timeout 600 --timeout 900 --stall-after 100 --no-scene \
+    --out "$work/stalled_$i.json" >"$work/stalled_$i.out" 2>&1 &
+  reader=$!
+  fly "stalled_$i" --foxglove "$port"
+  wait "$reader" || true  # dropped or not, it is the flight's time that is measured
+  stalled+=("$(flight_s "$work/stalled_$i")")
 done
 
 recording="$work/plain_0/recording.mcap"
@@ -71,9 +79,15 @@ for n in 1 4; do
   kill "${pids[-1]}" 2>/dev/null || true
 done
 python3 - "$scenario" "$(du -b "$recording" | cut -f1)" "${throughput[0]}" "${throughput[1]}" "${without[*]}" "${with[*]}" \
-  "$work/reader_0.json" "${idle[*]}" <<'PY'
+  "$work/reader_0.json" "${idle[*]}" "${stalled[*]}" "$work/stalled_0.json" <<'PY'
 import json, statistics, sys
-scenario, size, one, four, without, with_, reader, idle_ = sys.argv[1:9]
+scenario, size, one, four, without, with_, reader, idle_, stalled_, stall_report = sys.argv[1:11]
+stalled = [float(x) for x in stalled_.split()]
+ms = statistics.median(stalled)
+try:
+    dropped = json.load(open(stall_report)).get("stall", {}).get("dropped_by_server")
+except (OSError, ValueError):
+    dropped = None
 plain = [float(x) for x in without.split()]
 bridged = [float(x) for x in with_.split()]
 idle = [float(x) for x in idle_.split()]
@@ -83,7 +97,9 @@ print(json.dumps({
     "bench": "foxglove", "flight": scenario, "recording_bytes": int(size),
     "one_client": json.loads(one), "four_clients": json.loads(four),
     "flight_s_without_bridge": plain, "flight_s_with_bridge_no_client": idle, "flight_s_with_bridge_and_a_client": bridged,
+    "flight_s_with_a_stalled_client": stalled, "stalled_client_dropped": dropped,
     "flight_slowdown_bridge_alone": round(mi / m0 - 1.0, 4), "flight_slowdown_with_a_client": round(m1 / m0 - 1.0, 4),
+    "flight_slowdown_with_a_stalled_client": round(ms / m0 - 1.0, 4),
     "client_during_flight": {"messages": r.get("messages"), "mb": round(r.get("bytes", 0) / 1e6, 3),
                              "states": r.get("states", {}).get("count"), "scene_messages": r.get("scene", {}).get("scene_messages")},
 }))

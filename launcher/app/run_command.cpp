@@ -192,6 +192,10 @@ int resume_command(const ResumeOptions& options) {
     say(issue);
     return 2;
   }
+  if (const std::string why = port_in_use(s.output.foxglove_port); !why.empty()) {
+    say("output.foxglove_port of " + scenario_file.string() + ": " + why);
+    return 2;
+  }
   if (s.solver.model == scenario::SolverModel::euler) {
     if (const std::string why = run_mesh_mismatch(out, s.solver.euler.mesh_file); !why.empty()) {
       say("cannot resume " + out.string() + ": " + why);

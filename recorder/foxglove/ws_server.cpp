@@ -126,7 +126,8 @@ struct WsServer::Impl : std::enable_shared_from_this<WsServer::Impl> {
       if (!websocket::is_upgrade(request)) {
         return refuse(http::status::bad_request, "this is a Foxglove WebSocket server (" + server.opt.subprotocol + ")");
       }
-      if (!offers(std::string_view(request[http::field::sec_websocket_protocol].data(), request[http::field::sec_websocket_protocol].size()), server.opt.subprotocol)) {
+      const auto offered = request[http::field::sec_websocket_protocol];
+      if (!offers(std::string_view(offered.data(), offered.size()), server.opt.subprotocol)) {
         return refuse(http::status::bad_request, "the client did not offer the subprotocol " + server.opt.subprotocol);
       }
       beast::get_lowest_layer(ws).expires_never();

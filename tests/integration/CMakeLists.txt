@@ -43,6 +43,10 @@ if(TARGET recorder)
   add_test(NAME bench_recorder_smoke COMMAND flightsim bench recorder --quick)
   set_tests_properties(bench_recorder_smoke PROPERTIES LABELS integration RUN_SERIAL TRUE
     PASS_REGULAR_EXPRESSION "\"mb_per_s\": [0-9.]+.*\"messages_published\": [0-9]+.*\"messages_recorded\": [0-9]+")
+  # The Foxglove bridge's (issue 24): the fixture loop, Foxglove's client from npm.
+  add_test(NAME bench_foxglove_smoke COMMAND flightsim bench foxglove --quick)
+  set_tests_properties(bench_foxglove_smoke PROPERTIES LABELS integration RUN_SERIAL TRUE TIMEOUT 300
+    PASS_REGULAR_EXPRESSION "\"total_mb_per_s\": [0-9.]+.*\"flight_slowdown_with_a_client\": [-0-9.]+")
 endif()
 
 # A run over several hosts: network namespaces stand in for them (issue 21; needs root, else skipped).
