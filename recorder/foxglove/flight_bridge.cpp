@@ -121,9 +121,11 @@ void FlightBridge::take(Kind kind, std::span<const std::uint8_t> cdr) {
       break;
     }
     case Kind::field_slice: {
+      field_stream_ = true;
+      // A field is only for the scene: unwatched, its blocks are not even decoded.
+      if (!server_.has_subscribers(scene_channel_) && !server_.has_subscribers(aircraft_channel_)) break;
       msg::FieldSlice f;
       if (!(ok = bus::decode_cdr(cdr, f))) break;
-      field_stream_ = true;
       try {
         if (std::optional<viewer::CompleteField> field = assembler_.add(f)) {
           assembler_.drop_before(field->step);
