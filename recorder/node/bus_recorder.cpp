@@ -114,7 +114,7 @@ struct BusRecorder::Impl : dds::DomainParticipantListener {
   RecordOptions opt;
   std::regex topics;
   std::shared_ptr<MessageSink> owned_sink;
-  MessageSink& mcap;  // the file or the given sink
+  MessageSink& sink;  // the MCAP file, or the given sink
   bus::Participant status_participant;  // loads the project's DDS profile; the app's status
   dds::DomainParticipant* participant = nullptr;
   dds::Subscriber* subscriber = nullptr;
@@ -152,11 +152,11 @@ struct BusRecorder::Impl : dds::DomainParticipantListener {
       : opt(std::move(o)),
         topics(opt.topics),
         owned_sink(opt.sink ? opt.sink : std::make_shared<McapFileSink>(opt.out, opt.mcap)),
-        mcap(*owned_sink),
+        sink(*owned_sink),
         status_participant({opt.domain_id,
                             opt.partition.rfind("run/", 0) == 0 ? opt.partition.substr(4) : "recorder-status",
                             opt.process_name}) {
-    if (!opt.provenance.empty()) mcap.write_metadata("recorder.provenance", opt.provenance);
+    if (!opt.provenance.empty()) sink.write_metadata("recorder.provenance", opt.provenance);
     if (opt.carry) {
       auto* file = dynamic_cast<McapFileSink*>(owned_sink.get());
       if (file == nullptr) throw std::invalid_argument("recorder: a carry-over needs an MCAP file to write");
@@ -259,10 +259,10 @@ struct BusRecorder::Impl : dds::DomainParticipantListener {
     if (auto it = schema_ids.find(type); it != schema_ids.end()) return it->second;
     std::uint16_t id = 0;
     if (auto s = project_schema(type)) {
-      id = mcap.add_schema(s->name, s->encoding,
+      id = sink.add_schema(s->name, s->encoding,
                            {reinterpret_cast<const std::uint8_t*>(s->text.data()), s->text.size()});
     } else {
-      id = mcap.add_schema(type, "", {});  // a foreign type: its name is all that is known
+      id = sink.add_schema(type, "", {});  // a foreign type: its name is all that is known
     }
     return schema_ids[type] = id;
   }
@@ -282,7 +282,7 @@ struct BusRecorder::Impl : dds::DomainParticipantListener {
       auto cit = channel_ids.find(ckey);
       if (cit == channel_ids.end()) {
         const std::uint16_t schema = schema_for(d.qos.dds_type_name);
-        cit = channel_ids.emplace(ckey, mcap.add_channel(d.topic, "cdr", schema, channel_metadata(d.qos))).first;
+        cit = channel_ids.emplace(ckey, sink.add_channel(d.topic, "cdr", schema, channel_metadata(d.qos))).first;
         if (d.qos.dds_type_name == bus::state_type_name) state_channel = cit->second;
         spdlog::info("recording {} ({}, {}, {}, partition '{}')", d.topic, d.qos.dds_type_name,
                      d.qos.reliable ? "reliable" : "best effort", d.qos.transient_local ? "transient local" : "volatile",
@@ -417,13 +417,13 @@ struct BusRecorder::Impl : dds::DomainParticipantListener {
                     util::fnv1a64({reinterpret_cast<const char*>(item.bytes.data()), item.bytes.size()})) > 0)
               continue;
             if (item.stepped && !repeats.first_time(item.channel, item.bytes)) continue;  // sent again by a rejoined service
-            mcap.write(item.channel, item.sequence, item.log_ns, item.publish_ns, item.bytes);
+            sink.write(item.channel, item.sequence, item.log_ns, item.publish_ns, item.bytes);
             written.fetch_add(1, std::memory_order_relaxed);
             // By state(K + 1) every message of the steps before checkpoint K has come (forces(K)
             // and rotor_cmd(K - 1) precede it in the step protocol): they reach the disk now.
             if (opt.checkpoint_every_steps > 0 && item.channel == state_channel.load() &&
                 bus::step_of(item.bytes) % opt.checkpoint_every_steps == 1)
-              mcap.end_chunk();
+              sink.end_chunk();
           } catch (...) {
             writer_error = std::current_exception();  // e.g. disk full: reported by stop()
           }
@@ -463,8 +463,8 @@ struct BusRecorder::Impl : dds::DomainParticipantListener {
     queue_cv.notify_one();
     if (writer_thread.joinable()) writer_thread.join();
     if (writer_error) std::rethrow_exception(writer_error);
-    mcap.write_metadata("recorder.completeness", completeness());
-    mcap.close();
+    sink.write_metadata("recorder.completeness", completeness());
+    sink.close();
   }
 
   // Per writer: "topic|first|last|received|missing"; missing counts the sequence numbers

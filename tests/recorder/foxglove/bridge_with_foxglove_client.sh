@@ -9,7 +9,8 @@
 #  2. the recording of that flight by `recorder serve`: seek, pause and resume, all steps
 #     decoded;
 #  3. `flightsim run --foxglove PORT` with the port taken: exit 2, nothing written; with it
-#     free: the bridge starts with the run and a client that connects sees it.
+#     free: the bridge starts with the run and a client that connects sees it;
+#  4. the same under bus.security (a test PKI): the bridge reads with the recorder's identity.
 #   bridge_with_foxglove_client.sh BIN_DIR SOURCE_DIR WORK_DIR
 set -euo pipefail
 bin="$1"; src="$2"; work="$3"
@@ -95,3 +96,15 @@ wait "$launched" || { tail -n 20 "$work/launched.out"; fail "no client saw the l
 grep -q "foxglove_port: $port" "$work/launched/scenario.yaml" || fail "scenario.yaml does not hold output.foxglove_port"
 [ -s "$work/launched/logs/foxglove_bridge.log" ] || fail "no logs/foxglove_bridge.log"
 echo "launcher: port in use refused (exit 2, nothing written); --foxglove $port served the run"
+
+# ---- 4. under DDS Security ----
+"$src/scripts/make_test_pki.sh" "$work/pki" flightsim recorder dynamics_svc control_svc solver_rank_0 solver_rank_1 \
+  >"$work/pki.log" 2>&1 || { cat "$work/pki.log"; fail "could not make a test PKI"; }
+port=$(free_port)
+"$client" --url "ws://127.0.0.1:$port" --connect-timeout 60 --expect-steps 300 --timeout 90 --no-scene \
+  --out "$work/secured.json" >"$work/secured.out" 2>&1 &
+secured=$!
+(cd "$work" && "$bin/flightsim" run "$scenario" --out "$work/secured" --quiet --foxglove "$port" --set time.steps=300 \
+  --set bus.security="$work/pki" >"$work/secured.log" 2>&1) || { cat "$work/secured.log"; fail "the secured flight failed"; }
+wait "$secured" || { tail -n 20 "$work/secured.out"; fail "no client saw the secured run through the bridge"; }
+echo "security: the bridge served a bus.security run (300 states)"
