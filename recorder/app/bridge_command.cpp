@@ -20,10 +20,11 @@ namespace {
 
 void log_stats(const foxglove::FoxgloveServer& server, const foxglove::BridgeStats& b) {
   const foxglove::FoxgloveStats s = server.stats();
-  spdlog::info("foxglove bridge: {} clients now ({} in all, {} refused), {} messages in, {} scenes ({:.1f} MB), {} frames "
-               "({:.1f} MB) sent; dropped slow {}, closed for oversized {} and malformed {} requests",
-               s.ws.clients_now, s.ws.clients_accepted, s.ws.handshakes_refused, b.messages, b.scenes, b.scene_bytes / 1e6,
-               s.ws.messages_sent, s.ws.bytes_sent / 1e6, s.ws.dropped_slow, s.ws.closed_oversized, s.malformed_requests);
+  spdlog::info("foxglove bridge: {} clients now ({} in all, {} refused), {} messages in ({} undecodable), {} scenes "
+               "({:.1f} MB), {} frames ({:.1f} MB) sent; dropped slow {}, closed for oversized {} and malformed {} requests",
+               s.ws.clients_now, s.ws.clients_accepted, s.ws.handshakes_refused, b.messages, b.undecodable, b.scenes,
+               b.scene_bytes / 1e6, s.ws.messages_sent, s.ws.bytes_sent / 1e6, s.ws.dropped_slow, s.ws.closed_oversized,
+               s.malformed_requests);
 }
 
 std::string url(const foxglove::FoxgloveServer& server, const foxglove::WsServerOptions& ws) {

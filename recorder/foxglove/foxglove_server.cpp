@@ -196,11 +196,11 @@ void FoxgloveServer::handle(ClientId client, const ClientRequest& request) {
       if (!theirs.empty()) send_text(other, parameter_values_json(theirs));
     }
   } else if (const auto* p = std::get_if<SubscribeParameterUpdates>(&request)) {
-    for (const std::string& name : p->names.empty() ? std::vector<std::string>{} : p->names) {
+    for (const std::string& name : p->names) {
       if (p->subscribe) c.parameter_updates.insert(name);
       else c.parameter_updates.erase(name);
     }
-    if (p->names.empty() && p->subscribe) {
+    if (p->names.empty() && p->subscribe) {  // no names: all of them
       for (const auto& [name, v] : parameters_) c.parameter_updates.insert(name);
     }
   } else if (const auto* x = std::get_if<Unsupported>(&request)) {

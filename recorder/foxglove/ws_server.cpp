@@ -59,7 +59,7 @@ struct WsServer::Impl : std::enable_shared_from_this<WsServer::Impl> {
   ClientId next_id = 1;
   int bound_port = 0;
   bool started = false;
-  std::atomic<std::uint64_t> accepted{0}, refused{0}, dropped_slow{0}, oversized{0}, closed_by_server{0}, sent{0}, sent_bytes{0};
+  std::atomic<std::uint64_t> accepted{0}, refused{0}, dropped_slow{0}, oversized{0}, sent{0}, sent_bytes{0};
   std::atomic<int> clients_now{0};
 
   Impl(WsServerOptions o, WsHandler& h) : opt(std::move(o)), handler(h) {
@@ -284,7 +284,6 @@ void WsServer::send_binary(ClientId client, std::shared_ptr<const std::vector<st
 
 void WsServer::close_client(ClientId client, std::string why) {
   impl_->on_session(client, [impl = impl_.get(), client, why = std::move(why)](Impl::Session& s) {
-    ++impl->closed_by_server;
     spdlog::warn("foxglove bridge: client {} closed: {}", client, why);
     s.close_with(websocket::close_code::policy_error, why);
   });
@@ -296,7 +295,6 @@ WsStats WsServer::stats() const {
   s.handshakes_refused = impl_->refused;
   s.dropped_slow = impl_->dropped_slow;
   s.closed_oversized = impl_->oversized;
-  s.closed_by_server = impl_->closed_by_server;
   s.messages_sent = impl_->sent;
   s.bytes_sent = impl_->sent_bytes;
   s.clients_now = impl_->clients_now;

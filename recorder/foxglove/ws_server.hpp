@@ -33,7 +33,6 @@ struct WsStats {
   std::uint64_t handshakes_refused = 0;  // not a WebSocket upgrade, or without the subprotocol
   std::uint64_t dropped_slow = 0;
   std::uint64_t closed_oversized = 0;
-  std::uint64_t closed_by_server = 0;    // close_client(): e.g. a malformed request
   std::uint64_t messages_sent = 0;
   std::uint64_t bytes_sent = 0;
   int clients_now = 0;
