@@ -122,6 +122,23 @@ if(TARGET flightsim_spin)
     LABELS "integration;long" ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
   set_tests_properties(resolved_captive_collective_trim PROPERTIES PROCESSORS 2 TIMEOUT 600 LABELS integration
     ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_btl_vader_single_copy_mechanism=none;FLIGHTSIM_MESH_CACHE=${CMAKE_BINARY_DIR}/mesh-cache-trim")
+  # Caradonna & Tung's model rotor against the experiment (issue 23): C_T within 10 % of the
+  # measured on the coarse preset (136 k cells, about 3 minutes of two cores), within 5 % on the
+  # medium one (210 k cells, about 4 minutes: long); the five stations' section loads within
+  # 12 % on the coarse preset (measured 0.8-8.3 % off; Gmsh's meshings differ run to run) and
+  # the issue's 10 % on the medium one.
+  set(caradonna_tol_coarse 0.10 0.12)
+  set(caradonna_tol_medium 0.05 0.10)
+  foreach(preset coarse medium)
+    add_test(NAME caradonna_tung_hover_${preset}
+      COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/caradonna_tung_hover.sh $<TARGET_FILE:flightsim_spin>
+              ${PROJECT_SOURCE_DIR}/configs/aircraft/caradonna_tung.yaml
+              ${CMAKE_CURRENT_SOURCE_DIR}/data/caradonna_tung_1981.json
+              ${CMAKE_CURRENT_BINARY_DIR}/caradonna_tung_${preset} ${preset} ${caradonna_tol_${preset}})
+    set_tests_properties(caradonna_tung_hover_${preset} PROPERTIES PROCESSORS 2 TIMEOUT 1200 LABELS integration
+      ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_btl_vader_single_copy_mechanism=none;FLIGHTSIM_MESH_CACHE=${CMAKE_BINARY_DIR}/mesh-cache-caradonna")
+  endforeach()
+  set_tests_properties(caradonna_tung_hover_medium PROPERTIES LABELS "integration;long")
   # Both presets are long (coarse: about 11 min of two cores); CI flies resolved blades in the
   # captive trim above and in ResolvedFlight.
   set_tests_properties(resolved_hover_coarse_within_bemt PROPERTIES LABELS "integration;long")

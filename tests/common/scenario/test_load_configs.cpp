@@ -158,6 +158,30 @@ TEST(ScenarioConfigs, TiltrotorIsV22Like) {
   EXPECT_EQ(s.solver.rotor_model, RotorModel::actuator_disk);
 }
 
+// NASA TM-81232's rotor: two untwisted, untapered NACA 0012 blades of aspect ratio 6, R 1.143 m,
+// 8 deg at 1250 rpm; T = A n^2 gives the measured C_T 0.00459 at the solver's density 1.247.
+TEST(ScenarioConfigs, CaradonnaTungRotorIsTheReportsModelRotor) {
+  testing::TempDir dir;
+  const auto file = dir.write("uses_ct.yaml", "name: t\naircraft: " + (configs_dir / "aircraft" / "caradonna_tung.yaml").string() +
+                                                  "\ntime: {dt_s: 0.01, steps: 1}\n");
+  const Aircraft a = load_scenario(file).aircraft;
+  ASSERT_EQ(a.rotors.size(), 1u);
+  const RotorSpec& r = a.rotors.front();
+  EXPECT_EQ(r.name, "CT");
+  EXPECT_EQ(r.blades, 2);
+  EXPECT_EQ(r.radius_m, 1.143);
+  EXPECT_NEAR(r.radius_m / r.root_chord_m, 6.0, 1e-12);
+  EXPECT_EQ(r.root_chord_m, r.tip_chord_m);
+  EXPECT_EQ(r.twist_rad, 0.0);
+  EXPECT_NEAR(r.collective_rad, 8.0 * std::numbers::pi / 180.0, 1e-15);
+  EXPECT_EQ(r.hover_rpm, 1250.0);
+  EXPECT_EQ(r.airfoil, "naca0012");
+  const double omega_r = r.hover_rpm * std::numbers::pi / 30.0 * r.radius_m;
+  const double ct = a.thrust_coefficient_n_per_rpm2 * r.hover_rpm * r.hover_rpm /
+                    (1.247 * std::numbers::pi * r.radius_m * r.radius_m * omega_r * omega_r);
+  EXPECT_NEAR(ct, 0.00459, 0.00459 * 2e-4);
+}
+
 TEST(ScenarioConfigs, EveryStudyFileIsTheLaptopTierAndHasAResolvedTier) {
   int files = 0;
   for (const auto& entry : std::filesystem::directory_iterator(configs_dir / "studies")) {
