@@ -118,6 +118,10 @@ target_include_directories(flightsim_solver_rotor_cases PUBLIC ${CMAKE_CURRENT_S
 target_compile_definitions(flightsim_solver_rotor_cases PRIVATE FLIGHTSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(flightsim_solver_rotor_cases PUBLIC flightsim::solver PRIVATE flightsim::warnings)
 
+# The actuator disk's descent sweep by hand (issue 23): `descent_sweep --help`.
+add_executable(descent_sweep rotor/descent_sweep_main.cpp)
+target_link_libraries(descent_sweep PRIVATE flightsim_solver_rotor_cases CLI11::CLI11 flightsim::warnings)
+
 flightsim_add_gtest(test_solver_rotor_hover
   SOURCES rotor/test_hover.cpp
   LIBS flightsim_solver_rotor_cases
@@ -140,11 +144,11 @@ flightsim_add_gtest(test_solver_hover_bemt
   LIBS flightsim::solver_numerics)
 
 flightsim_add_gtest(test_solver_momentum_slipstream
-  SOURCES rotor/test_momentum_slipstream.cpp
+  SOURCES rotor/test_momentum_slipstream.cpp rotor/test_induced_velocity_fit.cpp
   LIBS flightsim::solver_numerics)
 
-# The vortex-ring state (hover and 0.7 v_h, about 8 min on one core: the longest test of the
-# suite); the whole table, with 0.3 and 1.0 v_h, is labelled long.
+# The vortex-ring state (0.25 and 0.75 v_h, about 3.6 min on one core); the whole sweep from 0
+# to 3 v_h against Castles & Gray's measurement (about 17 min) is labelled long.
 flightsim_add_gtest(test_solver_rotor_descent
   SOURCES rotor/test_vortex_ring.cpp
   LIBS flightsim_solver_rotor_cases

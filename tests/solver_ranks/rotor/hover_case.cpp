@@ -13,11 +13,14 @@
 
 namespace flightsim::solver::testing {
 
-Mesh hover_mesh(int n) {
+Mesh hover_mesh(const HoverCase& c) {
+  const int n = c.cells_per_radius;
   const double h = 1.0 / n;
-  const auto xz = stretched_coordinates(-8.0, -h * std::ceil(1.25 * n), h * std::ceil(1.25 * n), 8.0, h, 1.2);
-  // Whole cells from -(3 n + 1/2) h to (n/2 + 1/2) h: cell centres on y = 0.
-  const auto y = stretched_coordinates(-14.0, -(3 * n + 0.5) * h, (n / 2 + 0.5) * h, 8.0, h, 1.2);
+  const double w = h * std::ceil(c.core_half_width * n);
+  const auto xz = stretched_coordinates(-8.0, -w, w, 8.0, h, 1.2);
+  // Whole cells from -(below n + 1/2) h to (above n + 1/2) h: cell centres on y = 0.
+  const double below = std::round(c.core_below * n) + 0.5, above = std::floor(c.core_above * n) + 0.5;
+  const auto y = stretched_coordinates(-14.0, -below * h, above * h, 8.0, h, 1.2);
   return build_mesh(hex_grid(xz, y, xz));
 }
 
@@ -27,10 +30,11 @@ const AirfoilPolar& naca0012() {
 }
 
 HoverResult run_hover(const HoverCase& c) {
-  const Mesh mesh = hover_mesh(c.cells_per_radius);
+  const Mesh mesh = hover_mesh(c);
   const GasParams gas{};
   const Primitive still{1.0, 0.0, c.descent, 0.0, 1.0 / gas.gamma};  // the rotor descends: air comes up
-  FlowSolver solver(mesh, SchemeParams{.reconstruction = c.reconstruction}, DualTimeParams{.cfl = 2.5, .max_inner = c.inner, .tolerance = 1e-30},
+  FlowSolver solver(mesh, SchemeParams{.reconstruction = c.reconstruction, .limiter = c.limiter, .gradients = c.gradients},
+                    DualTimeParams{.inner = c.inner_scheme, .cfl = c.cfl, .max_inner = c.inner, .tolerance = 1e-30},
                     BoundaryData{still});
   solver.set_pose(RigidPose{});
   solver.set_state([&](double, double, double) { return still; });
@@ -43,10 +47,12 @@ HoverResult run_hover(const HoverCase& c) {
   const DiskCommand cmd{.omega = c.tip_mach, .collective = c.collective_deg * std::numbers::pi / 180.0};
   std::vector<CellSource> sources;
   HoverResult res;
+  res.cells = mesh.n_owned;
   for (int k = 0; k < c.calls; ++k) {
     sources.clear();
     res.load = disk.evaluate(cmd, solver.conserved(), gas, BodyMotion{}, sources);
     res.thrust_history.push_back(res.load.thrust);
+    res.inflow_history.push_back(res.load.mean_inflow);
     solver.set_sources(sources);
     (void)solver.advance(c.dt, RigidPose{});
   }

@@ -24,6 +24,13 @@ struct HoverCase {
   int disk_layers = 3;         // cell layers the disk's force is spread over (thickness layers R / n)
   int radial_stations = 5, azimuthal_stations = 24;
   Reconstruction reconstruction = Reconstruction::limited;
+  GradientScheme gradients = GradientScheme::least_squares;
+  LimiterParams limiter{};
+  InnerScheme inner_scheme = InnerScheme::rk2;
+  double cfl = 2.5;            // pseudo-time CFL of the inner iterations (LU-SGS: DualTimeParams' default)
+  // Cells in the core box (|x|, |z| <= core_half_width R, from core_below R under the disk to
+  // core_above R over it) are R / cells_per_radius; stretched outside.
+  double core_half_width = 1.25, core_below = 3.0, core_above = 0.5;
 };
 
 struct HoverResult {
@@ -32,9 +39,11 @@ struct HoverResult {
   double wake_speed = 0.0;     // downward speed on the axis, 2 R below the disk
   double wake_peak = 0.0;      // largest ring-mean downward speed 1 to 2 R below the disk
   std::vector<double> thrust_history;
+  std::vector<double> inflow_history;  // the disk's area-mean inflow u_p through it, each call
+  std::size_t cells = 0;
 };
 
-Mesh hover_mesh(int cells_per_radius);
+Mesh hover_mesh(const HoverCase& c);
 const AirfoilPolar& naca0012();  // configs/airfoils/naca0012.csv
 HoverResult run_hover(const HoverCase& c);
 

@@ -1,11 +1,12 @@
 // SPDX-License-Identifier: MIT
-// Captive rotor in steady axial descent (issue 5): the vortex-ring state shows as a thrust
-// fluctuation at Vd / v_h = 0.7 well above that in hover (descent_case.hpp). Measured:
-//   Vd/v_h 0: T/T_h 1.014, rms 0.0014; 0.7: 0.659, 0.0046.
-// The fluctuation is small beside experiments' 10-30 %: on R / 6 cells the ring's unsteadiness
-// is damped (solver_ranks/README.md). The whole table, with 0.3 and 1.0, is
-// test_vortex_ring_long.cpp (long).
+// Captive actuator disk in steady axial descent (issues 5 and 23; descent_case.hpp, the vortex
+// ring scheme: LU-SGS, unlimited, R / 6, steps of R / (4 v_h)): below the vortex ring state
+// (0.25 v_h) the induced velocity is Castles & Gray's within 15 % and steady; inside it (0.75
+// v_h) the thrust fluctuates by more than 5 % rms, as the experiments' 10-30 %. Measured
+// (2026-12-24): 0.25: v_i 1.166 v_h against 1.188, rms 0.9 %; 0.75: rms 8.5 %. About 3.5
+// minutes on one core; the whole sweep 0-2 v_h is test_vortex_ring_long.cpp (long).
 #include "rotor/descent_case.hpp"
+#include "rotor/induced_velocity_fit.hpp"
 
 #include <gtest/gtest.h>
 
@@ -14,15 +15,23 @@
 namespace flightsim::solver::testing {
 namespace {
 
-TEST(ActuatorDiskDescent, VortexRingStateFluctuates) {
-  const HoverResult hover = run_hover(HoverCase{.calls = 150});
-  std::vector<DescentRow> rows;
-  for (const double ratio : {0.0, 0.7}) rows.push_back(descend(ratio, hover.v_h));
-  std::printf("\n  Vd/v_h   T/T_hover   rms(T)/T_hover\n");
-  for (const DescentRow& r : rows)
-    std::printf("  %5.2f   %9.4f   %14.5f\n", r.ratio, r.mean / hover.load.thrust, r.rms / hover.load.thrust);
-  EXPECT_GT(rows[1].rms, 2.0 * rows[0].rms);
-  EXPECT_LT(rows[1].mean, 0.8 * rows[0].mean);  // and thrust lost
+TEST(ActuatorDiskDescent, SteadyBelowTheVortexRingStateFluctuatingInIt) {
+  const HoverCase scheme = vortex_ring_scheme();
+  HoverCase hover_case = scheme;
+  hover_case.calls = 150;
+  const HoverResult hover = run_hover(hover_case);
+  std::printf("\n  Vd/v_h  (own thrust)  v_i/v_h  measured  rms(T)/T\n");
+  std::vector<DescentAgainstMeasurement> rows;
+  for (const double ratio : {0.25, 0.75}) {
+    const auto m = against_measurement(descend(ratio, hover.v_h, scheme), hover.v_h);
+    std::printf("  %5.2f   %6.3f       %7.4f  %8.4f  %8.4f\n", ratio, m.effective_ratio, m.induced_over_v_h,
+                axial_induced_velocity(m.effective_ratio), m.rms_over_thrust);
+    rows.push_back(m);
+  }
+  EXPECT_NEAR(rows[0].induced_over_v_h / axial_induced_velocity(rows[0].effective_ratio), 1.0, 0.15);
+  EXPECT_LT(rows[0].rms_over_thrust, 0.02);
+  EXPECT_GT(rows[1].rms_over_thrust, 0.05);
+  EXPECT_GT(rows[1].rms_over_thrust, 4.0 * rows[0].rms_over_thrust);
 }
 
 }  // namespace
