@@ -18,8 +18,16 @@ solver:
                                              # reach them); resolved blades: --tier resolved
   euler:
     mesh_preset: coarse                      # meshed and cached by the launcher
-    max_inner: 4                             # inner iterations per step, at most
+    # The vortex ring state needs a scheme that does not damp it (issue 23, solver_ranks/README.md
+    # "Actuator disks"): LU-SGS inner iterations (two-stage RK's 4 lag each step and filter the
+    # ring's unsteadiness out), unlimited reconstruction (the limiter clips the ring's vortex
+    # cores) and so gradients over node neighbours (those over face neighbours break down
+    # unlimited on tetrahedra). About 9.5 min a case here instead of 5.
+    inner: lusgs                             # inner iterations: matrix-free LU-SGS
+    max_inner: 8                             # inner iterations per step, at most
     tolerance: 1e-2                          # inner residual drop that ends a step early
+    gradients: least_squares_nodes
+    reconstruction: unlimited
     output_every: 50                         # VTU of the flow every K steps (flow/flow.pvd)
 
 initial:
@@ -63,4 +71,7 @@ tiers:
     solver.ranks: 16
     time.dt_s: 4.0e-4                        # 397 rpm turns a proprotor by 0.95° per step (not given in 000)
     solver.euler.max_inner: 8
+    solver.euler.inner: rk2                  # the resolved tier's scheme as measured (blades unlimited
+    solver.euler.gradients: least_squares    # need their leading edge resolved: solver README)
+    solver.euler.reconstruction: limited
     solver.euler.output_every: 500
