@@ -37,6 +37,13 @@ inline HoverCase vortex_ring_scheme() {
   return c;
 }
 
+// The steady hover of that scheme, whose thrust gives v_h.
+inline HoverResult vortex_ring_hover() {
+  HoverCase c = vortex_ring_scheme();
+  c.calls = 150;
+  return run_hover(c);
+}
+
 // What a descent at V_d / v_h = ratio gives against Castles & Gray: v_h and the descent ratio
 // of the run's own mean thrust, as their measurements are put.
 struct DescentAgainstMeasurement {

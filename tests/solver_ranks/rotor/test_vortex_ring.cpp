@@ -17,9 +17,7 @@ namespace {
 
 TEST(ActuatorDiskDescent, SteadyBelowTheVortexRingStateFluctuatingInIt) {
   const HoverCase scheme = vortex_ring_scheme();
-  HoverCase hover_case = scheme;
-  hover_case.calls = 150;
-  const HoverResult hover = run_hover(hover_case);
+  const HoverResult hover = vortex_ring_hover();
   std::printf("\n  Vd/v_h  (own thrust)  v_i/v_h  measured  rms(T)/T\n");
   std::vector<DescentAgainstMeasurement> rows;
   for (const double ratio : {0.25, 0.75}) {

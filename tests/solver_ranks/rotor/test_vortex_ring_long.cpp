@@ -34,9 +34,7 @@ double measured_fall_to(double level) {
 
 TEST(ActuatorDiskDescentLong, InducedVelocityAndTheVortexRingStatesFluctuation) {
   const HoverCase scheme = vortex_ring_scheme();
-  HoverCase hover_case = scheme;
-  hover_case.calls = 150;
-  const HoverResult hover = run_hover(hover_case);
+  const HoverResult hover = vortex_ring_hover();
   std::printf("\n  Vd/v_h  (own thrust)  v_i/v_h  measured  rms(T)/T\n");
   std::vector<DescentAgainstMeasurement> rows;
   double rms_below = 0.0, rms_band = 0.0;
