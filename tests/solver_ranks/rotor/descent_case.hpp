@@ -4,10 +4,12 @@
 // default a step of 4 time units (L / c_inf; about R / (4 v_h), 50 steps of the flight's 20 ms
 // for the SD-03 rotor) and 480 steps, 110 R / v_h: long enough that the start-up has gone (at
 // 0.3 it takes about 300 steps) and the statistics over the last 180 steps see the flow as it
-// stays. About 5 minutes on one core per descent ratio at R / 6.
+// stays. At R / 6 on one core about 5 minutes per descent ratio with two-stage RK, 90 s with
+// the vortex ring scheme below.
 #include "rotor/hover_case.hpp"
 
 #include <cmath>
+#include <numbers>
 #include <numeric>
 
 namespace flightsim::solver::testing {
@@ -48,11 +50,12 @@ inline HoverResult vortex_ring_hover() {
 // of the run's own mean thrust, as their measurements are put.
 struct DescentAgainstMeasurement {
   double effective_ratio, induced_over_v_h, rms_over_thrust;
+  double v_h;  // of the run's own mean thrust (solver units)
 };
 
 inline DescentAgainstMeasurement against_measurement(const DescentRow& r, double hover_v_h) {
-  const double v_h = std::sqrt(r.mean / (2.0 * 3.14159265358979323846));  // A = pi R^2, R = 1, rho 1
-  return {r.ratio * hover_v_h / v_h, r.mean_induced / v_h, r.rms / r.mean};
+  const double v_h = std::sqrt(r.mean / (2.0 * std::numbers::pi));  // A = pi R^2, R = 1, rho 1
+  return {r.ratio * hover_v_h / v_h, r.mean_induced / v_h, r.rms / r.mean, v_h};
 }
 
 inline DescentRow descend(double ratio, double v_h, HoverCase c = {}, const DescentStatistics& s = {}) {

@@ -62,15 +62,14 @@ int main(int argc, char** argv) {
     for (const double ratio : ratios) {
       const auto t1 = std::chrono::steady_clock::now();
       const ft::DescentRow r = ft::descend(ratio, hover.v_h, c, stats);
-      // v_h and the descent ratio of the run's own mean thrust, as Castles & Gray's data are put.
-      const double v_h = std::sqrt(r.mean / (2.0 * std::numbers::pi));
-      const double x = ratio * hover.v_h / v_h;
+      const ft::DescentAgainstMeasurement m = ft::against_measurement(r, hover.v_h);
+      const double x = m.effective_ratio;
       std::printf("{\"ratio\": %.3f, \"thrust_over_hover\": %.4f, \"rms_over_thrust\": %.4f, \"rms_over_hover\": %.5f, "
                   "\"effective_ratio\": %.3f, \"induced_over_v_h\": %.4f, \"measured_shape\": %.4f, \"leishman_fit\": %.4f, "
                   "\"induced_rms_over_v_h\": %.4f, \"wall_s\": %.1f}\n",
-                  ratio, r.mean / hover.load.thrust, r.rms / r.mean, r.rms / hover.load.thrust, x,
-                  r.mean_induced / v_h, fs::axial_induced_velocity(x), x > 0.0 && x < 2.0 ? fs::leishman_fit(x) : 0.0,
-                  r.rms_inflow / v_h,
+                  ratio, r.mean / hover.load.thrust, m.rms_over_thrust, r.rms / hover.load.thrust, x, m.induced_over_v_h,
+                  fs::axial_induced_velocity(x), x > 0.0 && x < 2.0 ? fs::leishman_fit(x) : 0.0,
+                  r.rms_inflow / m.v_h,
                   std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count());
       std::fflush(stdout);
     }
