@@ -21,8 +21,10 @@ run = json.load(open(sys.argv[1]))
 rows = list(csv.DictReader(open(sys.argv[2])))
 ref = json.load(open(sys.argv[3]))
 ct_tol, section_tol = float(sys.argv[4]), float(sys.argv[5])
-# The rotor as configs/aircraft/caradonna_tung.yaml has it; the solver's reference density.
-rho, R, c, blades = 1.247, 1.143, 0.1905, 2
+# The radius from the strips (r over r/R); chord and blades as configs/aircraft/caradonna_tung.yaml
+# has them; the solver's reference density.
+R = float(rows[0]["r_m"]) / float(rows[0]["r_over_r"])
+rho, c, blades = 1.247, 0.1905, 2
 theta = math.radians(ref["condition"]["collective_deg"])
 omega = ref["condition"]["rpm"] * math.pi / 30.0
 area = math.pi * R * R

@@ -13,7 +13,6 @@
 
 #include <chrono>
 #include <cstdio>
-#include <sstream>
 
 namespace ft = flightsim::solver::testing;
 namespace fs = flightsim::solver;

@@ -4,7 +4,7 @@
 // (0.25 v_h) the induced velocity is Castles & Gray's within 15 % and steady; inside it (0.75
 // v_h) the thrust fluctuates by more than 5 % rms, as the experiments' 10-30 %. Measured
 // (2026-12-24): 0.25: v_i 1.166 v_h against 1.188, rms 0.9 %; 0.75: rms 8.5 %. About 3.5
-// minutes on one core; the whole sweep 0-2 v_h is test_vortex_ring_long.cpp (long).
+// minutes on one core; the whole sweep 0-3 v_h is test_vortex_ring_long.cpp (long).
 #include "rotor/descent_case.hpp"
 #include "rotor/induced_velocity_fit.hpp"
 
