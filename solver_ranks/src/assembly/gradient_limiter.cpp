@@ -8,7 +8,7 @@
 
 namespace flightsim::solver {
 
-CellFaces::CellFaces(const Mesh& mesh) : offset(mesh.n_owned + 1, 0) {
+CellFaces::CellFaces(const Mesh& mesh, const GridGeometry& geo) : offset(mesh.n_owned + 1, 0) {
   const FaceSoA& F = mesh.faces;
   auto owned = [&](CellIdx c) { return c < mesh.n_owned; };
   for (FaceIdx f = 0; f < mesh.n_faces(); ++f) {
@@ -19,6 +19,7 @@ CellFaces::CellFaces(const Mesh& mesh) : offset(mesh.n_owned + 1, 0) {
   faces.resize(offset.back());
   across.resize(offset.back());
   is_owner.resize(offset.back());
+  offset_to_face.resize(offset.back());
   std::vector<std::uint32_t> fill(offset.begin(), offset.end() - 1);
   for (FaceIdx f = 0; f < mesh.n_faces(); ++f) {
     const bool interior = f < F.n_interior;
@@ -38,6 +39,12 @@ CellFaces::CellFaces(const Mesh& mesh) : offset(mesh.n_owned + 1, 0) {
   kind.resize(mesh.n_faces() - F.n_interior);
   for (const Patch& p : mesh.patches)
     for (FaceIdx f = p.begin; f < p.end; ++f) kind[f - F.n_interior] = p.kind;
+  update_offsets(geo);
+}
+
+void CellFaces::update_offsets(const GridGeometry& geo) {
+  for (std::size_t k = 0; k < faces.size(); ++k)
+    offset_to_face[k] = is_owner[k] ? geo.owner_offset[faces[k]] : geo.neighbour_offset[faces[k]];
 }
 
 namespace {
@@ -50,12 +57,11 @@ void widen_bounds(Primitive& lo, Primitive& hi, const Primitive& qj) {
 }
 
 // grad_i *= phi_i from the extreme increments to the cell's face centroids (cell_limiter).
-void limit_cell(const GridGeometry& geo, const CellFaces& cf, std::uint32_t b, std::uint32_t e, const Primitive& qi,
+void limit_cell(const CellFaces& cf, std::uint32_t b, std::uint32_t e, const Primitive& qi,
                 const Primitive& lo, const Primitive& hi, PrimitiveGradient& g) {
   Primitive d_pos{}, d_neg{};
   for (std::uint32_t k = b; k < e; ++k) {
-    const FaceIdx f = cf.faces[k];
-    const Vec3& dx = cf.is_owner[k] ? geo.owner_offset[f] : geo.neighbour_offset[f];
+    const Vec3& dx = cf.offset_to_face[k];
     const Primitive d{dot(g.rho, dx), dot(g.u, dx), dot(g.v, dx), dot(g.w, dx), dot(g.p, dx)};
     for_each_primitive(d_pos, d, [](double& a, double v) { a = std::max(a, v); });
     for_each_primitive(d_neg, d, [](double& a, double v) { a = std::min(a, v); });
@@ -69,7 +75,7 @@ void limit_cell(const GridGeometry& geo, const CellFaces& cf, std::uint32_t b, s
 }
 
 // grad_i *= phi_i = min_f venkatakrishnan_psi over the cell's faces.
-void limit_cell_venkatakrishnan(const GridGeometry& geo, const CellFaces& cf, std::uint32_t b, std::uint32_t e,
+void limit_cell_venkatakrishnan(const CellFaces& cf, std::uint32_t b, std::uint32_t e,
                                 const Primitive& qi, const Primitive& lo, const Primitive& hi, double eps2,
                                 PrimitiveGradient& g) {
   Primitive phi{1.0, 1.0, 1.0, 1.0, 1.0};
@@ -77,8 +83,7 @@ void limit_cell_venkatakrishnan(const GridGeometry& geo, const CellFaces& cf, st
     ph = std::min(ph, venkatakrishnan_psi(dot(gk, dx), h - q, l - q, eps2));
   };
   for (std::uint32_t k = b; k < e; ++k) {
-    const FaceIdx f = cf.faces[k];
-    const Vec3& dx = cf.is_owner[k] ? geo.owner_offset[f] : geo.neighbour_offset[f];
+    const Vec3& dx = cf.offset_to_face[k];
     limit(phi.rho, g.rho, dx, qi.rho, lo.rho, hi.rho);
     limit(phi.u, g.u, dx, qi.u, lo.u, hi.u);
     limit(phi.v, g.v, dx, qi.v, lo.v, hi.v);
@@ -108,9 +113,9 @@ void limit_gradients(const Mesh& mesh, const GridGeometry& geo, const PrimitiveF
     }
     if (solve_first != nullptr) lsq_solve_cell(*solve_first, i, grad.g[i]);
     if (venkat)
-      limit_cell_venkatakrishnan(geo, cf, b, e, qi, lo, hi, k3 * geo.volume[i], grad.g[i]);  // (K h)^3, h^3 = V
+      limit_cell_venkatakrishnan(cf, b, e, qi, lo, hi, k3 * geo.volume[i], grad.g[i]);  // (K h)^3, h^3 = V
     else
-      limit_cell(geo, cf, b, e, qi, lo, hi, grad.g[i]);
+      limit_cell(cf, b, e, qi, lo, hi, grad.g[i]);
   }
 }
 

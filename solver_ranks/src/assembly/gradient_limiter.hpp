@@ -15,8 +15,9 @@
 
 namespace flightsim::solver {
 
-// Faces of each owned cell (CSR), in increasing face order, with the cell across each
-// (read in order, instead of owner and neighbour by face index).
+// Faces of each owned cell (CSR), in increasing face order, with the cell across each and the
+// MUSCL offset from the cell to each face (read in order, instead of by face index: gathering
+// the offsets by face was the limiter's most expensive load, 16 % of it on the sphere mesh).
 struct CellFaces {
   static constexpr CellIdx boundary = ~CellIdx{0};
   std::vector<std::uint32_t> offset;   // n_owned + 1
@@ -24,7 +25,10 @@ struct CellFaces {
   std::vector<CellIdx> across;         // per entry: the other cell of the face, or `boundary`
   std::vector<std::uint8_t> is_owner;  // per entry: 1 if the cell is the face's owner
   std::vector<BoundaryKind> kind;      // per boundary face (index f - n_interior)
-  explicit CellFaces(const Mesh& mesh);
+  std::vector<Vec3> offset_to_face;    // per entry: face centroid minus cell centre (update_offsets)
+  CellFaces(const Mesh& mesh, const GridGeometry& geo);
+  // Copies the geometry's MUSCL offsets in entry order; after every move of the grid. No allocation.
+  void update_offsets(const GridGeometry& geo);
 };
 
 // `solve_first`: grad holds least-squares right-hand sides, solved cell by cell here (one pass

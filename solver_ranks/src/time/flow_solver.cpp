@@ -27,7 +27,7 @@ FlowSolver::FlowSolver(const Mesh& mesh, const SchemeParams& scheme, const DualT
       grad_(mesh.n_cells()),
       grad_lsq_(scheme.gradients == GradientScheme::green_gauss_lsq_corrected ? mesh.n_cells() : 0),
       lsq_(mesh.n_cells(), mesh.faces.n_interior),
-      cell_faces_(mesh),
+      cell_faces_(mesh, geo_),
       node_stencil_(scheme.gradients == GradientScheme::least_squares_nodes ? NodeStencil(mesh) : NodeStencil()),
       spectral_(mesh.n_cells()),
       dtau_(mesh.n_cells()),
@@ -90,6 +90,7 @@ void FlowSolver::set_zone_poses(std::span<const RigidPose> zone_poses) {
   assign_zone_poses(zone_poses);
   place_zones_at_poses(mesh_, zone_poses, geo_);  // one pose: the single-pose path, bit for bit
   geo_.nodes_prev = geo_.nodes;
+  cell_faces_.update_offsets(geo_);
   for (double& v : geo_.vn_grid) v = 0.0;
   for (double& v : geo_.swept) v = 0.0;
   for (double& v : geo_.swept_prev) v = 0.0;
@@ -340,6 +341,7 @@ InnerStats FlowSolver::advance_zones(double dt, std::span<const RigidPose> next)
   if (time_.turned_start) turn_disturbances_with_zones(mesh_.cells.zone, mesh_.n_owned, zone_turns_, bc_.freestream, q_);
   const BdfCoefficients bdf = (time_.second_order_time && steps_ > 0) ? bdf2 : bdf1;
   move_zones_to_poses(mesh_, next, dt, bdf, geo_);
+  cell_faces_.update_offsets(geo_);
   if (interfaces_) interfaces_->update(zone_poses_, geo_);
   if (scheme_.gradients != GradientScheme::green_gauss) update_gradient_matrices();
   InnerStats st;
