@@ -1,11 +1,17 @@
 #!/usr/bin/env python3
-"""compare_runs.py RUN REF [RUN ...]: how far flights are from a reference flight, as JSON.
+"""compare_runs.py [--phase NAME] RUN REF [RUN ...]: how far flights are from a reference flight, as JSON.
 
 Reads each run folder's trajectory.csv and rotor_loads.csv (the same steps) and prints, per
 run: the largest position and attitude differences over the flight, and the rotor thrust
 and torque differences (largest over the rotors and steps, and the rms of the total thrust),
 each relative to the reference's rms value. Used to judge an inner-solver setting against a
-run with (more nearly) converged inner iterations (issue 25)."""
+run with (more nearly) converged inner iterations (issue 25).
+
+--phase NAME compares from the step at which each run's control.csv enters the mission phase
+NAME instead of step by step from the start (a mission whose phases end on events, such as
+the demo's captive trim, reaches them at different times), positions relative to each run's
+own at that step; it adds when every phase began, the trimmed rotor speed, and the outcome
+after NAME began (largest roll and pitch, lowest height) beside the reference's."""
 import csv
 import json
 import math
@@ -22,12 +28,47 @@ def rms(v):
     return math.sqrt(sum(x * x for x in v) / len(v))
 
 
-def compare(run, ref):
+def phases(run):
+    """Mission phases in order, each with the index of its first step in control.csv."""
+    with open(f"{run}/control.csv", newline="") as f:
+        rows = list(csv.DictReader(f))
+    starts, rpm_at_start = {}, {}
+    for i, row in enumerate(rows):
+        if row["phase"] not in starts:
+            starts[row["phase"]] = i
+            rpm_at_start[row["phase"]] = float(row["trim_rpm"])
+    return starts, rpm_at_start, float(rows[1]["time_s"]) - float(rows[0]["time_s"])
+
+
+def shifted(table, first):
+    return {k: v[first:] for k, v in table.items()}
+
+
+def outcome(traj, first):
+    return {"max_abs_roll_deg": max(abs(v) for v in traj["roll_deg"][first:]),
+            "max_abs_pitch_deg": max(abs(v) for v in traj["pitch_deg"][first:]),
+            "min_height_m": min(traj["y_m"][first:])}
+
+
+def compare(run, ref, phase=None):
     t, r = read(f"{run}/trajectory.csv"), read(f"{ref}/trajectory.csv")
+    lt, lr = read(f"{run}/rotor_loads.csv"), read(f"{ref}/rotor_loads.csv")
+    extra = {}
+    if phase is not None:
+        (st, rpm_t, dt), (sr, rpm_r, _) = phases(run), phases(ref)
+        if phase not in st or phase not in sr:
+            sys.exit(f"compare_runs.py: phase '{phase}' not in {run}/control.csv or {ref}/control.csv")
+        extra = {"phase_start_s": {k: v * dt for k, v in st.items()},
+                 "reference_phase_start_s": {k: v * dt for k, v in sr.items()},
+                 "trim_rpm_at_phase": rpm_t[phase], "reference_trim_rpm_at_phase": rpm_r[phase],
+                 "outcome": outcome(t, st[phase]), "reference_outcome": outcome(r, sr[phase])}
+        t, lt, r, lr = shifted(t, st[phase]), shifted(lt, st[phase]), shifted(r, sr[phase]), shifted(lr, sr[phase])
+        for table in (t, r):  # positions from each run's own at the phase's start
+            for k in ("x_m", "y_m", "z_m"):
+                table[k] = [v - table[k][0] for v in table[k]]
     n = min(len(t["step"]), len(r["step"]))
     pos = max(math.dist((t["x_m"][i], t["y_m"][i], t["z_m"][i]), (r["x_m"][i], r["y_m"][i], r["z_m"][i])) for i in range(n))
     att = max(max(abs(t[k][i] - r[k][i]) for k in ("roll_deg", "pitch_deg", "yaw_deg")) for i in range(n))
-    lt, lr = read(f"{run}/rotor_loads.csv"), read(f"{ref}/rotor_loads.csv")
     n = min(n, len(lt["step"]), len(lr["step"]))
     rotors = sorted({k[: -len("_thrust_n")] for k in lr if k.endswith("_thrust_n")})
     out = {"steps": n, "max_position_diff_m": pos, "max_attitude_diff_deg": att}
@@ -39,12 +80,19 @@ def compare(run, ref):
     total = lambda loads, i: sum(loads[f"{name}_thrust_n"][i] for name in rotors)
     out["rms_total_thrust_diff_rel"] = rms([total(lt, i) - total(lr, i) for i in range(n)]) / rms(
         [total(lr, i) for i in range(n)])
+    out.update(extra)
     return out
 
 
 if __name__ == "__main__":
-    if len(sys.argv) < 3:
+    args = sys.argv[1:]
+    phase = None
+    if args[:1] == ["--phase"]:
+        if len(args) < 2:
+            sys.exit(__doc__)
+        phase, args = args[1], args[2:]
+    if len(args) < 2:
         sys.exit(__doc__)
-    ref = sys.argv[2]
-    runs = [sys.argv[1]] + sys.argv[3:]
-    print(json.dumps({"reference": ref, "runs": {run: compare(run, ref) for run in runs}}, indent=1))
+    ref = args[1]
+    runs = [args[0]] + args[2:]
+    print(json.dumps({"reference": ref, "phase": phase, "runs": {run: compare(run, ref, phase) for run in runs}}, indent=1))

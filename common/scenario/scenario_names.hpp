@@ -37,8 +37,9 @@ inline constexpr std::array<EnumName<Gradients>, 4> gradients{
      {Gradients::green_gauss, "green_gauss"}, {Gradients::green_gauss_lsq_corrected, "green_gauss_lsq_corrected"}}};
 inline constexpr std::array<EnumName<Limiter>, 2> limiter{
     {{Limiter::barth_jespersen, "barth_jespersen"}, {Limiter::venkatakrishnan, "venkatakrishnan"}}};
-inline constexpr std::array<EnumName<solver::InnerScheme>, 2> inner_scheme{
-    {{solver::InnerScheme::rk2, "rk2"}, {solver::InnerScheme::lusgs, "lusgs"}}};
+inline constexpr std::array<EnumName<solver::InnerScheme>, 3> inner_scheme{
+    {{solver::InnerScheme::rk2, "rk2"}, {solver::InnerScheme::lusgs, "lusgs"},
+     {solver::InnerScheme::newton_krylov, "newton_krylov"}}};
 inline constexpr std::array<EnumName<ControlLaw>, 3> control_law{
     {{ControlLaw::open_loop, "open_loop"},
      {ControlLaw::octorotor_pd, "octorotor_pd"},

@@ -160,20 +160,27 @@ int bench_flight(bool quick) {
   return 0;
 }
 
-// The Foxglove bridge's: a script, since its clients are Foxglove's own (npm).
-int bench_foxglove(bool quick) {
-  const std::string command = (fs::path(FLIGHTSIM_SOURCE_DIR) / "scripts" / "bench_foxglove.sh").string() + " " +
+// A benchmark that is a script in scripts/, given build/bin: it flies and compares whole runs.
+int run_script(const char* script, bool quick) {
+  const std::string command = (fs::path(FLIGHTSIM_SOURCE_DIR) / "scripts" / script).string() + " " +
                               sibling_executable("flightsim").parent_path().string() + (quick ? " --quick" : "");
   const int status = std::system(command.c_str());
   return WIFEXITED(status) ? WEXITSTATUS(status) : 1;
 }
 
-constexpr std::array<Bench, 8> benches{{
+// The Foxglove bridge's: its clients are Foxglove's own (npm).
+int bench_foxglove(bool quick) { return run_script("bench_foxglove.sh", quick); }
+
+// The inner solvers' in a flight: the demo per setting against converged inner iterations.
+int bench_inner(bool quick) { return run_script("bench_inner.sh", quick); }
+
+constexpr std::array<Bench, 9> benches{{
     {"loop", "lock-step loop through DDS with the solver fixture (2 ranks)", bench_loop, nullptr, nullptr},
     {"solver", "flow solver cell-stage updates per second per core, 1 and 2 ranks (issue 3)", nullptr, "solver_bench", nullptr},
     {"interface", "sliding-interface share of a step, octorotor coarse, 8 turning zones (issue 4)", nullptr, "interface_bench", nullptr},
     {"mesh", "aircraft meshing time and cell counts per preset (issue 4)", nullptr, "mesh_bench", nullptr},
     {"flight", "wall time per simulated second, octorotor hover on actuator disks (issue 5)", bench_flight, nullptr, nullptr},
+    {"inner", "the demo's wall time and accuracy per inner solver, against converged iterations (issue 25)", bench_inner, nullptr, nullptr},
     {"recorder", "recorder write rate without loss on loopback (issue 7)", nullptr, "recorder", "bench"},
     {"viewer", "ms per frame at 1280x720, 128x96x128 lattice (issue 8)", nullptr, "bench_viewer", nullptr},
     {"foxglove", "Foxglove bridge: messages and MB/s to 1 and 4 clients, a flight's slowdown (issue 24)", bench_foxglove, nullptr, nullptr},

@@ -45,11 +45,14 @@ struct Options {
   double lusgs_omega = fs::DualTimeParams{}.lusgs_omega;
   bool inner_only = false;
   bool node_gradients = false;  // least-squares gradients over node neighbours
+  std::string reconstruction = "limited";  // limited | unlimited | first_order
 };
 
 fs::SchemeParams scheme_of(const Options& o) {
   fs::SchemeParams s;
   if (o.node_gradients) s.gradients = fs::GradientScheme::least_squares_nodes;
+  if (o.reconstruction == "unlimited") s.reconstruction = fs::Reconstruction::unlimited;
+  if (o.reconstruction == "first_order") s.reconstruction = fs::Reconstruction::first_order;
   return s;
 }
 
@@ -139,38 +142,41 @@ const fs::BoundaryData bc{{1.0, 0.3, 0.1, 0.0, 1.0 / 1.4}};
 // one physical step (BDF2) whose inner iterations stop at a residual drop of 1e-1, 1e-2, 1e-3.
 struct InnerRun {
   int iterations = 0;
+  int krylov_vectors = 0;
   double drop = 0, cpu = 0;
 };
 // One step from `start`'s state with inner iterations that stop at a drop of `target`.
-InnerRun time_inner(const fs::Mesh& mesh, const fs::FlowSolver& start, fs::DualTimeParams p, double dt, double target) {
+InnerRun time_inner(const fs::Mesh& mesh, const fs::SchemeParams& scheme, const fs::FlowSolver& start, fs::DualTimeParams p,
+                    double dt, double target) {
   p.tolerance = target;
-  fs::FlowSolver timed(mesh, {}, p, bc);
+  fs::FlowSolver timed(mesh, scheme, p, bc);
   timed.restore(std::span<const fs::RigidPose>(&start.pose(), 1), start.steps(), start.conserved(), start.previous(),
                 start.swept_volumes());
   const double c0 = cpu_s();
   const fs::InnerStats st = timed.advance(dt, {});
-  return {st.iterations, st.residual_last / st.residual_first, cpu_s() - c0};
+  return {st.iterations, st.krylov_vectors, st.residual_last / st.residual_first, cpu_s() - c0};
 }
 
 std::string inner_json(const fs::Mesh& mesh, const Options& o) {
   std::ostringstream js;
   js << "{";
   const char* sep = "";
-  for (const auto scheme : {fs::InnerScheme::rk2, fs::InnerScheme::lusgs}) {
-    fs::DualTimeParams p{.inner = scheme, .cfl = scheme == fs::InnerScheme::lusgs ? o.lusgs_cfl : 2.5, .max_inner = 400};
+  for (const auto scheme : {fs::InnerScheme::rk2, fs::InnerScheme::lusgs, fs::InnerScheme::newton_krylov}) {
+    const bool implicit = scheme != fs::InnerScheme::rk2;
+    fs::DualTimeParams p{.inner = scheme, .cfl = implicit ? o.lusgs_cfl : 2.5, .max_inner = 400};
     p.lusgs_omega = o.lusgs_omega;
-    const char* name = scheme == fs::InnerScheme::lusgs ? "lusgs" : "rk2";
+    const char* name = scheme == fs::InnerScheme::rk2 ? "rk2" : scheme == fs::InnerScheme::lusgs ? "lusgs" : "newton_krylov";
     js << sep << "\"" << name << "\": {\"cfl\": " << p.cfl;
     fs::DualTimeParams warm = p;
     warm.tolerance = 1e-3;
-    fs::FlowSolver start(mesh, {}, warm, bc);
+    fs::FlowSolver start(mesh, scheme_of(o), warm, bc);
     start.set_pose({});
     start.set_state(initial);
     (void)start.advance(o.dt, {});  // a converged first step, so the timed one is BDF2
     for (const double target : {1e-1, 1e-2, 1e-3}) {
-      const InnerRun r = time_inner(mesh, start, p, o.dt, target);
-      std::fprintf(stderr, "solver_bench: %s to a drop of %.0e: %d iterations, %.2f s, drop %.2e\n", name, target,
-                   r.iterations, r.cpu, r.drop);
+      const InnerRun r = time_inner(mesh, scheme_of(o), start, p, o.dt, target);
+      std::fprintf(stderr, "solver_bench: %s to a drop of %.0e: %d iterations (%d Krylov vectors), %.2f s, drop %.2e\n",
+                   name, target, r.iterations, r.krylov_vectors, r.cpu, r.drop);
       char buf[200];
       std::snprintf(buf, sizeof buf, ", \"drop_%.0e\": {\"iterations\": %d, \"cpu_s\": %.3f, \"orders_per_s\": %.3f}",
                     target, r.iterations, r.cpu, -std::log10(r.drop) / r.cpu);
@@ -229,6 +235,8 @@ int main(int argc, char** argv) {
   app.add_option("--lusgs-omega", o.lusgs_omega, "LU-SGS spectral radius factor in the comparison");
   app.add_flag("--inner-only", o.inner_only, "only the inner-solver comparison (1 rank)");
   app.add_flag("--node-gradients", o.node_gradients, "least-squares gradients over node neighbours (least_squares_nodes)");
+  app.add_option("--reconstruction", o.reconstruction, "MUSCL reconstruction")
+      ->check(CLI::IsMember({"limited", "unlimited", "first_order"}));
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -275,6 +283,7 @@ int main(int argc, char** argv) {
         << o.steps << " --inner " << o.inner;
     if (!o.mesh.empty()) cmd << " --mesh '" << o.mesh << "'";
     if (o.node_gradients) cmd << " --node-gradients";
+    cmd << " --reconstruction " << o.reconstruction;
     const std::string c = cmd.str();
     FILE* p = popen(c.c_str(), "r");
     if (!p) throw std::runtime_error("cannot start " + o.mpirun);

@@ -81,7 +81,7 @@ void read_solver(const Field& field, SolverConfig& solver) {
   }
   if (const auto f = map.get("euler")) {
     const MapReader euler(*f, {"mesh_file", "mesh_preset", "reconstruction", "gradients", "limiter", "limiter_k", "inner",
-                                "cfl", "max_inner", "tolerance", "output_every"});
+                                "cfl", "max_inner", "tolerance", "krylov_vectors", "output_every"});
     (void)euler.enumeration("reconstruction", solver.euler.reconstruction);
     (void)euler.enumeration("gradients", solver.euler.gradients);
     (void)euler.enumeration("limiter", solver.euler.limiter);
@@ -93,11 +93,12 @@ void read_solver(const Field& field, SolverConfig& solver) {
       solver.euler.mesh_file = p.lexically_normal();
     }
     (void)euler.enumeration("inner", solver.euler.dual_time.inner);
-    if (solver.euler.dual_time.inner == solver::InnerScheme::lusgs)  // rk2's CFL would throw LU-SGS's gain away
+    if (solver.euler.dual_time.inner != solver::InnerScheme::rk2)  // rk2's CFL would throw LU-SGS's gain away
       solver.euler.dual_time.cfl = solver::DualTimeParams::lusgs_default_cfl;
     (void)euler.number("cfl", solver.euler.dual_time.cfl, Range::positive());
     (void)euler.integer("max_inner", solver.euler.dual_time.max_inner, 1, 100000);
     (void)euler.number("tolerance", solver.euler.dual_time.tolerance, Range::positive());
+    (void)euler.integer("krylov_vectors", solver.euler.dual_time.krylov_vectors, 1, 200);
     (void)euler.integer("output_every", solver.euler.output_every, 0, 1 << 30);
     if (euler.text("mesh_preset", solver.euler.mesh_preset) && solver.euler.mesh_preset != "coarse" &&
         solver.euler.mesh_preset != "medium" && solver.euler.mesh_preset != "fine")

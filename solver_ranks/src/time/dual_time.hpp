@@ -13,6 +13,7 @@ struct InnerStats {
   double residual_first = 0.0;  // RMS of the unsteady density residual / V, first iteration
   double residual_last = 0.0;
   std::uint64_t first_order_faces = 0;
+  int krylov_vectors = 0;  // newton_krylov: FGMRES vectors over the step (a residual and a sweep each)
 };
 
 }  // namespace flightsim::solver

@@ -36,6 +36,11 @@ FlowSolver::FlowSolver(const Mesh& mesh, const SchemeParams& scheme, const DualT
       zone_poses_(std::max<std::size_t>(1, mesh.zones.size())),
       zone_turns_(zone_poses_.size()),
       zone_shares_nodes_(zone_poses_.size(), false) {
+  if (time.inner == InnerScheme::newton_krylov) {
+    const CellIdx n = mesh.n_cells();
+    newton_.emplace(NewtonKrylovWork{FgmresWork(time.krylov_vectors, n), Field5(n), Field5(n), Field5(n), Field5(n), Field5(n),
+                                     PrimitiveField(n), std::vector<double>(n)});
+  }
   update_gradient_matrices();
   for (CellIdx c = 0; c < mesh_.n_cells() && !mesh_.node_zone.empty(); ++c)
     for (std::uint32_t k = mesh_.cells.node_offset[c]; k < mesh_.cells.node_offset[c + 1]; ++k)
@@ -323,6 +328,57 @@ void FlowSolver::lusgs_iterations(double dt, const BdfCoefficients& bdf, InnerSt
   }
 }
 
+void FlowSolver::newton_krylov_iterations(double dt, const BdfCoefficients& bdf, InnerStats& st) {
+  // Inexact Newton on R*(q) = 0: J dq = -R* solved by FGMRES to a drop of 0.1 (Eisenstat-Walker's
+  // fixed forcing term), J w by a finite difference of the residual, preconditioned by one
+  // LU-SGS sweep pair at the Newton state (Luo, Baum & Loehner 1998 pair GMRES with the same
+  // sweeps). Converges where LU-SGS alone stalls: at the flights' acoustic CFL numbers (c dt / h
+  // in the hundreds) the sweeps damp the long pressure waves slowly, the Krylov space does not.
+  const CellIdx n = mesh_.n_owned;
+  NewtonKrylovWork& w = *newton_;
+  const LusgsParams prm{.cfl = time_.cfl, .a0_over_dt = bdf.a0 / dt, .omega = time_.lusgs_omega, .gas = gas_};
+  auto dot = [&](const Field5& a, const Field5& b) {
+    double s[1] = {0.0};
+    for (int c = 0; c < 5; ++c)
+      for (CellIdx i = 0; i < n; ++i) s[0] += a.c[c][i] * b.c[c][i];
+    if (exchange_) exchange_->sum(s);
+    return s[0];
+  };
+  double cells[1] = {static_cast<double>(n)};
+  if (exchange_) exchange_->sum(cells);
+  const double typical = std::sqrt(5.0 * cells[0]);  // |q| of order one per component, in solver units
+  // The sweeps take flux differences F(q + dq) - F(q), so they see v at the size of the Newton
+  // residual (a unit Krylov vector would be no state increment at all), and z is scaled back.
+  double rhs_norm = 1.0;
+  auto precondition = [&](const Field5& v, Field5& z) {
+    for (int c = 0; c < 5; ++c)
+      for (CellIdx i = 0; i < n; ++i) w.perturbed.c[c][i] = rhs_norm * v.c[c][i];
+    lusgs_update(mesh_, geo_, cell_faces_, w.prim, w.spectral, w.perturbed, prm, w.sweep);  // sweep = -M^-1 v |R*|
+    for (int c = 0; c < 5; ++c)
+      for (CellIdx i = 0; i < n; ++i) z.c[c][i] = -w.sweep.c[c][i] / rhs_norm;
+  };
+  auto apply = [&](const Field5& z, Field5& out) {
+    const double eps = 1e-7 * typical / std::max(std::sqrt(dot(z, z)), 1e-300);
+    for (int c = 0; c < 5; ++c)
+      for (CellIdx i = 0; i < n; ++i) w.perturbed.c[c][i] = q_.c[c][i] + eps * z.c[c][i];
+    st.first_order_faces += unsteady_residual(w.perturbed, bdf, dt).first_order_faces;
+    for (int c = 0; c < 5; ++c)
+      for (CellIdx i = 0; i < n; ++i) out.c[c][i] = (res_.c[c][i] - w.residual.c[c][i]) / eps;
+  };
+  for (int k = 0; k < time_.max_inner; ++k) {
+    st.first_order_faces += unsteady_residual(q_, bdf, dt).first_order_faces;
+    if (note_inner_residual(k, st)) return;
+    for (int c = 0; c < 5; ++c)
+      for (CellIdx i = 0; i < n; ++i) w.residual.c[c][i] = res_.c[c][i], w.rhs.c[c][i] = -res_.c[c][i];
+    std::copy(prim_.q.begin(), prim_.q.end(), w.prim.q.begin());  // the preconditioner's state
+    std::copy(spectral_.begin(), spectral_.end(), w.spectral.begin());
+    rhs_norm = std::sqrt(dot(w.rhs, w.rhs));
+    st.krylov_vectors += fgmres(w.rhs, n, 0.1, apply, precondition, dot, w.krylov, w.step).vectors;
+    for (int c = 0; c < 5; ++c)
+      for (CellIdx i = 0; i < n; ++i) q_.c[c][i] += w.step.c[c][i];
+  }
+}
+
 InnerStats FlowSolver::advance(double dt, const RigidPose& next) {
   return advance_zones(dt, std::span<const RigidPose>(&next, 1));
 }
@@ -347,6 +403,8 @@ InnerStats FlowSolver::advance_zones(double dt, std::span<const RigidPose> next)
   InnerStats st;
   if (time_.inner == InnerScheme::lusgs)
     lusgs_iterations(dt, bdf, st);
+  else if (time_.inner == InnerScheme::newton_krylov)
+    newton_krylov_iterations(dt, bdf, st);
   else
     rk2_iterations(dt, bdf, st);
   update_primitives(q_);  // the new state must be valid too

@@ -20,6 +20,7 @@
 #include "motion/grid_geometry.hpp"
 #include "parallel/exchange.hpp"
 #include "time/dual_time.hpp"
+#include "time/fgmres.hpp"
 #include "time/turned_start.hpp"
 
 #include <optional>
@@ -146,6 +147,7 @@ class FlowSolver {
   // The inner iterations of one physical step (DualTimeParams::inner), from q_ to q_.
   void rk2_iterations(double dt, const BdfCoefficients& bdf, InnerStats& st);
   void lusgs_iterations(double dt, const BdfCoefficients& bdf, InnerStats& st);
+  void newton_krylov_iterations(double dt, const BdfCoefficients& bdf, InnerStats& st);
   // Records inner iteration k's residual (res_, collective, throws on a breakdown anywhere);
   // true once it has dropped by the tolerance.
   bool note_inner_residual(int k, InnerStats& st);
@@ -165,6 +167,14 @@ class FlowSolver {
   LsqMatrices lsq_;
   CellFaces cell_faces_;
   NodeStencil node_stencil_;  // least_squares_nodes only
+  // newton_krylov only: FGMRES's vectors, the Newton step's residual and state, the perturbed state
+  struct NewtonKrylovWork {
+    FgmresWork krylov;
+    Field5 residual, rhs, perturbed, step, sweep;
+    PrimitiveField prim;
+    std::vector<double> spectral;
+  };
+  std::optional<NewtonKrylovWork> newton_;
   void update_gradient_matrices();
   std::vector<double> spectral_, dtau_;
   std::vector<PatchForce> forces_;

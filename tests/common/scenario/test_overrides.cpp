@@ -56,7 +56,20 @@ TEST_F(Overrides, TheInnerSchemeIsAnEnumerationAndLusgsTakesItsOwnDefaultCfl) {
   const auto found = issues({.sets = {"solver.euler.inner=newton"}});
   ASSERT_EQ(found.size(), 1u);
   EXPECT_EQ(found[0].key, "solver.euler.inner");
-  EXPECT_NE(found[0].expected.find("lusgs"), std::string::npos) << found[0].expected;
+  EXPECT_NE(found[0].expected.find("newton_krylov"), std::string::npos) << found[0].expected;
+}
+
+TEST_F(Overrides, NewtonKrylovTakesLusgsCflAndAKrylovVectorCount) {
+  const Scenario nk = load_scenario(file, {.sets = {"solver.euler.inner=newton_krylov", "solver.euler.krylov_vectors=12"}});
+  EXPECT_EQ(nk.solver.euler.dual_time.inner, solver::InnerScheme::newton_krylov);
+  EXPECT_EQ(nk.solver.euler.dual_time.cfl, solver::DualTimeParams::lusgs_default_cfl);
+  EXPECT_EQ(nk.solver.euler.dual_time.krylov_vectors, 12);
+  EXPECT_EQ(load_scenario(file).solver.euler.dual_time.krylov_vectors, solver::DualTimeParams{}.krylov_vectors);
+  for (const char* bad : {"solver.euler.krylov_vectors=0", "solver.euler.krylov_vectors=2.5"}) {
+    const auto found = issues({.sets = {bad}});
+    ASSERT_EQ(found.size(), 1u) << bad;
+    EXPECT_EQ(found[0].key, "solver.euler.krylov_vectors") << bad;
+  }
 }
 
 TEST_F(Overrides, AnEmptyValueRemovesTheKey) {

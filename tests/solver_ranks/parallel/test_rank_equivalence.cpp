@@ -178,13 +178,11 @@ void expect_ranks_give_the_serial_run(const fs::SchemeParams& scheme) {
 }
 }  // namespace
 
-// LU-SGS sweeps each rank's own cells (block Jacobi across ranks), so partitioned iterates are
-// not the serial ones; converged, both solve the same step equations and must agree to about
-// the tolerance.
-TEST(Partition, LusgsConvergedOnRanksGivesTheSerialField) {
+namespace {
+// Converged on the ranks and serially, one scheme's three steps; max |q_N - q_1| / max |q_1|.
+void expect_converged_partition_is_serial(const fs::DualTimeParams& time, const fs::SchemeParams& scheme,
+                                          const char* label) {
   const fs::Mesh& g = global_mesh();
-  fs::DualTimeParams lusgs{.inner = fs::InnerScheme::lusgs, .cfl = fs::DualTimeParams::lusgs_default_cfl,
-                           .max_inner = 2000, .tolerance = 1e-9};
   const fs::BoundaryData bc{{1.0, 0.1, 0.0, 0.0, 1.0 / 1.4}};
   auto three_steps = [&](fs::FlowSolver& s) {
     s.set_pose(pose_at(0.0));
@@ -194,11 +192,11 @@ TEST(Partition, LusgsConvergedOnRanksGivesTheSerialField) {
     return st;
   };
   fs::RankMesh rm = fs::distribute_mesh(g, MPI_COMM_WORLD);
-  fs::FlowSolver par(rm.mesh, {}, lusgs, bc, rm.exchange.get());
+  fs::FlowSolver par(rm.mesh, scheme, time, bc, rm.exchange.get());
   const fs::InnerStats st_par = three_steps(par);
   const std::vector<double> q_par = fs::gather_to_root(rm.mesh, par.conserved(), MPI_COMM_WORLD);
   if (world_rank() != 0) return;
-  fs::FlowSolver ser(g, {}, lusgs, bc);
+  fs::FlowSolver ser(g, scheme, time, bc);
   const fs::InnerStats st_ser = three_steps(ser);
   double scale = 0.0, diff = 0.0;
   for (fs::CellIdx c = 0; c < g.n_cells(); ++c)
@@ -207,8 +205,28 @@ TEST(Partition, LusgsConvergedOnRanksGivesTheSerialField) {
       scale = std::max(scale, std::abs(s));
       diff = std::max(diff, std::abs(q_par[5 * c + k] - s));
     }
-  std::printf("ranks %d, LU-SGS to 1e-9: %d / %d iterations (ranks / serial), max |q_N - q_1| / max |q_1| = %.3e\n",
-              world_size(), st_par.iterations, st_ser.iterations, diff / scale);
-  ASSERT_LE(st_par.residual_last, 1e-9 * st_par.residual_first);
+  std::printf("ranks %d, %s to %.0e: %d / %d iterations (ranks / serial), max |q_N - q_1| / max |q_1| = %.3e\n",
+              world_size(), label, time.tolerance, st_par.iterations, st_ser.iterations, diff / scale);
+  ASSERT_LE(st_par.residual_last, time.tolerance * st_par.residual_first);
   EXPECT_LE(diff / scale, 1e-8);
+}
+}  // namespace
+
+// LU-SGS sweeps each rank's own cells (block Jacobi across ranks), so partitioned iterates are
+// not the serial ones; converged, both solve the same step equations and must agree to about
+// the tolerance.
+TEST(Partition, LusgsConvergedOnRanksGivesTheSerialField) {
+  const fs::DualTimeParams lusgs{.inner = fs::InnerScheme::lusgs, .cfl = fs::DualTimeParams::lusgs_default_cfl,
+                                 .max_inner = 2000, .tolerance = 1e-9};
+  expect_converged_partition_is_serial(lusgs, {}, "LU-SGS");
+}
+
+// Newton-Krylov: FGMRES's inner products are global, its preconditioner is the block-Jacobi
+// sweeps; converged, the serial field again (first order: a differentiable residual).
+TEST(Partition, NewtonKrylovConvergedOnRanksGivesTheSerialField) {
+  const fs::DualTimeParams nk{.inner = fs::InnerScheme::newton_krylov, .cfl = fs::DualTimeParams::lusgs_default_cfl,
+                              .max_inner = 200, .tolerance = 1e-9};
+  fs::SchemeParams first_order;
+  first_order.reconstruction = fs::Reconstruction::first_order;
+  expect_converged_partition_is_serial(nk, first_order, "Newton-Krylov");
 }

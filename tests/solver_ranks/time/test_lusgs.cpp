@@ -115,3 +115,51 @@ TEST(Lusgs, KeepsAUniformStreamOnATumblingGrid) {
   std::printf("uniform stream after 5 LU-SGS steps on a tumbling grid: max deviation %.2e\n", worst);
   EXPECT_LT(worst, 1e-12);
 }
+
+// Newton-Krylov (FGMRES preconditioned by the LU-SGS sweeps) solves the same equations: converged,
+// the same state. First order: the finite-difference Jacobian needs a differentiable residual.
+TEST(NewtonKrylov, ConvergesToTheStateLusgsConvergesTo) {
+  constexpr double drop = 1e-9;
+  fs::SchemeParams first_order;
+  first_order.reconstruction = fs::Reconstruction::first_order;
+  fs::DualTimeParams nk = params(fs::InnerScheme::lusgs, 5000, drop);
+  nk.inner = fs::InnerScheme::newton_krylov;
+  fs::FlowSolver lu(closed_box(), first_order, params(fs::InnerScheme::lusgs, 5000, drop), stream);
+  fs::FlowSolver newton(closed_box(), first_order, nk, stream);
+  const fs::InnerStats a = two_steps(lu), b = two_steps(newton);
+  const double diff = max_rel_diff(lu.conserved(), newton.conserved(), closed_box().n_owned);
+  std::printf("converged to %.0e: lusgs %d iterations, newton_krylov %d (%d Krylov vectors); max diff / max |q| = %.2e\n",
+              drop, a.iterations, b.iterations, b.krylov_vectors, diff);
+  ASSERT_LE(b.residual_last, drop * b.residual_first);
+  EXPECT_LT(diff, 1e-8);
+  EXPECT_GT(max_rel_diff(newton.conserved(), newton.previous(), closed_box().n_owned), 1e-3);
+}
+
+// Where the physical step is long against the acoustic time of a cell (the flights' c dt / h is
+// in the hundreds) the sweeps alone damp the long pressure waves slowly; the Krylov space does
+// not. Counted in residual evaluations (a Newton iteration's own and one per Krylov vector; each
+// vector's sweep pair costs about what an LU-SGS iteration's does).
+TEST(NewtonKrylov, NeedsFewerResidualsThanLusgsAtALargeAcousticCfl) {
+  fs::SchemeParams first_order;
+  first_order.reconstruction = fs::Reconstruction::first_order;
+  const double long_dt = 20.0;  // c dt / h about 150 on this box
+  for (const double drop : {1e-2, 1e-3}) {
+    fs::DualTimeParams nk = params(fs::InnerScheme::lusgs, 5000, drop);
+    nk.inner = fs::InnerScheme::newton_krylov;
+    auto second_step = [&](fs::FlowSolver& s) {
+      s.set_pose(pose_at(0.0));
+      s.set_state(pulse);
+      (void)s.advance(long_dt, pose_at(0.0));
+      return s.advance(long_dt, pose_at(0.0));
+    };
+    fs::FlowSolver lu(closed_box(), first_order, params(fs::InnerScheme::lusgs, 5000, drop), stream);
+    fs::FlowSolver newton(closed_box(), first_order, nk, stream);
+    const fs::InnerStats a = second_step(lu), b = second_step(newton);
+    const int nk_residuals = b.iterations + b.krylov_vectors;
+    std::printf("dt %.0f, drop %.0e: lusgs %d residuals, newton_krylov %d (%d iterations)\n", long_dt, drop, a.iterations,
+                nk_residuals, b.iterations);
+    ASSERT_LE(a.residual_last, drop * a.residual_first);
+    ASSERT_LE(b.residual_last, drop * b.residual_first);
+    EXPECT_LT(2 * nk_residuals, a.iterations);  // measured: 190 against 515 (1e-2), 371 against 1278 (1e-3)
+  }
+}
