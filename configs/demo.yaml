@@ -20,7 +20,7 @@ solver:
     mesh_preset: coarse                      # meshed (and cached) by the launcher; or mesh_file: FILE.msh
     reconstruction: limited                  # limited | unlimited | first_order
     gradients: least_squares                 # least_squares | least_squares_nodes | green_gauss (the studies') | green_gauss_lsq_corrected
-    inner: lusgs                             # rk2 | lusgs: inner solver (LU-SGS x2 takes half rk2 x4's time, nearer converged)
+    inner: lusgs                             # rk2 | lusgs | newton_krylov (+ krylov_vectors: 20): inner solver
     cfl: 1000                                # pseudo-time CFL of the inner iterations (rk2: 2.5)
     max_inner: 2                             # inner iterations per step, at most (rk2: 4)
     tolerance: 1e-2                          # inner residual drop that ends a step early

@@ -30,7 +30,8 @@ settings=(
 if [ "${1:-}" = "--quick" ]; then
   common+=(--set time.duration_s=1.0)
   phase=spin_up
-  settings=("${settings[0]/max_inner=20/max_inner=4}" "${settings[2]}")
+  reference="${settings[0]/max_inner=20/max_inner=4}"
+  settings=("${reference/reference_lusgs_20/reference_lusgs_4}" "${settings[2]}")
 fi
 work="$(mktemp -d /tmp/flightsim-bench-inner-XXXXXX)"
 trap 'rm -rf "$work"' EXIT

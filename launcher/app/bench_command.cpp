@@ -31,9 +31,9 @@ struct Bench {
   const char* subcommand;    // its first argument, if any
 };
 
-// Runs a benchmark program from build/bin, passing --quick; its stdout (ending in the JSON
-// line) goes straight to ours.
-int run_program(const char* program, const char* subcommand, bool quick) {
+// Runs a benchmark program from build/bin, passing --quick and `extra`; its stdout (ending in
+// the JSON line) goes straight to ours.
+int run_program(const char* program, const char* subcommand, bool quick, const std::vector<std::string>& extra) {
   fs::path path;
   try {
     path = sibling_executable(program);
@@ -44,6 +44,7 @@ int run_program(const char* program, const char* subcommand, bool quick) {
   std::vector<std::string> args = {path.string()};
   if (subcommand != nullptr) args.emplace_back(subcommand);
   if (quick) args.emplace_back("--quick");
+  args.insert(args.end(), extra.begin(), extra.end());
   std::vector<char*> argv;
   for (auto& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
@@ -214,8 +215,20 @@ bool use_test_pki() {
 int bench_command(const BenchOptions& options) {
   for (const auto& b : benches) {
     if (options.name != b.name) continue;
+    std::vector<std::string> extra;
+    if (!options.mesh.empty()) {
+      if (options.name != "solver") {
+        std::fprintf(stderr, "flightsim bench %s: --mesh is the solver benchmark's only\n", b.name);
+        return 2;
+      }
+      if (!fs::is_regular_file(options.mesh)) {
+        std::fprintf(stderr, "flightsim bench solver: --mesh %s: no such file (expected a Gmsh .msh)\n", options.mesh.c_str());
+        return 2;
+      }
+      extra = {"--mesh", fs::absolute(options.mesh).string()};
+    }
     if (options.security && !use_test_pki()) return 1;
-    if (b.program != nullptr) return run_program(b.program, b.subcommand, options.quick);
+    if (b.program != nullptr) return run_program(b.program, b.subcommand, options.quick, extra);
     if (b.run == nullptr) {
       std::fprintf(stderr, "flightsim bench: '%s' is not built yet. Benchmarks:\n%s", b.name, bench_listing().c_str());
       return 2;

@@ -11,6 +11,7 @@ struct BenchOptions {
   std::string name;
   bool quick = false;
   bool security = false;  // every participant under DDS Security (a test PKI made for the benchmark)
+  std::string mesh;       // solver only: time this Gmsh mesh instead of the Kuhn box
 };
 
 // Exit status: 0 measured, 2 unknown or not yet built benchmark.

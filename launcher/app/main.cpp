@@ -66,6 +66,7 @@ int main(int argc, char** argv) {
   bench_cmd->add_option("name", bench.name, "benchmark name")->required();
   bench_cmd->add_flag("--quick", bench.quick, "a smaller version, for CI smoke checks");
   bench_cmd->add_flag("--security", bench.security, "every participant under DDS Security (a test PKI made for it)");
+  bench_cmd->add_option("--mesh", bench.mesh, "solver: time this Gmsh mesh (physical surfaces wall*/farfield*) instead of the Kuhn box");
 
   if (const int code = flightsim::util::parse_command_line(app, argc, argv); code >= 0) return code;
   if (run_cmd->parsed()) {

@@ -27,6 +27,7 @@
 #include <memory>
 #include <sstream>
 #include <string>
+#include <vector>
 
 namespace fs = flightsim::solver;
 
@@ -161,7 +162,11 @@ std::string inner_json(const fs::Mesh& mesh, const Options& o) {
   std::ostringstream js;
   js << "{";
   const char* sep = "";
-  for (const auto scheme : {fs::InnerScheme::rk2, fs::InnerScheme::lusgs, fs::InnerScheme::newton_krylov}) {
+  // Newton-Krylov only for a differentiable residual: limited, its Newton steps hardly pay
+  // (solver_ranks/README.md, "Inner solvers"), and it would take minutes here.
+  std::vector<fs::InnerScheme> schemes{fs::InnerScheme::rk2, fs::InnerScheme::lusgs};
+  if (o.reconstruction != "limited") schemes.push_back(fs::InnerScheme::newton_krylov);
+  for (const auto scheme : schemes) {
     const bool implicit = scheme != fs::InnerScheme::rk2;
     fs::DualTimeParams p{.inner = scheme, .cfl = implicit ? o.lusgs_cfl : 2.5, .max_inner = 400};
     p.lusgs_omega = o.lusgs_omega;

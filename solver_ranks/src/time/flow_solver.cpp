@@ -347,8 +347,10 @@ void FlowSolver::newton_krylov_iterations(double dt, const BdfCoefficients& bdf,
   double cells[1] = {static_cast<double>(n)};
   if (exchange_) exchange_->sum(cells);
   const double typical = std::sqrt(5.0 * cells[0]);  // |q| of order one per component, in solver units
-  // The sweeps take flux differences F(q + dq) - F(q), so they see v at the size of the Newton
-  // residual (a unit Krylov vector would be no state increment at all), and z is scaled back.
+  // The sweeps take flux differences F(q + dq) - F(q), so they see v at a thousandth of the
+  // Newton residual's size (where they are nearly linear: at its full size some cells' moved
+  // states were no states on the sphere mesh; a unit vector is no increment at all), and z is
+  // scaled back.
   double rhs_norm = 1.0;
   auto precondition = [&](const Field5& v, Field5& z) {
     for (int c = 0; c < 5; ++c)
@@ -372,10 +374,26 @@ void FlowSolver::newton_krylov_iterations(double dt, const BdfCoefficients& bdf,
       for (CellIdx i = 0; i < n; ++i) w.residual.c[c][i] = res_.c[c][i], w.rhs.c[c][i] = -res_.c[c][i];
     std::copy(prim_.q.begin(), prim_.q.end(), w.prim.q.begin());  // the preconditioner's state
     std::copy(spectral_.begin(), spectral_.end(), w.spectral.begin());
-    rhs_norm = std::sqrt(dot(w.rhs, w.rhs));
+    rhs_norm = 1e-3 * std::sqrt(dot(w.rhs, w.rhs));
     st.krylov_vectors += fgmres(w.rhs, n, 0.1, apply, precondition, dot, w.krylov, w.step).vectors;
-    for (int c = 0; c < 5; ++c)
-      for (CellIdx i = 0; i < n; ++i) q_.c[c][i] += w.step.c[c][i];
+    // Halve the step until every cell keeps a positive density and pressure (a limited scheme's
+    // finite-difference Jacobian can point far off); none at all after 8 halvings.
+    double lambda = 1.0;
+    auto admissible_everywhere = [&] {
+      bool bad = false;
+      for (CellIdx i = 0; i < n && !bad; ++i) {
+        const Conserved t{q_.c[0][i] + lambda * w.step.c[0][i], q_.c[1][i] + lambda * w.step.c[1][i],
+                          q_.c[2][i] + lambda * w.step.c[2][i], q_.c[3][i] + lambda * w.step.c[3][i],
+                          q_.c[4][i] + lambda * w.step.c[4][i]};
+        const Primitive p = to_primitive(t, gas_);
+        bad = !(p.rho > 0.0 && p.p > 0.0);
+      }
+      return !(exchange_ ? exchange_->any(bad) : bad);
+    };
+    for (int halvings = 0; !admissible_everywhere(); ++halvings)
+      if ((lambda = halvings < 8 ? 0.5 * lambda : 0.0) == 0.0) break;
+    for (int c = 0; c < 5 && lambda > 0.0; ++c)
+      for (CellIdx i = 0; i < n; ++i) q_.c[c][i] += lambda * w.step.c[c][i];
   }
 }
 
