@@ -332,8 +332,10 @@ void FlowSolver::newton_krylov_iterations(double dt, const BdfCoefficients& bdf,
   // Inexact Newton on R*(q) = 0: J dq = -R* solved by FGMRES to a drop of 0.1 (Eisenstat-Walker's
   // fixed forcing term), J w by a finite difference of the residual, preconditioned by one
   // LU-SGS sweep pair at the Newton state (Luo, Baum & Loehner 1998 pair GMRES with the same
-  // sweeps). Converges where LU-SGS alone stalls: at the flights' acoustic CFL numbers (c dt / h
-  // in the hundreds) the sweeps damp the long pressure waves slowly, the Krylov space does not.
+  // sweeps). At the flights' acoustic CFL numbers (c dt / h in the hundreds) the sweeps alone damp
+  // the long pressure waves slowly and the Krylov space takes them: fewer residuals for a
+  // differentiable residual. Limited, the finite-difference Jacobian is not the residual's and
+  // it does not pay (solver_ranks/README.md, "Inner solvers").
   const CellIdx n = mesh_.n_owned;
   NewtonKrylovWork& w = *newton_;
   const LusgsParams prm{.cfl = time_.cfl, .a0_over_dt = bdf.a0 / dt, .omega = time_.lusgs_omega, .gas = gas_};
@@ -355,7 +357,7 @@ void FlowSolver::newton_krylov_iterations(double dt, const BdfCoefficients& bdf,
   auto precondition = [&](const Field5& v, Field5& z) {
     for (int c = 0; c < 5; ++c)
       for (CellIdx i = 0; i < n; ++i) w.perturbed.c[c][i] = rhs_norm * v.c[c][i];
-    lusgs_update(mesh_, geo_, cell_faces_, w.prim, w.spectral, w.perturbed, prm, w.sweep);  // sweep = -M^-1 v |R*|
+    lusgs_update(mesh_, geo_, cell_faces_, w.prim, w.spectral, w.perturbed, prm, w.sweep);  // sweep = -M^-1 (rhs_norm v)
     for (int c = 0; c < 5; ++c)
       for (CellIdx i = 0; i < n; ++i) z.c[c][i] = -w.sweep.c[c][i] / rhs_norm;
   };

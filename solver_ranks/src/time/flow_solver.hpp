@@ -8,7 +8,8 @@
 // solved in pseudo-time tau (DualTimeParams::inner) either by two-stage Runge-Kutta with local
 // steps and the physical-time term treated point-implicitly (Melson, Sanetrik & Atkins 1993):
 //   q^(s) = q^(0) - alpha_s dtau / V R*(q^(s-1)) / (1 + alpha_s a0 dtau / dt),
-// or by matrix-free LU-SGS (time/lusgs.hpp): one residual and two sweeps an iteration.
+// or by matrix-free LU-SGS (time/lusgs.hpp): one residual and two sweeps an iteration, or by
+// inexact Newton with FGMRES preconditioned by those sweeps (time/fgmres.hpp).
 #include "assembly/cell_sources.hpp"
 #include "assembly/gradient_limiter.hpp"
 #include "assembly/least_squares.hpp"

@@ -48,9 +48,10 @@ int main(int argc, char** argv) {
   try {
     const ft::AirfoilResult r = ft::run_airfoil_section(c);
     std::printf("{\"cells\": %u, \"mach\": %g, \"alpha_deg\": %g, \"wall_size\": %g, \"cl\": %.5f, \"cd\": %.5f, "
-                "\"residual_drop\": %.3e, \"iterations\": %d, \"entropy_max\": %.3e, \"entropy_wall_mean\": %.3e}\n",
+                "\"residual_drop\": %.3e, \"iterations\": %d, \"entropy_max\": %.3e, \"entropy_wall_mean\": %.3e, "
+                "\"mach_max\": %.3f}\n",
                 r.cells, c.mach, c.alpha_deg, c.mesh.wall_size, r.cl, r.cd, r.residual_drop, r.iterations,
-                r.entropy_max, r.entropy_wall);
+                r.entropy_max, r.entropy_wall, r.mach_max);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "airfoil_section: %s\n", e.what());
     return 1;

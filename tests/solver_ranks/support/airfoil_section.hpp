@@ -48,6 +48,7 @@ struct AirfoilResult {
   int iterations = 0;
   double entropy_max = 0.0;    // max over cells of s/s_inf - 1, s = p / rho^gamma
   double entropy_wall = 0.0;   // its mean over the cells on the section
+  double mach_max = 0.0;       // largest local Mach number (above 1: a supersonic pocket, a shock, wave drag)
 };
 
 AirfoilResult run_airfoil_section(const AirfoilCase& c);
