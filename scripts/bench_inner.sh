@@ -19,19 +19,19 @@ here="$(cd "$(dirname "$0")" && pwd)"
 scenario="$here/../configs/demo.yaml"
 common=(--set output.video=false --set output.record=false)
 phase=flu_stop
-lusgs=(--set solver.euler.inner=lusgs --set solver.euler.cfl=1000 --set solver.euler.tolerance=1e-6)
+lusgs="--set solver.euler.inner=lusgs --set solver.euler.cfl=1000"
+all_iterations="--set solver.euler.tolerance=1e-6"  # never reached: every iteration flown
 settings=(
-  "reference_lusgs_20|${lusgs[*]} --set solver.euler.max_inner=20"
-  "check_lusgs_40|${lusgs[*]} --set solver.euler.max_inner=40"
-  "lusgs_2|${lusgs[*]} --set solver.euler.max_inner=2 --set solver.euler.tolerance=1e-2"
-  "lusgs_4|${lusgs[*]} --set solver.euler.max_inner=4 --set solver.euler.tolerance=1e-2"
+  "reference_lusgs_20|$lusgs $all_iterations --set solver.euler.max_inner=20"
+  "check_lusgs_40|$lusgs $all_iterations --set solver.euler.max_inner=40"
+  "lusgs_2|$lusgs --set solver.euler.max_inner=2 --set solver.euler.tolerance=1e-2"
+  "lusgs_4|$lusgs --set solver.euler.max_inner=4 --set solver.euler.tolerance=1e-2"
   "rk2_4|--set solver.euler.inner=rk2 --set solver.euler.cfl=2.5 --set solver.euler.max_inner=4 --set solver.euler.tolerance=1e-2"
 )
 if [ "${1:-}" = "--quick" ]; then
   common+=(--set time.duration_s=1.0)
   phase=spin_up
-  reference="${settings[0]/max_inner=20/max_inner=4}"
-  settings=("${reference/reference_lusgs_20/reference_lusgs_4}" "${settings[2]}")
+  settings=("reference_lusgs_4|$lusgs $all_iterations --set solver.euler.max_inner=4" "${settings[2]}")
 fi
 work="$(mktemp -d /tmp/flightsim-bench-inner-XXXXXX)"
 trap 'rm -rf "$work"' EXIT
@@ -66,10 +66,10 @@ for n in names:
         ref = c["reference_outcome"]
         entry["outcome_diff"] = {k: c["outcome"][k] - ref[k] for k in ref}
         entry["trim_rpm_diff"] = c["trim_rpm_at_phase"] - c["reference_trim_rpm_at_phase"]
-    else:
-        entry["phase_start_s"] = compared[f"{work}/{names[1]}"]["reference_phase_start_s"][phase]
-        entry["outcome"] = compared[f"{work}/{names[1]}"]["reference_outcome"]
-        entry["trim_rpm_at_phase"] = compared[f"{work}/{names[1]}"]["reference_trim_rpm_at_phase"]
+    else:  # the reference's own figures, as every comparison carries them
+        c = compared[f"{work}/{names[1]}"]
+        entry.update({"phase_start_s": c["reference_phase_start_s"][phase], "outcome": c["reference_outcome"],
+                      "trim_rpm_at_phase": c["reference_trim_rpm_at_phase"]})
     out["settings"][n] = entry
 print(json.dumps(out))
 PY

@@ -29,15 +29,13 @@ def rms(v):
 
 
 def phases(run):
-    """Mission phases in order, each with the index of its first step in control.csv."""
+    """Mission phases in order: the index of each one's first row in control.csv, its time and trim rpm."""
     with open(f"{run}/control.csv", newline="") as f:
         rows = list(csv.DictReader(f))
-    starts, rpm_at_start = {}, {}
+    starts = {}
     for i, row in enumerate(rows):
-        if row["phase"] not in starts:
-            starts[row["phase"]] = i
-            rpm_at_start[row["phase"]] = float(row["trim_rpm"])
-    return starts, rpm_at_start, float(rows[1]["time_s"]) - float(rows[0]["time_s"])
+        starts.setdefault(row["phase"], (i, float(row["time_s"]), float(row["trim_rpm"])))
+    return starts
 
 
 def shifted(table, first):
@@ -55,14 +53,15 @@ def compare(run, ref, phase=None):
     lt, lr = read(f"{run}/rotor_loads.csv"), read(f"{ref}/rotor_loads.csv")
     extra = {}
     if phase is not None:
-        (st, rpm_t, dt), (sr, rpm_r, _) = phases(run), phases(ref)
+        st, sr = phases(run), phases(ref)
         if phase not in st or phase not in sr:
             sys.exit(f"compare_runs.py: phase '{phase}' not in {run}/control.csv or {ref}/control.csv")
-        extra = {"phase_start_s": {k: v * dt for k, v in st.items()},
-                 "reference_phase_start_s": {k: v * dt for k, v in sr.items()},
-                 "trim_rpm_at_phase": rpm_t[phase], "reference_trim_rpm_at_phase": rpm_r[phase],
-                 "outcome": outcome(t, st[phase]), "reference_outcome": outcome(r, sr[phase])}
-        t, lt, r, lr = shifted(t, st[phase]), shifted(lt, st[phase]), shifted(r, sr[phase]), shifted(lr, sr[phase])
+        i, j = st[phase][0], sr[phase][0]
+        extra = {"phase_start_s": {k: v[1] for k, v in st.items()},
+                 "reference_phase_start_s": {k: v[1] for k, v in sr.items()},
+                 "trim_rpm_at_phase": st[phase][2], "reference_trim_rpm_at_phase": sr[phase][2],
+                 "outcome": outcome(t, i), "reference_outcome": outcome(r, j)}
+        t, lt, r, lr = shifted(t, i), shifted(lt, i), shifted(r, j), shifted(lr, j)
         for table in (t, r):  # positions from each run's own at the phase's start
             for k in ("x_m", "y_m", "z_m"):
                 table[k] = [v - table[k][0] for v in table[k]]

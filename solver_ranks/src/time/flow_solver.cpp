@@ -328,6 +328,24 @@ void FlowSolver::lusgs_iterations(double dt, const BdfCoefficients& bdf, InnerSt
   }
 }
 
+double FlowSolver::admissible_fraction(const Field5& q, const Field5& step, CellIdx n) {
+  // Halved until every cell keeps a positive density and pressure (a limited scheme's
+  // finite-difference Jacobian can point far off); 0 after 8 halvings. Collective.
+  double lambda = 1.0;
+  for (int halvings = 0; halvings <= 8; ++halvings, lambda *= 0.5) {
+    bool bad = false;
+    for (CellIdx i = 0; i < n && !bad; ++i) {
+      const Conserved t{q.c[0][i] + lambda * step.c[0][i], q.c[1][i] + lambda * step.c[1][i],
+                        q.c[2][i] + lambda * step.c[2][i], q.c[3][i] + lambda * step.c[3][i],
+                        q.c[4][i] + lambda * step.c[4][i]};
+      const Primitive p = to_primitive(t, gas_);
+      bad = !(p.rho > 0.0 && p.p > 0.0);
+    }
+    if (!(exchange_ ? exchange_->any(bad) : bad)) return lambda;
+  }
+  return 0.0;
+}
+
 void FlowSolver::newton_krylov_iterations(double dt, const BdfCoefficients& bdf, InnerStats& st) {
   // Inexact Newton on R*(q) = 0: J dq = -R* solved by FGMRES to a drop of 0.1 (Eisenstat-Walker's
   // fixed forcing term), J w by a finite difference of the residual, preconditioned by one
@@ -346,9 +364,11 @@ void FlowSolver::newton_krylov_iterations(double dt, const BdfCoefficients& bdf,
     if (exchange_) exchange_->sum(s);
     return s[0];
   };
-  double cells[1] = {static_cast<double>(n)};
-  if (exchange_) exchange_->sum(cells);
-  const double typical = std::sqrt(5.0 * cells[0]);  // |q| of order one per component, in solver units
+  if (w.typical_norm == 0.0) {  // |q| with every component of order one (solver units), over all ranks
+    double cells[1] = {static_cast<double>(n)};
+    if (exchange_) exchange_->sum(cells);
+    w.typical_norm = std::sqrt(5.0 * cells[0]);
+  }
   // The sweeps take flux differences F(q + dq) - F(q), so they see v at a thousandth of the
   // Newton residual's size (where they are nearly linear: at its full size some cells' moved
   // states were no states on the sphere mesh; a unit vector is no increment at all), and z is
@@ -362,7 +382,7 @@ void FlowSolver::newton_krylov_iterations(double dt, const BdfCoefficients& bdf,
       for (CellIdx i = 0; i < n; ++i) z.c[c][i] = -w.sweep.c[c][i] / rhs_norm;
   };
   auto apply = [&](const Field5& z, Field5& out) {
-    const double eps = 1e-7 * typical / std::max(std::sqrt(dot(z, z)), 1e-300);
+    const double eps = 1e-7 * w.typical_norm / std::max(std::sqrt(dot(z, z)), 1e-300);
     for (int c = 0; c < 5; ++c)
       for (CellIdx i = 0; i < n; ++i) w.perturbed.c[c][i] = q_.c[c][i] + eps * z.c[c][i];
     st.first_order_faces += unsteady_residual(w.perturbed, bdf, dt).first_order_faces;
@@ -378,22 +398,7 @@ void FlowSolver::newton_krylov_iterations(double dt, const BdfCoefficients& bdf,
     std::copy(spectral_.begin(), spectral_.end(), w.spectral.begin());
     rhs_norm = 1e-3 * std::sqrt(dot(w.rhs, w.rhs));
     st.krylov_vectors += fgmres(w.rhs, n, 0.1, apply, precondition, dot, w.krylov, w.step).vectors;
-    // Halve the step until every cell keeps a positive density and pressure (a limited scheme's
-    // finite-difference Jacobian can point far off); none at all after 8 halvings.
-    double lambda = 1.0;
-    auto admissible_everywhere = [&] {
-      bool bad = false;
-      for (CellIdx i = 0; i < n && !bad; ++i) {
-        const Conserved t{q_.c[0][i] + lambda * w.step.c[0][i], q_.c[1][i] + lambda * w.step.c[1][i],
-                          q_.c[2][i] + lambda * w.step.c[2][i], q_.c[3][i] + lambda * w.step.c[3][i],
-                          q_.c[4][i] + lambda * w.step.c[4][i]};
-        const Primitive p = to_primitive(t, gas_);
-        bad = !(p.rho > 0.0 && p.p > 0.0);
-      }
-      return !(exchange_ ? exchange_->any(bad) : bad);
-    };
-    for (int halvings = 0; !admissible_everywhere(); ++halvings)
-      if ((lambda = halvings < 8 ? 0.5 * lambda : 0.0) == 0.0) break;
+    const double lambda = admissible_fraction(q_, w.step, n);
     for (int c = 0; c < 5 && lambda > 0.0; ++c)
       for (CellIdx i = 0; i < n; ++i) q_.c[c][i] += lambda * w.step.c[c][i];
   }

@@ -149,6 +149,8 @@ class FlowSolver {
   void rk2_iterations(double dt, const BdfCoefficients& bdf, InnerStats& st);
   void lusgs_iterations(double dt, const BdfCoefficients& bdf, InnerStats& st);
   void newton_krylov_iterations(double dt, const BdfCoefficients& bdf, InnerStats& st);
+  // The largest of 1, 1/2, ..., 1/256 (or 0) with q + lambda step positive in every cell.
+  double admissible_fraction(const Field5& q, const Field5& step, CellIdx n);
   // Records inner iteration k's residual (res_, collective, throws on a breakdown anywhere);
   // true once it has dropped by the tolerance.
   bool note_inner_residual(int k, InnerStats& st);
@@ -174,6 +176,7 @@ class FlowSolver {
     Field5 residual, rhs, perturbed, step, sweep;
     PrimitiveField prim;
     std::vector<double> spectral;
+    double typical_norm = 0.0;  // set on the first step
   };
   std::optional<NewtonKrylovWork> newton_;
   void update_gradient_matrices();
