@@ -9,7 +9,8 @@ aircraft: ../aircraft/v22_tiltrotor.yaml     # aircraft file, relative to this f
 
 time:
   dt_s: 0.02                                 # laptop tier: 0.02 s flight steps (dual time); resolved: tiers below
-  duration_s: 25.0                           # ~5 s captive, then the descent (000 sees pitch change from t* = 300, 15 s)
+  duration_s: 38.0                           # ~5 s captive, then the descent to t* ≈ 740 (000 Fig. 11 shows the 0.04
+                                             # descent to t* = 722; pitch changes from t* = 300, 15 s; t* = t c∞ / L)
 
 solver:
   model: euler                               # the finite-volume Euler solver

@@ -17,7 +17,9 @@ solver:
   rotor_model: actuator_disk                 # laptop tier: blade-element actuator disks; resolved blades: --tier resolved
   euler:
     mesh_preset: coarse                      # meshed and cached by the launcher
-    max_inner: 4                             # inner iterations per step, at most
+    inner: lusgs                             # matrix-free LU-SGS inner iterations, the demo's (rk2 x 4 took twice the time
+    cfl: 1000                                # and lagged the converged flight more: solver_ranks/README.md, "Inner solvers")
+    max_inner: 2                             # inner iterations per step, at most (the demo's)
     tolerance: 1e-2                          # inner residual drop that ends a step early
     output_every: 0                          # no VTU
 

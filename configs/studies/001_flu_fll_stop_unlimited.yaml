@@ -15,7 +15,9 @@ solver:
   rotor_model: actuator_disk                 # laptop tier: blade-element actuator disks; resolved blades: --tier resolved
   euler:
     mesh_preset: coarse                      # meshed and cached by the launcher
-    max_inner: 4                             # inner iterations per step, at most (the demo's)
+    inner: lusgs                             # matrix-free LU-SGS inner iterations, the demo's (rk2 x 4 took twice the time
+    cfl: 1000                                # and lagged the converged flight more: solver_ranks/README.md, "Inner solvers")
+    max_inner: 2                             # inner iterations per step, at most (the demo's)
     tolerance: 1e-2                          # inner residual drop that ends a step early
     output_every: 50                         # VTU of the flow every K steps (flow/flow.pvd)
 
@@ -33,10 +35,12 @@ control:
                                              # more than T = A n² gives (1930 rpm): coaxial pairs, cabin download
     # 001 gives no gains. A coaxial pair stopping rolls and pitches the aircraft at 5.7 rad/s²
     # (980 N lost 1.2 m off both axes): with the demo's loops (ω ≈ 4 rad/s) the FLU-FLL stop
-    # without limits reached 20° of roll before the diagonal pair could reverse, and crashed
-    # (measured). Attitude ω ≈ 8 rad/s and altitude ω ≈ 6 rad/s (4x kp, 2x kd), same ζ:
-    roll:       {kp: 32000, kd: 4400}        # rpm/rad, rpm/(rad/s)
-    pitch:      {kp: 80000, kd: 7200}
+    # without limits reached 20° of roll before the diagonal pair could reverse, and crashed.
+    # Attitude kp 8x the demo's, kd 2x (ω ≈ 11 rad/s): both RRU and RRL reverse within 0.46 s.
+    # At 4x kp (ω ≈ 8) only RRL did: the yaw loop's rudder split the coaxial pair and RRU bottomed
+    # out at +5..-19 rpm after 0.8 s. Measured 2026-12-25 (README, "The three studies").
+    roll:       {kp: 64000, kd: 4400}        # rpm/rad, rpm/(rad/s)
+    pitch:      {kp: 160000, kd: 7200}
     yaw:        {kp: 35000, kd: 28000}
     altitude:   {kp: 28000, kd: 7600, ki: 0} # rpm/m, rpm/(m/s), rpm/(m s)
     climb_rate: {kp: 1600, kd: 0, ki: 0}     # rpm/(m/s), rpm/(m/s²), rpm/m

@@ -68,16 +68,16 @@ scenario::Scenario flu_stop_case() { return stop_case("studies/001_flu_stop.yaml
 TEST(RotorStop, FluStopWithTheStudysFixedMixingKeepsTheAttitudeWithASmallTilt) {
   // 001 §4.1 / Fig. 8: after the stop the attitude is kept with a 4° pitch tilt, a larger
   // roll ("due to the control gain") and some yaw; FLL, FRL and RLL speed up, RRL slows.
-  // The study file's loops (ω ≈ 8 rad/s, placed for the pair stop) leave about 1° of pitch
-  // and 2.4° of roll on this model (the demo's, ω ≈ 4 rad/s, left 3.9° and 5°).
+  // The study file's loops (attitude ω ≈ 11 rad/s, placed for the pair stop) leave about 0.5°
+  // of pitch and 1.2° of roll on this model (the demo's, ω ≈ 4 rad/s, left 3.9° and 5°).
   const StopResult r = fly_stop(flu_stop_case());
   print("001 FLU stop (fixed allocation)", r);
   EXPECT_NEAR(r.stop_time_s, 0.5, 1e-9);  // stable from the start, held for 0.5 s
   EXPECT_LT(r.max_abs_deg[1], 5.0);
-  EXPECT_GT(r.max_abs_deg[1], 0.5);
-  EXPECT_NEAR(r.final_deg[1], -0.96, 0.1);  // nose down toward the lost front-left thrust
+  EXPECT_GT(r.max_abs_deg[1], 0.3);
+  EXPECT_NEAR(r.final_deg[1], -0.48, 0.1);  // nose down toward the lost front-left thrust
   EXPECT_LT(r.max_abs_deg[0], 12.0);
-  EXPECT_NEAR(r.final_deg[0], -2.4, 0.2);   // port side down
+  EXPECT_NEAR(r.final_deg[0], -1.2, 0.2);   // port side down
   EXPECT_LT(r.max_abs_deg[2], 5.0);
   EXPECT_GT(r.min_altitude_m, 0.2);
   const auto& n = r.final_rpm;  // FLU FLL FRU FRL RLU RLL RRU RRL
@@ -106,21 +106,23 @@ TEST(RotorStop, PairStopWithLimitsCrashesAndWithoutLimitsFailureAwareRecovers) {
   scenario::Scenario s = stop_case("studies/001_flu_fll_stop_limited.yaml", 2000);
   const StopResult limited = fly_stop(s);
   print("FLU-FLL limited", limited);
-  EXPECT_LT(limited.min_altitude_m, -10.0);
+  EXPECT_LT(limited.min_altitude_m, -3.0);  // within 4 s
   EXPECT_GT(limited.max_abs_deg[0], 90.0);  // tumbles
-  // 001 §4.3: without limits the study's fixed mixing recovers, the diagonal pair unloading
-  // (its speed passes through zero; in computed air RRL reverses to -1300 rpm): about 20° of
-  // roll at most, 14° left by the PD loops, 0.27 m of height lost. (With the demo's slower
-  // loops this model, and the computed air, lost the attitude.)
+  // 001 §4.3: without limits the study's fixed mixing recovers with the diagonal pair RRU-RRL
+  // turning in reverse (in computed air both reverse within 0.46 s, down to -700..-1200 rpm):
+  // about 10° of roll at most, 7.4° left by the PD loops, 0.26 m of height lost. (With the
+  // demo's slower loops this model, and the computed air, lost the attitude.)
   s.control.rpm_limited = false;
   const StopResult fixed_unlimited = fly_stop(s);
   print("FLU-FLL unlimited, fixed mixing", fixed_unlimited);
-  EXPECT_LT(fixed_unlimited.max_abs_deg[0], 25.0);
-  EXPECT_LT(std::abs(fixed_unlimited.final_deg[0]), 16.0);
-  EXPECT_LT(fixed_unlimited.max_abs_deg[1], 10.0);
+  EXPECT_LT(fixed_unlimited.max_abs_deg[0], 15.0);
+  EXPECT_LT(std::abs(fixed_unlimited.final_deg[0]), 10.0);
+  EXPECT_LT(fixed_unlimited.max_abs_deg[1], 8.0);
   EXPECT_GT(fixed_unlimited.min_altitude_m, 0.2);
-  EXPECT_LT(std::abs(fixed_unlimited.final_rpm[6]), 100.0);  // RRU, RRL unloaded
-  EXPECT_LT(std::abs(fixed_unlimited.final_rpm[7]), 100.0);
+  for (int k : {6, 7}) {  // RRU, RRL in reverse, pushing down
+    EXPECT_LT(fixed_unlimited.final_rpm[k], -150.0) << k;
+    EXPECT_GT(fixed_unlimited.final_rpm[k], -400.0) << k;
+  }
   // Failure-aware without limits: the diagonal pair RRU-RRL unloads to zero thrust and the
   // other four carry the weight at 1930·√2 rpm.
   s.control.octorotor_pd.allocation = scenario::Allocation::failure_aware;

@@ -207,7 +207,7 @@ TEST(ScenarioConfigs, DescentRatesAreTheStudysFractionsOfTheSpeedOfSound) {
   const Scenario fast = load_scenario(configs_dir / "studies" / "000_descent_004.yaml");
   EXPECT_DOUBLE_EQ(slow.mission.phases[1].descent_rate_m_s, 0.02 * 340.29);  // 6.8 m/s, 1340 ft/min
   EXPECT_DOUBLE_EQ(fast.mission.phases[1].descent_rate_m_s, 0.04 * 340.29);
-  EXPECT_EQ(load_scenario(configs_dir / "studies" / "000_descent_004.yaml", {.tier = "resolved"}).time.steps, 62500);
+  EXPECT_EQ(load_scenario(configs_dir / "studies" / "000_descent_004.yaml", {.tier = "resolved"}).time.steps, 95000);  // 38 s at 4e-4 s
 }
 
 TEST(ScenarioConfigs, RotorStopStudiesDifferWhereThePaperDoes) {

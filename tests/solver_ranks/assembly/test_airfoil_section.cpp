@@ -9,7 +9,10 @@
 //     (c_l 0.755 at 6 deg and M 0.3, Prandtl-Glauert on the thick-section slope: about 0.75);
 //   - its drag is then set by the leading edge's cells: 0.033 with meshgen's 12 elements per
 //     turn of curvature, 0.0023 with 24 (the issue's target is 0.005);
-//   - with a limiter, Venkatakrishnan's (K 10) keeps a third of Barth-Jespersen's drag.
+//   - with a limiter, Venkatakrishnan's (K 10) keeps a third of Barth-Jespersen's drag;
+//   - at the issue's M 0.5 and 1.25 deg, chord / 4 with 36 elements a turn keeps c_d under
+//     0.005 (0.0040), its c_l 0.1800 is 4.5 % over chord / 32's 0.1722 (the issue's 2 % is met
+//     from chord / 8; solver_ranks/README.md, "Walls, gradients and limiters").
 #include "support/airfoil_section.hpp"
 #include "time/flow_solver.hpp"
 
@@ -80,4 +83,16 @@ TEST(AirfoilSection, VenkatakrishnanKeepsLessDragThanBarthJespersen) {
   EXPECT_LT(vk.cd, 0.5 * bj.cd);
   EXPECT_LT(vk.cd, 0.012);           // measured 0.0095
   EXPECT_LT(vk.residual_drop, 1e-3);  // measured 2.4e-5: the differentiable limiter converges
+}
+
+TEST(AirfoilSection, AtMachHalfTheBladesCoarseSizeKeepsDragUnderTheTarget) {
+  ft::AirfoilCase c = section(0.25, 36, 1.25, 0.5);
+  c.scheme.reconstruction = fs::Reconstruction::unlimited;
+  c.scheme.gradients = fs::GradientScheme::least_squares_nodes;
+  const ft::AirfoilResult r = ft::run_airfoil_section(c);
+  print("chord/4, 36 per turn, M 0.5, 1.25 deg, unlimited, node gradients", r);
+  EXPECT_LT(r.residual_drop, 1e-4);
+  EXPECT_LT(std::abs(r.cd), 0.005);                // measured 0.0040 (issue 23: at most 0.005)
+  constexpr double cl_chord_32 = 0.1722;           // the same scheme at chord / 32 (airfoil_section)
+  EXPECT_NEAR(r.cl, cl_chord_32, 0.06 * cl_chord_32);  // measured +4.5 %: the 2 % needs chord / 8
 }
