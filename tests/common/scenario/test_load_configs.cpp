@@ -154,7 +154,7 @@ TEST(ScenarioConfigs, TiltrotorIsV22Like) {
   for (const DofMode dof : s.mission.phases[1].dofs) EXPECT_EQ(dof, DofMode::free);
   EXPECT_EQ(s.mission.phases[0].until.kind, PhaseEnd::lift_balanced);
   EXPECT_EQ(s.mission.phases[1].kind, PhaseKind::descent);
-  EXPECT_EQ(s.time.steps, 1250);  // the laptop tier: 25 s at 0.02 s
+  EXPECT_EQ(s.time.steps, 1900);  // the laptop tier: 38 s at 0.02 s (to t* 740)
   EXPECT_EQ(s.solver.rotor_model, RotorModel::actuator_disk);
 }
 
