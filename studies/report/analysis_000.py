@@ -3,9 +3,11 @@
 Time is shown as the paper's t* = t c_inf / L, t from the start of the run (the paper's
 t = 0 is the start of the computation, before spin-up and release). Pitch is trajectory.csv
 pitch_deg; the disturbance is measured from the pitch at release (the start of the descent
-phase). Descent rate is -vy (y up). The downwash is the disks' mean inflow (rotor_loads.csv
-<ROTOR>_inflow_m_s, relative to the rotor, downwards through the disk): over the last half of
-the descent as a fraction of its mean over the last second before release.
+phase). Descent rate is -vy (y up). The downwash is each disk's inflow (rotor_loads.csv
+<ROTOR>_inflow_m_s, relative to the rotor, downwards through the disk) as a fraction of its mean
+over the last second before release: kept while every disk's 1 s running mean stays above the
+criterion's fraction through the last half of the descent (the paper sees it "constantly" from
+both proprotors), gone when every disk's mean over that half is below it (from both).
 """
 import math
 
@@ -13,7 +15,7 @@ import numpy as np
 
 import paper_values as pv
 from content import ReportTable
-from runs import mean_in, mean_inflow, total_thrust
+from runs import inflow_columns, mean_in, mean_inflow, total_thrust
 from verdicts import fmt, numeric, qualitative
 
 
@@ -34,8 +36,9 @@ def measure(case):
     m = {"L": reference_length(case), "release": release_s(case), "target": pv.DESCENT_RATE_MACH.get(case.name, math.nan)
          * pv.C_INF_M_S}
     for key in ("rate", "onset_t_star", "max_dpitch", "growth", "thrust_mean", "thrust_std", "downwash_hover",
-                "downwash_late", "downwash_ratio"):
+                "downwash_late", "downwash_ratio", "downwash_lowest", "downwash_highest"):
         m[key] = math.nan
+    m["downwash_rotors"] = {}
     traj = case.trajectory
     if traj is None or m["release"] is None:
         return m
@@ -68,7 +71,32 @@ def measure(case):
         m["downwash_late"] = mean_in(tl, inflow, late_from, tl[-1])
         if m["downwash_hover"] > 0.0:
             m["downwash_ratio"] = m["downwash_late"] / m["downwash_hover"]
+    measure_rotor_downwash(m, case.loads, late_from)
     return m
+
+
+def running_mean(t, values, window_s):
+    """Mean of values over the window_s before each sample (fewer samples at the start)."""
+    total = np.concatenate(([0.0], np.cumsum(values)))
+    first = np.searchsorted(t, t - window_s, side="left")
+    last = np.arange(1, len(t) + 1)
+    return (total[last] - total[first]) / (last - first)
+
+
+def measure_rotor_downwash(m, loads, late_from):
+    """Per disk over the last half of the descent, as fractions of its own inflow before release:
+    its mean and the lowest 1 s running mean; then the lowest of those minima and the highest mean."""
+    tl = loads["time_s"]
+    half = tl >= late_from
+    for rotor, col in inflow_columns(loads).items():
+        hover = mean_in(tl, loads[col], m["release"] - 1.0, m["release"])
+        if not (hover > 0.0) or not half.any():
+            continue
+        smooth = running_mean(tl, loads[col], pv.DOWNWASH_WINDOW_S)
+        m["downwash_rotors"][rotor] = (float(np.mean(loads[col][half])) / hover, float(np.min(smooth[half])) / hover)
+    if m["downwash_rotors"]:
+        m["downwash_highest"] = max(mean for mean, _ in m["downwash_rotors"].values())
+        m["downwash_lowest"] = min(low for _, low in m["downwash_rotors"].values())
 
 
 def tables(cases, metrics):
@@ -133,15 +161,18 @@ def rows(cases, metrics):
         if known else "–", mf["thrust_std"] > ms["thrust_std"] if known else None,
         "std of total rotor thrust over the last half of the descent larger at 0.04 c∞ than at 0.02 c∞ "
         "(the paper shows this by flow pictures only; this is flightsim's measurable stand-in)", [slow, fast]))
+    f, w = pv.DOWNWASH_KEPT_FRACTION, pv.DOWNWASH_WINDOW_S
     for case, m, kept in ((slow, ms, True), (fast, mf, False)):
         mach = pv.DESCENT_RATE_MACH[case.name]
-        known = math.isfinite(m["downwash_ratio"])
+        known = bool(m["downwash_rotors"])
+        text = "; ".join(f"{r}: mean {fmt(mean)}, lowest {fmt(low)}" for r, (mean, low) in m["downwash_rotors"].items())
         out.append(qualitative(
             f"{mach} c∞: downwash {'kept' if kept else 'gone (vortex ring state)'} [000 §4.2, Fig. {10 if kept else 11}]",
-            "blown down from both proprotors throughout" if kept else "disappeared after a while",
-            f"{fmt(m['downwash_late'])} m/s over the last half, {fmt(m['downwash_ratio'])} of {fmt(m['downwash_hover'])} "
-            "m/s before release" if known else "–",
-            ((m["downwash_ratio"] >= pv.DOWNWASH_KEPT_FRACTION) == kept) if known else None,
-            f"mean inflow through the disks over the last half of the descent {'≥' if kept else '<'} "
-            f"{pv.DOWNWASH_KEPT_FRACTION} × its mean over the last second before release", [case]))
+            "blown down from both proprotors throughout" if kept else "disappeared from both proprotors after a while",
+            f"inflow over the last half of the descent, of each disk's before release: {text}" if known else "–",
+            (m["downwash_lowest"] >= f if kept else m["downwash_highest"] < f) if known else None,
+            f"every disk's {w:g} s running mean of its inflow ≥ {f} × its mean over the last second before release "
+            "throughout the last half of the descent" if kept else
+            f"every disk's mean inflow over the last half of the descent < {f} × its mean over the last second "
+            "before release", [case]))
     return out

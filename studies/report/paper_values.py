@@ -32,6 +32,7 @@ DESCENT_SETTLED_FRACTION = 0.5  # descent rate judged over the last half of the 
 # relative to the rotor, downwards) over the last half of the descent against its mean over
 # the last second before release (the trimmed hover): kept at or above this fraction, gone below.
 DOWNWASH_KEPT_FRACTION = 0.5
+DOWNWASH_WINDOW_S = 1.0  # running mean of a disk's inflow for 'kept throughout' (smooths the ring's fluctuation)
 
 # --- 001: SD-03-like octorotor, sudden rotor stop ----------------------------------------------
 PAPER_001 = "Numerical simulation of the octorotor flying car in sudden rotor stop"

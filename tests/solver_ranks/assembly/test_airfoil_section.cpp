@@ -36,6 +36,14 @@ ft::AirfoilCase section(double wall_size, int curvature_points, double alpha_deg
   return c;
 }
 
+// The scheme that converges unlimited on tetrahedra: gradients over node neighbours.
+ft::AirfoilCase unlimited_over_nodes(double wall_size, int curvature_points, double alpha_deg, double mach) {
+  ft::AirfoilCase c = section(wall_size, curvature_points, alpha_deg, mach);
+  c.scheme.reconstruction = fs::Reconstruction::unlimited;
+  c.scheme.gradients = fs::GradientScheme::least_squares_nodes;
+  return c;
+}
+
 void print(const char* what, const ft::AirfoilResult& r) {
   std::printf("%s: %u cells, c_l %.4f, c_d %.5f, residual drop %.2e after %d iterations\n", what, r.cells, r.cl, r.cd,
               r.residual_drop, r.iterations);
@@ -51,9 +59,7 @@ TEST(AirfoilSection, FaceNeighbourGradientsBreakDownUnlimited) {
 }
 
 TEST(AirfoilSection, NodeNeighbourGradientsUnlimitedConvergeWithPotentialLift) {
-  ft::AirfoilCase c = section(0.125, 24, 6.0, 0.3);
-  c.scheme.reconstruction = fs::Reconstruction::unlimited;
-  c.scheme.gradients = fs::GradientScheme::least_squares_nodes;
+  const ft::AirfoilCase c = unlimited_over_nodes(0.125, 24, 6.0, 0.3);
   const ft::AirfoilResult r = ft::run_airfoil_section(c);
   print("chord/8, 24 per turn, unlimited, node gradients", r);
   EXPECT_LT(r.residual_drop, 1e-5);           // measured 6.4e-7
@@ -62,10 +68,8 @@ TEST(AirfoilSection, NodeNeighbourGradientsUnlimitedConvergeWithPotentialLift) {
 }
 
 TEST(AirfoilSection, LeadingEdgeCellsSetTheDrag) {
-  ft::AirfoilCase c = section(0.125, 12, 6.0, 0.3);
+  ft::AirfoilCase c = unlimited_over_nodes(0.125, 12, 6.0, 0.3);
   c.iterations = 1500;
-  c.scheme.reconstruction = fs::Reconstruction::unlimited;
-  c.scheme.gradients = fs::GradientScheme::least_squares_nodes;
   const ft::AirfoilResult r = ft::run_airfoil_section(c);
   print("chord/8, 12 per turn, unlimited, node gradients", r);
   EXPECT_GT(r.cd, 0.02);   // measured 0.0328: meshgen's curvature sizing is too coarse at the leading edge
@@ -86,9 +90,7 @@ TEST(AirfoilSection, VenkatakrishnanKeepsLessDragThanBarthJespersen) {
 }
 
 TEST(AirfoilSection, AtMachHalfTheBladesCoarseSizeKeepsDragUnderTheTarget) {
-  ft::AirfoilCase c = section(0.25, 36, 1.25, 0.5);
-  c.scheme.reconstruction = fs::Reconstruction::unlimited;
-  c.scheme.gradients = fs::GradientScheme::least_squares_nodes;
+  const ft::AirfoilCase c = unlimited_over_nodes(0.25, 36, 1.25, 0.5);
   const ft::AirfoilResult r = ft::run_airfoil_section(c);
   print("chord/4, 36 per turn, M 0.5, 1.25 deg, unlimited, node gradients", r);
   EXPECT_LT(r.residual_drop, 1e-3);               // measured 1.7e-4
