@@ -109,7 +109,7 @@ TEST(RotorStop, PairStopWithLimitsCrashesAndWithoutLimitsFailureAwareRecovers) {
   EXPECT_LT(limited.min_altitude_m, -3.0);  // within 4 s
   EXPECT_GT(limited.max_abs_deg[0], 90.0);  // tumbles
   // 001 §4.3: without limits the study's fixed mixing recovers with the diagonal pair RRU-RRL
-  // turning in reverse (in computed air both reverse within 0.46 s, down to -700..-1200 rpm):
+  // turning in reverse (in computed air both reverse within 0.46 s, down to -350..-1400 rpm):
   // about 10° of roll at most, 7.4° left by the PD loops, 0.26 m of height lost. (With the
   // demo's slower loops this model, and the computed air, lost the attitude.)
   s.control.rpm_limited = false;

@@ -2,6 +2,7 @@
 #include "support/airfoil_section.hpp"
 
 #include "mesh/gmsh_reader.hpp"
+#include "numerics/eos.hpp"
 #include "support/test_meshes.hpp"
 #include "time/flow_solver.hpp"
 
@@ -162,7 +163,7 @@ AirfoilResult run_airfoil_section(const AirfoilCase& c) {
     const Primitive q = solver.primitive(i);
     const double ds = q.p / std::pow(q.rho, gamma) / s_inf - 1.0;
     r.entropy_max = std::max(r.entropy_max, ds);
-    r.mach_max = std::max(r.mach_max, std::sqrt((q.u * q.u + q.v * q.v + q.w * q.w) * q.rho / (gamma * q.p)));
+    r.mach_max = std::max(r.mach_max, norm(velocity(q)) / sound_speed(q, {.gamma = gamma}));
     if (on_wall[i]) wall_sum += ds, ++wall_cells;
   }
   r.entropy_wall = wall_cells > 0 ? wall_sum / wall_cells : 0.0;
