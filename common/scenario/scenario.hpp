@@ -43,6 +43,9 @@ enum class Allocation { fixed, failure_aware };
 enum class PhaseKind { captive_trim, hover, descent, forward, turn };
 enum class TrimBy { rpm, collective };
 enum class TurnMode { accelerating, constant_speed };
+// The yaw target in a turn: held at the phase's attitude yaw; free (the yaw loop only damps the
+// yaw rate: the air turns the heading); or coordinated (ψ̇ = −g tan φ_t / V, opt-in).
+enum class TurnYaw { held, free, coordinated };
 enum class PhaseEnd { never, after_s, at_s, stable, lift_balanced, speed_reached, yaw_beyond };
 enum class LogLevel { trace, debug, info, warn, error };
 
@@ -287,8 +290,8 @@ struct PhaseUntil {
 //   hover: altitude_m (absent: the altitude at the phase's start) and attitude;
 //   descent: descent_rate_m_s (positive down) and attitude;
 //   forward: speed_m_s along the heading, reached at pitch_rad (nose down < 0) at most;
-//   turn: roll_rad with a coordinated yaw rate; accelerating keeps pitch_rad, constant_speed
-//         holds speed_m_s.
+//   turn: roll_rad, the yaw target held or coordinated (turn_yaw); accelerating keeps pitch_rad,
+//         constant_speed holds speed_m_s.
 struct MissionPhase {
   std::string name;
   PhaseKind kind = PhaseKind::hover;
@@ -304,6 +307,7 @@ struct MissionPhase {
   double descent_rate_m_s = 0.0;
   double speed_m_s = 0.0;
   TurnMode turn_mode = TurnMode::accelerating;
+  TurnYaw turn_yaw = TurnYaw::held;
   TrimBy trim_by = TrimBy::rpm;
   double trim_rate_per_s = 2.0;     // relative trim change per second per relative lift error
   double spin_up_s = 0.0;           // captive_trim: rotor speeds ramp up from 0 over this time first

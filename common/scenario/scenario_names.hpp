@@ -56,6 +56,8 @@ inline constexpr std::array<EnumName<PhaseKind>, 5> phase_kind{{{PhaseKind::capt
 inline constexpr std::array<EnumName<TrimBy>, 2> trim_by{{{TrimBy::rpm, "rpm"}, {TrimBy::collective, "collective"}}};
 inline constexpr std::array<EnumName<TurnMode>, 2> turn_mode{
     {{TurnMode::accelerating, "accelerating"}, {TurnMode::constant_speed, "constant_speed"}}};
+inline constexpr std::array<EnumName<TurnYaw>, 3> turn_yaw{
+    {{TurnYaw::held, "held"}, {TurnYaw::free, "free"}, {TurnYaw::coordinated, "coordinated"}}};
 inline constexpr std::array<EnumName<LogLevel>, 5> log_level{
     {{LogLevel::trace, "trace"},
      {LogLevel::debug, "debug"},
@@ -79,6 +81,7 @@ template <> constexpr std::span<const EnumName<Allocation>> enum_names() noexcep
 template <> constexpr std::span<const EnumName<PhaseKind>> enum_names() noexcept { return names::phase_kind; }
 template <> constexpr std::span<const EnumName<TrimBy>> enum_names() noexcept { return names::trim_by; }
 template <> constexpr std::span<const EnumName<TurnMode>> enum_names() noexcept { return names::turn_mode; }
+template <> constexpr std::span<const EnumName<TurnYaw>> enum_names() noexcept { return names::turn_yaw; }
 
 // The file spelling of `value`, e.g. name_of(SolverModel::euler) == "euler".
 template <class E>

@@ -183,6 +183,7 @@ void phase(YAML::Emitter& out, const MissionPhase& p) {
   if (p.kind == PhaseKind::descent) number(out, "descent_rate_m_s", p.descent_rate_m_s);
   if (p.kind == PhaseKind::forward || p.kind == PhaseKind::turn) number(out, "speed_m_s", p.speed_m_s);
   if (p.kind == PhaseKind::turn) enumeration(out, "turn_mode", p.turn_mode);
+  if (p.kind == PhaseKind::turn) enumeration(out, "turn_yaw", p.turn_yaw);
   if (p.until.kind != PhaseEnd::never) until(out, p.until);
   out << YAML::EndMap;
 }

@@ -8,7 +8,8 @@ aircraft: ../aircraft/sd03_octorotor.yaml    # aircraft file, relative to this f
 
 time:
   dt_s: 0.02                                 # laptop tier: 0.02 s flight steps (dual time; the demo's); resolved: tiers below
-  duration_s: 24.0                           # captive spin-up and trim, forward flight (003 averages forces over 4-8 s of it), the turn
+  duration_s: 38.0                           # spin-up, trim, forward flight (forces over 4-8 s of it) and the turn, which
+                                             # with the yaw held ends (|yaw| > 90°) 9-16 s after the roll command
 
 solver:
   model: euler                               # the finite-volume Euler solver
@@ -58,6 +59,8 @@ mission:
     - name: turn                             # 30° roll toward -z; acceleration continues
       kind: turn
       turn_mode: accelerating                # pitch stays at the forward phase's -15°
+      turn_yaw: held                         # the papers' law: only the roll target changes (yaw target 0);
+                                             # "coordinated" (yaw rate g tan φ / V) is ours, opt-in
       altitude_m: 10.0
       attitude_deg: {roll: -30, yaw: 0, pitch: -15}   # roll to port (-z side down) turns toward -z
       until: {yaw_beyond_deg: 90}            # 003 §3.1 (5): ended when yaw exceeds 90°

@@ -8,7 +8,8 @@ aircraft: ../aircraft/sd03_octorotor.yaml    # aircraft file, relative to this f
 
 time:
   dt_s: 0.02                                 # laptop tier: 0.02 s flight steps (dual time; the demo's); resolved: tiers below
-  duration_s: 36.0                           # as the others, longer: against 50 km/h the speed reaches 58 km/h about 20 s after release (55.7 km/h at 24 s run time)
+  duration_s: 48.0                           # spin-up, trim, forward flight (forces over 4-8 s of it) and the turn, which
+                                             # with the yaw held ends (|yaw| > 90°) 9-16 s after the roll command
 
 solver:
   model: euler                               # the finite-volume Euler solver
@@ -58,6 +59,8 @@ mission:
     - name: turn                             # 30° roll toward -z at the target speed
       kind: turn
       turn_mode: constant_speed              # the speed loop holds 60 km/h, pitch within ±15°
+      turn_yaw: held                         # the papers' law: only the roll target changes (yaw target 0);
+                                             # "coordinated" (yaw rate g tan φ / V) is ours, opt-in
       speed_km_h: 60
       altitude_m: 10.0
       attitude_deg: {roll: -30, yaw: 0, pitch: -15}   # roll to port (-z side down) turns toward -z

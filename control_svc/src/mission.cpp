@@ -145,10 +145,14 @@ Setpoint Mission::setpoint(const VehicleState& s, const FlightAngles& f, double 
       sp.pitch_limit_rad = std::abs(p.pitch_rad);
       break;
     case PhaseKind::turn: {
-      const double v = std::max(f.forward_speed_m_s, 1.0);  // no turn rate from a standstill
-      sp.yaw_rate_rad_s = -gravity_m_s2_ * std::tan(p.roll_rad) / v;
-      yaw_target_rad_ += sp.yaw_rate_rad_s * dt_s;
-      sp.yaw_rad = yaw_target_rad_;
+      if (p.turn_yaw == scenario::TurnYaw::coordinated) {
+        const double v = std::max(f.forward_speed_m_s, 1.0);  // no turn rate from a standstill
+        sp.yaw_rate_rad_s = -gravity_m_s2_ * std::tan(p.roll_rad) / v;
+        yaw_target_rad_ += sp.yaw_rate_rad_s * dt_s;
+        sp.yaw_rad = yaw_target_rad_;
+      } else if (p.turn_yaw == scenario::TurnYaw::free) {
+        sp.yaw_rad = f.euler.yaw_rad;  // no heading error: the rate term alone
+      }
       if (p.turn_mode == scenario::TurnMode::constant_speed) {
         sp.hold_speed = true;
         sp.speed_m_s = p.speed_m_s;

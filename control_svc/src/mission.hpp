@@ -7,7 +7,8 @@
 //   hover         altitude (the phase's or the one it started at) and attitude;
 //   descent       climb rate −descent_rate, attitude;
 //   forward       altitude held, pitch from the speed loop within ±|pitch| (003 §3.1: to 60 km/h);
-//   turn          roll target with the coordinated yaw rate ψ̇ = −g tan φ_t / V (a roll to
+//   turn          roll target; the yaw target held at the phase's (the papers' law: the air
+//                 turns the heading) or, turn_yaw: coordinated, ψ̇ = −g tan φ_t / V (a roll to
 //                 port, φ < 0, turns the nose to port, ψ > 0); accelerating keeps the
 //                 phase pitch, constant_speed holds the speed (003 §3.1).
 #pragma once

@@ -10,6 +10,8 @@ Definitions (the captions and table notes repeat them):
   F_wind         eq. 8: F_i - F_0; rate of increase (F_wind,i - F_wind,10) / F_wind,10
   -z travel      z at the turn's start (first control.csv row in the turn phase) minus z where
                  the turn phase ends (yaw beyond 90°), from trajectory.csv
+  yaw at end     trajectory.csv yaw_deg where the turn ends: +90° is the nose turned with the
+                 track toward -z (the paper's turn), -90° the nose turned out of it
 """
 import math
 import re
@@ -72,7 +74,7 @@ def measure(case):
 
     phase = turn_phase(case)
     m["turn_start"], m["turn_end"] = case.phase_start_s(phase), case.phase_end_s(phase)
-    m["z_travel"] = m["t_reach"] = m["speed_err_turn"] = m["rpm_amplitude"] = math.nan
+    m["z_travel"] = m["t_reach"] = m["speed_err_turn"] = m["rpm_amplitude"] = m["yaw_end"] = math.nan
     if traj is not None:
         t, speed = traj["time_s"], forward_speed_km_h(traj)
         near = np.nonzero(np.abs(speed - pv.TARGET_SPEED_KM_H) < pv.SPEED_WITHIN_KM_H)[0]
@@ -80,6 +82,7 @@ def measure(case):
         if m["turn_start"] is not None and m["turn_end"] is not None:
             z = traj["z_m"]
             m["z_travel"] = float(np.interp(m["turn_start"], t, z) - np.interp(m["turn_end"], t, z))
+            m["yaw_end"] = float(traj["yaw_deg"][np.searchsorted(t, m["turn_end"] - 1e-9)])
             in_turn = (t >= m["turn_start"]) & (t <= m["turn_end"])
             m["speed_err_turn"] = float(np.max(np.abs(speed[in_turn] - pv.TARGET_SPEED_KM_H)))
     if c is not None and "phase" in c:
@@ -147,16 +150,18 @@ def tables(cases, metrics):
                      a.get("turn_start"), a.get("turn_end"), k.get("turn_start"),
                      k.get("turn_end"), a.get("t_reach"), k.get("t_reach"),
                      a.get("speed_err_turn"), k.get("speed_err_turn"),
-                     a.get("rpm_amplitude"), k.get("rpm_amplitude")])
+                     a.get("rpm_amplitude"), k.get("rpm_amplitude"), a.get("yaw_end"), k.get("yaw_end")])
     out.append(ReportTable(
         "turns", "Turns — −z travel, timing, speed and rotor-speed amplitude per headwind",
         ["headwind km/h", "−z travel paper (acc.) m", "−z travel acc. m", "−z travel const. m",
          "turn start acc. s", "turn end acc. s", "turn start const. s", "turn end const. s",
          "60±2 km/h reached acc. s", "60±2 km/h reached const. s", "max |v−60| in turn acc. km/h",
-         "max |v−60| in turn const. km/h", "rpm amplitude in turn acc.", "rpm amplitude in turn const."], rows,
+         "max |v−60| in turn const. km/h", "rpm amplitude in turn acc.", "rpm amplitude in turn const.",
+         "yaw at turn end acc. deg", "yaw at turn end const. deg"], rows,
         "−z travel = z at the turn's start (the 30° roll command) − z where the turn ends (yaw beyond 90°). "
         "v = horizontal ground speed √(vx²+vz²). rpm amplitude = max over the eight rotors of "
-        "(max − min commanded rpm) during the turn phase."))
+        "(max − min commanded rpm) during the turn phase. Yaw at turn end: +90° the nose turned with the "
+        "track toward −z, −90° out of it."))
     return out
 
 
@@ -220,6 +225,15 @@ def rows(cases, metrics):
         "max |v − 60 km/h| during the turn smaller in the constant-speed run, at every headwind",
         cases_at(acc, *winds) + cases_at(con, *winds), f"not at {worse} km/h"))
 
+    for group, label in ((acc, "accelerating"), (con, "constant-speed")):
+        ok = _series_ok(group, "yaw_end", winds)
+        yaws = [value(group, w, "yaw_end") for w in winds]
+        out.append(qualitative(
+            f"the nose turns with the track toward −z, {label} turn [003 §3.1, Figs. 11 and 13]",
+            "turns toward −z until the yaw passes 90°",
+            "yaw at the turn's end " + ", ".join(fmt(v, 3) for v in yaws) + "°" if ok else "–",
+            bool(all(y > 0 for y in yaws)) if ok else None,
+            "yaw where the turn ends is +90° (toward −z), not −90°, at every headwind", cases_at(group, *winds)))
     for w, paper in pv.Z_TRAVEL_M.items():
         out.append(numeric(f"−z travel in the accelerating turn, headwind {w} km/h [003 Fig. 11, §4.2]", paper,
                            value(acc, w, "z_travel"), "m", cases_at(acc, w), "the turn did not end (yaw < 90°)"))

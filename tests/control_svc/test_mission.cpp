@@ -6,6 +6,7 @@
 #include <cmath>
 #include <iostream>
 #include <numbers>
+#include <optional>
 
 #include "closed_loop_sim.hpp"
 #include "control_test_files.hpp"
@@ -143,23 +144,28 @@ TEST(Mission, CaptiveSpinUpRampsTheRotorsBeforeTrimming) {
 }
 
 struct TurnResult {
+  std::size_t transitions = 0;
   double forward_end_s = -1.0, speed_at_turn_km_h = 0.0, turn_end_s = -1.0, z_travel_m = 0.0;
-  double min_turn_speed_km_h = 1e9, max_turn_speed_km_h = 0.0, max_altitude_error_m = 0.0;
+  double min_turn_speed_km_h = 1e9, max_turn_speed_km_h = 0.0, max_altitude_error_m = 0.0, max_turn_yaw_deg = 0.0;
+  double min_turn_rpm = 1e9, max_turn_rpm = -1e9;
 };
 
-TurnResult fly_turn(const std::string& file) {
+// Flies a study file on the thrust model T = A n², at 2 ms steps, for `duration_s`, with its
+// turn's yaw target as `yaw` (nullopt: as the file says). Without the captive spin-up, which computed air
+// needs and this model does not (its trim is T = A n² at the weight). The thrust model has no
+// airframe moments: whatever turns the heading here is the yaw target.
+TurnResult fly_turn(const std::string& file, std::optional<scenario::TurnYaw> yaw, double duration_s) {
   scenario::Scenario s = testing::config(file);
-  // On the thrust model T = A n², at 2 ms steps: without the captive spin-up, which computed
-  // air needs and this model does not (its trim is T = A n² at the weight).
   s.mission.phases.erase(s.mission.phases.begin());
+  if (yaw) s.mission.phases[1].turn_yaw = *yaw;
   s.control.octorotor_pd.trim_rpm = 0.0;
   s.time.dt_s = 0.002;
-  s.time.steps = 10000;
+  s.time.steps = static_cast<std::int64_t>(std::lround(duration_s / s.time.dt_s));
   TurnResult r;
   const auto samples = testing::fly(s);
   const auto t = transitions(samples);
-  EXPECT_EQ(t.size(), 2u);
-  if (t.size() != 2u) return r;
+  r.transitions = t.size();
+  if (t.empty()) return r;
   auto speed_km_h = [&](std::size_t n) {
     VehicleState v;
     v.velocity_m_s = samples[n].state.velocity_m_s;
@@ -168,26 +174,60 @@ TurnResult fly_turn(const std::string& file) {
   };
   r.forward_end_s = samples[t[0]].time_s;
   r.speed_at_turn_km_h = speed_km_h(t[0]);
-  r.turn_end_s = samples[t[1]].time_s;
-  r.z_travel_m = samples[t[1]].state.position_m.z() - samples[t[0]].state.position_m.z();
-  for (std::size_t n = t[0]; n < t[1]; ++n) {
+  const std::size_t end = t.size() >= 2 ? t[1] : samples.size() - 1;
+  if (t.size() >= 2) {
+    r.turn_end_s = samples[end].time_s;
+    EXPECT_GE(std::abs(samples[end].euler.yaw_rad), std::numbers::pi / 2.0);
+    EXPECT_LT(std::abs(samples[end - 1].euler.yaw_rad), std::numbers::pi / 2.0);
+  }
+  r.z_travel_m = samples[end].state.position_m.z() - samples[t[0]].state.position_m.z();
+  for (std::size_t n = t[0]; n < end; ++n) {
     r.min_turn_speed_km_h = std::min(r.min_turn_speed_km_h, speed_km_h(n));
     r.max_turn_speed_km_h = std::max(r.max_turn_speed_km_h, speed_km_h(n));
     r.max_altitude_error_m = std::max(r.max_altitude_error_m, std::abs(samples[n].state.position_m.y() - 10.0));
+    r.max_turn_yaw_deg = std::max(r.max_turn_yaw_deg, std::abs(samples[n].euler.yaw_rad) / deg);
+    for (const auto& rotor : samples[n].control.rotors) {
+      r.min_turn_rpm = std::min(r.min_turn_rpm, rotor.rpm);
+      r.max_turn_rpm = std::max(r.max_turn_rpm, rotor.rpm);
+    }
   }
-  EXPECT_GE(std::abs(samples[t[1]].euler.yaw_rad), std::numbers::pi / 2.0);
-  EXPECT_LT(std::abs(samples[t[1] - 1].euler.yaw_rad), std::numbers::pi / 2.0);
   std::cout << file << ": forward phase ends at " << r.forward_end_s << " s at " << r.speed_at_turn_km_h
             << " km/h; turn ends at " << r.turn_end_s << " s after " << r.z_travel_m << " m along z; speed in turn "
-            << r.min_turn_speed_km_h << ".." << r.max_turn_speed_km_h << " km/h; altitude error <= "
-            << r.max_altitude_error_m << " m\n";
+            << r.min_turn_speed_km_h << ".." << r.max_turn_speed_km_h << " km/h; |yaw| <= " << r.max_turn_yaw_deg
+            << " deg; rpm " << r.min_turn_rpm << ".." << r.max_turn_rpm << "; altitude error <= " << r.max_altitude_error_m
+            << " m\n";
   return r;
 }
 
-TEST(Mission, WindStudyTurnStartsWithinTwoKmhOfTargetAndEndsPastNinetyDegreesYaw) {
-  const TurnResult acc = fly_turn("studies/003_accelerating_turn_headwind_00kmh.yaml");
-  const TurnResult cst = fly_turn("studies/003_constant_speed_turn_headwind_00kmh.yaml");
+TEST(Mission, WindStudyTurnStartsWithinTwoKmhOfTargetAndHoldsTheYawAsThePapersLaw) {
+  // The files fly the papers' law: only the roll target changes. With nothing but the loops
+  // to turn the heading (this model has no airframe moment), the yaw stays put and the bank
+  // carries the track toward -z; 5 s into the turn (the forward phase ends at about 6 s; later
+  // the bank's unchecked sideways acceleration leaves the speed loop nothing to hold).
+  for (const char* file : {"studies/003_accelerating_turn_headwind_00kmh.yaml",
+                           "studies/003_constant_speed_turn_headwind_00kmh.yaml"}) {
+    ASSERT_EQ(testing::config(file).mission.phases[2].turn_yaw, scenario::TurnYaw::held) << file;
+    const TurnResult r = fly_turn(file, std::nullopt, 11.0);
+    EXPECT_EQ(r.transitions, 1u) << file;
+    EXPECT_NEAR(r.speed_at_turn_km_h, 60.0, 2.0) << file;
+    // Constant speed: its speed loop swings the pitch (41-82 km/h here, the bank's sideways pull
+    // unchecked), and a pitch rate at 30° of roll moves the Euler yaw; the yaw loop brings it back.
+    const bool accelerating = std::string(file).find("accelerating") != std::string::npos;
+    EXPECT_LT(r.max_turn_yaw_deg, accelerating ? 1.0 : 20.0) << file;
+    EXPECT_LT(r.z_travel_m, -10.0) << file;
+    EXPECT_LT(r.max_altitude_error_m, 1.0) << file;
+  }
+  // Free: the yaw loop damps the rate only; still nothing turns the heading here.
+  const TurnResult free = fly_turn("studies/003_accelerating_turn_headwind_00kmh.yaml", scenario::TurnYaw::free, 11.0);
+  EXPECT_EQ(free.transitions, 1u);
+  EXPECT_LT(free.max_turn_yaw_deg, 1.0);
+}
+
+TEST(Mission, WindStudyTurnWithCoordinatedYawEndsPastNinetyDegreesYaw) {
+  const TurnResult acc = fly_turn("studies/003_accelerating_turn_headwind_00kmh.yaml", scenario::TurnYaw::coordinated, 20.0);
+  const TurnResult cst = fly_turn("studies/003_constant_speed_turn_headwind_00kmh.yaml", scenario::TurnYaw::coordinated, 20.0);
   for (const TurnResult* r : {&acc, &cst}) {
+    EXPECT_EQ(r->transitions, 2u);
     EXPECT_NEAR(r->speed_at_turn_km_h, 60.0, 2.0);
     EXPECT_GT(r->forward_end_s, 2.0);
     EXPECT_LT(r->z_travel_m, -10.0);  // the turn goes toward -z (003 Fig. 11)

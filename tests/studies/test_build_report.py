@@ -166,6 +166,8 @@ class Study003(ReportCase, unittest.TestCase):
                 expected = traj["z_m"][start] - traj["z_m"][end]
                 self.assertAlmostEqual(float(rows[wind][column]), expected, delta=1e-9 * abs(expected))
                 self.assertGreater(expected, 0.0)
+                yaw_column = "yaw at turn end " + ("acc." if mode == "accelerating" else "const.") + " deg"
+                self.assertEqual(float(rows[wind][yaw_column]), traj["yaw_deg"][end])
 
     def test_not_run_cases_listed(self):
         cases = {r["case"]: r for r in self.table("cases")}

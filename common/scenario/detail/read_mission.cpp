@@ -111,6 +111,7 @@ const KindKeys kind_keys[] = {
     {"speed_m_s", {PhaseKind::forward, PhaseKind::turn}},
     {"speed_km_h", {PhaseKind::forward, PhaseKind::turn}},
     {"turn_mode", {PhaseKind::turn}},
+    {"turn_yaw", {PhaseKind::turn}},
 };
 
 void check_kind_keys(const MapReader& map, PhaseKind kind) {
@@ -131,7 +132,7 @@ void check_kind_keys(const MapReader& map, PhaseKind kind) {
 void read_phase(const Field& field, MissionPhase& phase, MissionRefs& refs) {
   const MapReader map(field, {"name", "kind", "dofs", "prescribed", "stop_rotors", "altitude_m", "attitude_deg",
                               "attitude_rad", "descent_rate_m_s", "descent_rate_mach", "speed_m_s", "speed_km_h",
-                              "turn_mode", "trim_by", "trim_rate_per_s", "spin_up_s", "until"});
+                              "turn_mode", "turn_yaw", "trim_by", "trim_rate_per_s", "spin_up_s", "until"});
   if (!map.valid()) return;
   (void)map.text("name", phase.name, true);
   (void)map.enumeration("kind", phase.kind, true);
@@ -195,6 +196,7 @@ void read_phase(const Field& field, MissionPhase& phase, MissionRefs& refs) {
     }
   }
   (void)map.enumeration("turn_mode", phase.turn_mode);
+  (void)map.enumeration("turn_yaw", phase.turn_yaw);
   const bool needs_speed =
       phase.kind == PhaseKind::forward || (phase.kind == PhaseKind::turn && phase.turn_mode == TurnMode::constant_speed);
   (void)read_speed(map, "speed_m_s", "speed_km_h", phase.speed_m_s, needs_speed);

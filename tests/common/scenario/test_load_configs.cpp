@@ -253,6 +253,7 @@ TEST(ScenarioConfigs, TurnStudiesCoverSevenHeadwindsInBothTurnModes) {
       EXPECT_NEAR(forward.until.value, 2.0 / 3.6, 1e-15);  // within 2 km/h
       EXPECT_EQ(turn.kind, PhaseKind::turn);
       EXPECT_EQ(turn.turn_mode, std::string(mode) == "accelerating" ? TurnMode::accelerating : TurnMode::constant_speed);
+      EXPECT_EQ(turn.turn_yaw, TurnYaw::held);  // the papers' law: coordinated yaw is opt-in (issue 19)
       EXPECT_NEAR(turn.roll_rad, -30.0 * std::numbers::pi / 180.0, 1e-15);  // toward -z
       EXPECT_EQ(turn.until.kind, PhaseEnd::yaw_beyond);
       EXPECT_NEAR(turn.until.value, std::numbers::pi / 2.0, 1e-15);

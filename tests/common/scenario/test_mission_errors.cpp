@@ -94,6 +94,17 @@ TEST_F(MissionErrors, TargetsOfAnotherKindAreRejectedRatherThanIgnored) {
                       "none of them | ");
 }
 
+TEST_F(MissionErrors, TurnYawIsOneOfItsNamesAndOnlyForTurns) {
+  const auto found = summary(issues(
+      "mission:\n  phases:\n"
+      "    - {name: a, kind: hover, turn_yaw: held, until: {after_s: 1}}\n"
+      "    - {name: b, kind: turn, turn_yaw: coordinate}\n"));
+  ASSERT_EQ(found.size(), 2u) << ::testing::PrintToString(found);
+  EXPECT_EQ(found[0], "mission.phases[0].turn_yaw | a key of a hover phase | 'turn_yaw' | used by: turn");
+  EXPECT_EQ(found[1], "mission.phases[1].turn_yaw | one of [held, free, coordinated] | 'coordinate' | "
+                      "did you mean 'coordinated'?");
+}
+
 TEST_F(MissionErrors, PrescribedDofsNeedTheirRatesAndOnlyThey) {
   const auto found = summary(issues(
       "mission:\n  phases:\n"
