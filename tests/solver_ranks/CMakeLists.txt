@@ -17,6 +17,11 @@ flightsim_add_gtest(test_solver_airfoil_section
   LIBS flightsim::solver flightsim_solver_test_support
   LABELS verification)
 
+flightsim_add_gtest(test_solver_munk_moment
+  SOURCES assembly/test_munk_moment.cpp
+  LIBS flightsim::solver flightsim_solver_test_support Gmsh::gmsh
+  LABELS verification)
+
 flightsim_add_gtest(test_solver_mesh
   SOURCES mesh/test_mesh_build.cpp mesh/test_wall_surface.cpp
   LIBS flightsim::solver flightsim_solver_test_support)
