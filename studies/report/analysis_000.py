@@ -176,3 +176,8 @@ def rows(cases, metrics):
             f"every disk's mean inflow over the last half of the descent < {f} × its mean over the last second "
             "before release", [case]))
     return out
+
+
+def notes(cases):
+    """Notes drawn from the runs themselves (none for this study)."""
+    return []

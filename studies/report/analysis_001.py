@@ -208,3 +208,8 @@ def rows(cases, metrics):
         row.verdict = f"not flown (no {pv.CAPTIVE_LIFT_PREFIX}* cases)"
     out.append(row)
     return out
+
+
+def notes(cases):
+    """Notes drawn from the runs themselves (none for this study)."""
+    return []

@@ -93,6 +93,25 @@ def measure(case):
     return m
 
 
+def turn_yaw(case):
+    """The turn's yaw law as flown (scenario.yaml's turn phase; held when absent)."""
+    for p in case.phases():
+        if p.get("kind") == "turn":
+            return str(p.get("turn_yaw", "held"))
+    return None
+
+
+def notes(cases):
+    """What the runs' turns did with the yaw target, from their scenario.yaml."""
+    laws = sorted({law for law in (turn_yaw(c) for c in cases if c.flown) if law})
+    if not laws:
+        return []
+    meaning = {"held": "held at 0 (the paper's law: only the roll target changes)",
+               "free": "free (the yaw loop damps the yaw rate only)",
+               "coordinated": "coordinated (turned at g tan φ / V: flightsim's, not the paper's)"}
+    return ["Turn yaw target: " + "; ".join(meaning.get(law, law) for law in laws) + "."]
+
+
 def by_wind(cases, metrics, mode):
     """{wind: (case, metrics)} of one turn mode."""
     return {metrics[c.name]["wind"]: (c, metrics[c.name]) for c in cases if mode_of(c) == mode}

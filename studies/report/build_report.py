@@ -66,7 +66,8 @@ def build(study, runs_dir, out_dir, meta):
     (out_dir / "figures").mkdir(parents=True, exist_ok=True)
     (out_dir / "tables").mkdir(parents=True, exist_ok=True)
     report = StudyReport(study, title, paper, rows=analysis.rows(cases, metrics),
-                         tables=analysis.tables(cases, metrics), notes=[NOTES[study]])
+                         tables=analysis.tables(cases, metrics),
+                         notes=[NOTES[study]] + analysis.notes(cases))
     report.figures = figures.draw(cases, metrics, out_dir / "figures")
     html_page.write(report, cases, out_dir, meta)
     return report

@@ -169,6 +169,10 @@ class Study003(ReportCase, unittest.TestCase):
                 yaw_column = "yaw at turn end " + ("acc." if mode == "accelerating" else "const.") + " deg"
                 self.assertEqual(float(rows[wind][yaw_column]), traj["yaw_deg"][end])
 
+    def test_turn_yaw_law_stated_from_the_runs(self):
+        # The synthetic runs' turn phases name no turn_yaw: the scenario's default, held.
+        self.assertIn("Turn yaw target: held at 0 (the paper&#x27;s law", (self.out / "index.html").read_text())
+
     def test_not_run_cases_listed(self):
         cases = {r["case"]: r for r in self.table("cases")}
         self.assertEqual(len(cases), 14)
