@@ -290,7 +290,7 @@ struct PhaseUntil {
 //   hover: altitude_m (absent: the altitude at the phase's start) and attitude;
 //   descent: descent_rate_m_s (positive down) and attitude;
 //   forward: speed_m_s along the heading, reached at pitch_rad (nose down < 0) at most;
-//   turn: roll_rad, the yaw target held or coordinated (turn_yaw); accelerating keeps pitch_rad,
+//   turn: roll_rad, the yaw target held, free or coordinated (turn_yaw); accelerating keeps pitch_rad,
 //         constant_speed holds speed_m_s.
 struct MissionPhase {
   std::string name;
