@@ -26,10 +26,14 @@ class Writer {
   // Throws BusError when the sample cannot be queued (e.g. a keep-all history stayed full
   // past max_blocking_time because a reader stopped acknowledging).
   void write(const Msg& sample) {
-    if (!writer_->write(const_cast<Msg*>(&sample))) {
+    if (!try_write(sample)) {
       throw BusError("DDS write on " + topic_name(Wire<Msg>::topic) + " failed (readers not acknowledging?)");
     }
   }
+
+  // False when the sample could not be queued: for best-effort topics, where a lost sample is
+  // the topic's contract and the next one replaces it.
+  [[nodiscard]] bool try_write(const Msg& sample) { return writer_->write(const_cast<Msg*>(&sample)); }
 
   [[nodiscard]] int matched_readers() const {
     eprosima::fastdds::dds::PublicationMatchedStatus status;
