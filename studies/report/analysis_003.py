@@ -245,14 +245,20 @@ def rows(cases, metrics):
         cases_at(acc, *winds) + cases_at(con, *winds), f"not at {worse} km/h"))
 
     for group, label in ((acc, "accelerating"), (con, "constant-speed")):
-        ok = _series_ok(group, "yaw_end", winds)
-        yaws = [value(group, w, "yaw_end") for w in winds]
+        # One turn that ends with its nose swung out (−90°) contradicts the paper whatever the
+        # other winds do, so the flown turns are judged even when one is missing.
+        ended = {w: value(group, w, "yaw_end") for w in winds if w in group}
+        ended = {w: y for w, y in ended.items() if y is not None and math.isfinite(y)}
+        out_of_turn = [w for w, y in ended.items() if y < 0]
+        passed = False if out_of_turn else (True if len(ended) == len(winds) else None)
         out.append(qualitative(
             f"the nose turns with the track toward −z, {label} turn [003 §3.1, Figs. 11 and 13]",
             "turns toward −z until the yaw passes 90°",
-            "yaw at the turn's end " + ", ".join(fmt(v, 3) for v in yaws) + "°" if ok else "–",
-            bool(all(y > 0 for y in yaws)) if ok else None,
-            "yaw where the turn ends is +90° (toward −z), not −90°, at every headwind", cases_at(group, *winds)))
+            ("yaw at the turn's end " + ", ".join(f"{w} km/h: {fmt(y, 3)}°" for w, y in ended.items()))
+            if ended else "–", passed,
+            "yaw where the turn ends is +90° (toward −z), not −90°, at every headwind",
+            cases_at(group, *(ended if passed is False else winds)),
+            f"nose out of the turn at {out_of_turn} km/h" if out_of_turn else ""))
     for w, paper in pv.Z_TRAVEL_M.items():
         out.append(numeric(f"−z travel in the accelerating turn, headwind {w} km/h [003 Fig. 11, §4.2]", paper,
                            value(acc, w, "z_travel"), "m", cases_at(acc, w), "the turn did not end (yaw < 90°)"))
