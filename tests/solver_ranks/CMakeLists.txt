@@ -19,7 +19,7 @@ flightsim_add_gtest(test_solver_airfoil_section
 
 flightsim_add_gtest(test_solver_munk_moment
   SOURCES assembly/test_munk_moment.cpp
-  LIBS flightsim::solver flightsim_solver_test_support Gmsh::gmsh
+  LIBS flightsim::solver flightsim_solver_test_support
   LABELS verification)
 
 flightsim_add_gtest(test_solver_mesh

@@ -13,7 +13,6 @@
 #include "support/test_meshes.hpp"
 #include "time/flow_solver.hpp"
 
-#include <gmsh.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -38,50 +37,6 @@ AddedMass lamb_factors(double a, double b) {
   return {alpha0 / (2.0 - alpha0), beta0 / (2.0 - beta0)};
 }
 
-// Patches "wall_body" and "farfield" (a sphere of radius 15 a); sizes h on the body growing by
-// 0.2 per unit distance to 2.
-void write_spheroid_mesh(const std::filesystem::path& file, double h) {
-  gmsh::initialize(0, nullptr, false);
-  gmsh::option::setNumber("General.Terminal", 0);
-  gmsh::model::add("spheroid");
-  namespace occ = gmsh::model::occ;
-  const int body = occ::addSphere(0, 0, 0, semi_a);
-  occ::dilate({{3, body}}, 0, 0, 0, 1.0, semi_b / semi_a, semi_b / semi_a);
-  const int outer = occ::addSphere(0, 0, 0, 15.0 * semi_a);
-  gmsh::vectorpair fluid;
-  std::vector<gmsh::vectorpair> map;
-  occ::cut({{3, outer}}, {{3, body}}, fluid, map);
-  occ::synchronize();
-  gmsh::vectorpair faces;
-  gmsh::model::getBoundary(fluid, faces, false, false, false);
-  std::vector<int> wall, far;
-  for (const auto& [d, t] : faces) {
-    double x0, y0, z0, x1, y1, z1;
-    gmsh::model::getBoundingBox(d, t, x0, y0, z0, x1, y1, z1);
-    (x1 - x0 < 4.0 * semi_a ? wall : far).push_back(std::abs(t));
-  }
-  gmsh::model::setPhysicalName(2, gmsh::model::addPhysicalGroup(2, wall), "wall_body");
-  gmsh::model::setPhysicalName(2, gmsh::model::addPhysicalGroup(2, far), "farfield");
-  gmsh::model::setPhysicalName(3, gmsh::model::addPhysicalGroup(3, {fluid[0].second}), "fluid");
-  const int dist = gmsh::model::mesh::field::add("Distance");
-  gmsh::model::mesh::field::setNumbers(dist, "SurfacesList", std::vector<double>(wall.begin(), wall.end()));
-  const int thr = gmsh::model::mesh::field::add("Threshold");
-  gmsh::model::mesh::field::setNumber(thr, "InField", dist);
-  gmsh::model::mesh::field::setNumber(thr, "SizeMin", h);
-  gmsh::model::mesh::field::setNumber(thr, "SizeMax", 2.0);
-  gmsh::model::mesh::field::setNumber(thr, "DistMin", 0.0);
-  gmsh::model::mesh::field::setNumber(thr, "DistMax", (2.0 - h) / 0.2);
-  gmsh::model::mesh::field::setAsBackgroundMesh(thr);
-  gmsh::option::setNumber("Mesh.MeshSizeExtendFromBoundary", 0);
-  gmsh::option::setNumber("Mesh.MeshSizeFromPoints", 0);
-  gmsh::option::setNumber("Mesh.MeshSizeFromCurvature", 24);
-  gmsh::option::setNumber("General.NumThreads", 1);
-  gmsh::option::setNumber("Mesh.RandomSeed", 1);
-  gmsh::model::mesh::generate(3);
-  gmsh::write(file.string());
-  gmsh::finalize();
-}
-
 struct SpheroidResult {
   unsigned cells = 0;
   double moment_ratio = 0.0;  // M_z / (q Vol (k2 - k1) sin 2 alpha) with Munk's sign
@@ -92,7 +47,7 @@ struct SpheroidResult {
 
 SpheroidResult fly_spheroid(double h, double mach, double alpha_deg, int iterations) {
   fs::testing::TempMesh file("spheroid");
-  write_spheroid_mesh(file.path(), h);
+  fs::testing::write_spheroid_in_sphere(file.path(), semi_a, semi_b, 15.0 * semi_a, h, 0.2, 2.0);
   const fs::Mesh mesh = fs::load_gmsh_mesh(file.path());
   const double a = alpha_deg * std::numbers::pi / 180.0;
   fs::SchemeParams scheme;

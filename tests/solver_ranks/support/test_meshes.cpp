@@ -34,6 +34,22 @@ struct Session {
   }
   ~Session() { gmsh::finalize(); }
 };
+// Background size: h_wall on the wall surfaces, growing linearly with the distance from them
+// to h_far at dist_max.
+void size_from_wall_distance(const std::vector<int>& wall, double h_wall, double h_far, double dist_max) {
+  const int dist = gmsh::model::mesh::field::add("Distance");
+  gmsh::model::mesh::field::setNumbers(dist, "SurfacesList", std::vector<double>(wall.begin(), wall.end()));
+  const int thr = gmsh::model::mesh::field::add("Threshold");
+  gmsh::model::mesh::field::setNumber(thr, "InField", dist);
+  gmsh::model::mesh::field::setNumber(thr, "SizeMin", h_wall);
+  gmsh::model::mesh::field::setNumber(thr, "SizeMax", h_far);
+  gmsh::model::mesh::field::setNumber(thr, "DistMin", 0.0);
+  gmsh::model::mesh::field::setNumber(thr, "DistMax", dist_max);
+  gmsh::model::mesh::field::setAsBackgroundMesh(thr);
+  gmsh::option::setNumber("Mesh.MeshSizeExtendFromBoundary", 0);
+  gmsh::option::setNumber("Mesh.MeshSizeFromPoints", 0);
+}
+
 }  // namespace
 
 void write_box_tetra_mesh(const std::filesystem::path& file, double lx, double ly, double lz, double h,
@@ -225,20 +241,40 @@ void write_sphere_in_box(const std::filesystem::path& file, double a, double r, 
   gmsh::model::setPhysicalName(2, gmsh::model::addPhysicalGroup(2, wall), "wall");
   gmsh::model::setPhysicalName(2, gmsh::model::addPhysicalGroup(2, far), "farfield");
   gmsh::model::setPhysicalName(3, gmsh::model::addPhysicalGroup(3, {out[0].second}), "fluid");
-  // Size grows linearly with the distance from the sphere.
-  const int dist = gmsh::model::mesh::field::add("Distance");
-  gmsh::model::mesh::field::setNumbers(dist, "SurfacesList", std::vector<double>(wall.begin(), wall.end()));
-  const int thr = gmsh::model::mesh::field::add("Threshold");
-  gmsh::model::mesh::field::setNumber(thr, "InField", dist);
-  gmsh::model::mesh::field::setNumber(thr, "SizeMin", h_wall);
-  gmsh::model::mesh::field::setNumber(thr, "SizeMax", h_far);
-  gmsh::model::mesh::field::setNumber(thr, "DistMin", 0.0);
-  gmsh::model::mesh::field::setNumber(thr, "DistMax", a - r);
-  gmsh::model::mesh::field::setAsBackgroundMesh(thr);
-  gmsh::option::setNumber("Mesh.MeshSizeExtendFromBoundary", 0);
-  gmsh::option::setNumber("Mesh.MeshSizeFromPoints", 0);
+  size_from_wall_distance(wall, h_wall, h_far, a - r);
   gmsh::option::setNumber("Mesh.MeshSizeFromCurvature", 0);
   gmsh::option::setNumber("General.NumThreads", 1);
+  gmsh::model::mesh::generate(3);
+  gmsh::write(file.string());
+}
+
+void write_spheroid_in_sphere(const std::filesystem::path& file, double a, double b, double far_radius, double h_wall,
+                              double growth, double h_far) {
+  Session s;
+  gmsh::model::add("spheroid");
+  namespace occ = gmsh::model::occ;
+  const int body = occ::addSphere(0, 0, 0, a);
+  occ::dilate({{3, body}}, 0, 0, 0, 1.0, b / a, b / a);
+  const int outer = occ::addSphere(0, 0, 0, far_radius);
+  gmsh::vectorpair fluid;
+  std::vector<gmsh::vectorpair> map;
+  occ::cut({{3, outer}}, {{3, body}}, fluid, map);
+  occ::synchronize();
+  gmsh::vectorpair faces;
+  gmsh::model::getBoundary(fluid, faces, false, false, false);
+  std::vector<int> wall, far;
+  for (const auto& [d, t] : faces) {
+    double x0, y0, z0, x1, y1, z1;
+    gmsh::model::getBoundingBox(d, t, x0, y0, z0, x1, y1, z1);
+    (x1 - x0 < far_radius ? wall : far).push_back(std::abs(t));
+  }
+  gmsh::model::setPhysicalName(2, gmsh::model::addPhysicalGroup(2, wall), "wall_body");
+  gmsh::model::setPhysicalName(2, gmsh::model::addPhysicalGroup(2, far), "farfield");
+  gmsh::model::setPhysicalName(3, gmsh::model::addPhysicalGroup(3, {fluid[0].second}), "fluid");
+  size_from_wall_distance(wall, h_wall, h_far, (h_far - h_wall) / growth);
+  gmsh::option::setNumber("Mesh.MeshSizeFromCurvature", 24);
+  gmsh::option::setNumber("General.NumThreads", 1);
+  gmsh::option::setNumber("Mesh.RandomSeed", 1);
   gmsh::model::mesh::generate(3);
   gmsh::write(file.string());
 }

@@ -40,4 +40,9 @@ void write_kuhn_tetra_box(const std::filesystem::path& file, double lx, double l
 // size h_wall on the sphere growing to h_far at the box.
 void write_sphere_in_box(const std::filesystem::path& file, double a, double r, double h_wall, double h_far);
 
+// Prolate spheroid with semi-axes a (along x) and b = c ("wall_body") inside a sphere of radius
+// far_radius ("farfield"): size h_wall on the body growing by `growth` per unit distance to h_far.
+void write_spheroid_in_sphere(const std::filesystem::path& file, double a, double b, double far_radius, double h_wall,
+                              double growth, double h_far);
+
 }  // namespace flightsim::solver::testing
