@@ -106,7 +106,7 @@ def notes(cases):
     laws = sorted({law for law in (turn_yaw(c) for c in cases if c.flown) if law})
     if not laws:
         return []
-    meaning = {"held": "held at 0 (the paper's law: only the roll target changes)",
+    meaning = {"held": "held at the turn phase's attitude yaw (the paper's law: only the roll target changes)",
                "free": "free (the yaw loop damps the yaw rate only)",
                "coordinated": "coordinated (turned at g tan φ / V: flightsim's, not the paper's)"}
     return ["Turn yaw target: " + "; ".join(meaning.get(law, law) for law in laws) + "."]

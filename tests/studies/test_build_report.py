@@ -171,7 +171,8 @@ class Study003(ReportCase, unittest.TestCase):
 
     def test_turn_yaw_law_stated_from_the_runs(self):
         # The synthetic runs' turn phases name no turn_yaw: the scenario's default, held.
-        self.assertIn("Turn yaw target: held at 0 (the paper&#x27;s law", (self.out / "index.html").read_text())
+        self.assertIn("Turn yaw target: held at the turn phase&#x27;s attitude yaw (the paper&#x27;s law",
+                      (self.out / "index.html").read_text())
 
     def test_not_run_cases_listed(self):
         cases = {r["case"]: r for r in self.table("cases")}
