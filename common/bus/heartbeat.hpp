@@ -25,7 +25,7 @@ class Heartbeat {
 
   // Publishes now when `state` changes, otherwise at most every 200 ms. The topic is best
   // effort: a sample DDS does not take (it happened once on a loaded machine, 2026-12-25, and
-  // aborted a solver rank) is counted and sent again at the next beat, never fatal.
+  // aborted a solver rank) is sent again at the next beat, never fatal.
   void beat(const std::string& state, std::int64_t last_step, const std::string& detail = {}) {
     const auto now = std::chrono::steady_clock::now();
     if (state == status_.state() && now - last_sent_ < std::chrono::milliseconds(200)) return;
@@ -39,22 +39,15 @@ class Heartbeat {
     status_.last_step(last_step);
     status_.steps_per_s(first_running_step_ >= 0 && running_s > 0 ? (last_step - first_running_step_) / running_s : 0.0);
     status_.detail(detail.empty() ? "up " + std::to_string(static_cast<int>(elapsed)) + " s" : detail);
-    if (!writer_.try_write(status_)) {
-      ++unsent_;
-      return;  // last_sent_ unchanged: the next beat sends again
-    }
+    if (!writer_.try_write(status_)) return;  // last_sent_ unchanged: the next beat sends again
     last_sent_ = now;
   }
-
-  // Samples DDS did not take so far.
-  [[nodiscard]] std::int64_t unsent() const noexcept { return unsent_; }
 
  private:
   Writer<msg::Status> writer_;
   msg::Status status_;
   std::chrono::steady_clock::time_point started_, last_sent_{}, running_since_{};
   std::int64_t first_running_step_ = -1;
-  std::int64_t unsent_ = 0;
 };
 
 }  // namespace flightsim::bus

@@ -83,14 +83,14 @@ SpheroidResult fly_spheroid(double h, double mach, double alpha_deg, int iterati
   SpheroidResult out;
   out.cells = mesh.n_cells();
   double largest = 0.0, ratio_before = 0.0;
-  fs::PatchForce f;
   for (int done = chunk; done <= iterations; done += chunk) {
     (void)solver.advance(1e6, {});
-    largest = std::max(largest, rms());
-    out.residual_drop = rms() / largest;
-    f = solver.wall_forces({0.0, 0.0, 0.0})[wall];
-    if (done == iterations - 100) ratio_before = f.moment_inertial.z / munk;
+    const double now = rms();
+    largest = std::max(largest, now);
+    out.residual_drop = now / largest;
+    if (done == iterations - 100) ratio_before = solver.wall_forces({0.0, 0.0, 0.0})[wall].moment_inertial.z / munk;
   }
+  const fs::PatchForce f = solver.wall_forces({0.0, 0.0, 0.0})[wall];
   out.moment_ratio = f.moment_inertial.z / munk;
   out.moment_change = out.moment_ratio - ratio_before;
   out.force_ratio = norm(f.force_inertial) / (q * std::numbers::pi * semi_b * semi_b);
