@@ -22,8 +22,10 @@ solver:
     gradients: least_squares                 # least_squares | least_squares_nodes | green_gauss (the studies') | green_gauss_lsq_corrected
     inner: lusgs                             # rk2 | lusgs | newton_krylov (+ krylov_vectors: 20): inner solver
     cfl: 1000                                # pseudo-time CFL of the inner iterations (rk2: 2.5)
-    max_inner: 2                             # inner iterations per step, at most (rk2: 4)
+    max_inner: 1                             # inner iterations per step, at most (rk2: 4)
     tolerance: 1e-2                          # inner residual drop that ends a step early
+    multigrid_levels: 1                      # lusgs: a coarse-grid correction each iteration (× 1 with it is as
+                                             # near converged as × 4 without, at × 2's cost: solver_ranks/README.md)
     output_every: 25                         # VTU/PVTU of the flow every K steps (flow/flow.pvd)
   actuator_disk:
     tip_loss: true                           # Prandtl tip loss on the blade-element loads

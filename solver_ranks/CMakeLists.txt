@@ -36,7 +36,9 @@ add_library(flightsim_solver STATIC
   src/assembly/wall_forces.cpp
   src/assembly/sliding_interface.cpp
   src/time/flow_solver.cpp
+  src/time/agglomeration.cpp
   src/time/lusgs.cpp
+  src/time/multigrid.cpp
   src/rotor/polar_file.cpp
   src/rotor/actuator_disk.cpp
   src/rotor/actuator_disk_set.cpp

@@ -220,6 +220,7 @@ std::string to_resolved_yaml(const Scenario& s) {
   number(out, "cfl", s.solver.euler.dual_time.cfl);
   out << YAML::Key << "max_inner" << YAML::Value << s.solver.euler.dual_time.max_inner;
   number(out, "tolerance", s.solver.euler.dual_time.tolerance);
+  out << YAML::Key << "multigrid_levels" << YAML::Value << s.solver.euler.dual_time.multigrid_levels;
   out << YAML::Key << "krylov_vectors" << YAML::Value << s.solver.euler.dual_time.krylov_vectors;
   out << YAML::Key << "output_every" << YAML::Value << s.solver.euler.output_every;
   if (!s.solver.euler.mesh_preset.empty()) text(out, "mesh_preset", s.solver.euler.mesh_preset);

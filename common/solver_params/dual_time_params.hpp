@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 // The flow solver's dual time stepping parameters, declared once: the solver takes them, the
-// scenario holds them (solver.euler: inner, cfl, max_inner, tolerance, krylov_vectors) with these defaults. BDF2
+// scenario holds them (solver.euler: inner, cfl, max_inner, tolerance, multigrid_levels, krylov_vectors) with these defaults. BDF2
 // in physical time, each step solved by pseudo-time iterations: a two-stage Runge-Kutta scheme
 // with local pseudo-time steps, or matrix-free LU-SGS. Header-only, no dependencies.
 namespace flightsim::solver {
@@ -22,6 +22,7 @@ struct DualTimeParams {
                                // converges about twice as fast as 0.5 with CFL 2; 0.5 with CFL 2.5
                                // let the sphere demo's residual grow until it broke down
   double lusgs_omega = 1.0;    // LU-SGS spectral radius factor (>= 1: diagonally dominant; 1 converged fastest)
+  int multigrid_levels = 0;   // lusgs: coarse levels of the agglomeration multigrid correction (0: none)
   int krylov_vectors = 20;     // newton_krylov: FGMRES vectors per Newton iteration (each a residual and an LU-SGS sweep)
   bool second_order_time = true;  // BDF2 after the first step (BDF1 on the first)
   // Start each step's inner iterations from q^n with every turning zone's disturbance of the

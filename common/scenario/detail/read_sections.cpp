@@ -81,7 +81,7 @@ void read_solver(const Field& field, SolverConfig& solver) {
   }
   if (const auto f = map.get("euler")) {
     const MapReader euler(*f, {"mesh_file", "mesh_preset", "reconstruction", "gradients", "limiter", "limiter_k", "inner",
-                                "cfl", "max_inner", "tolerance", "krylov_vectors", "output_every"});
+                                "cfl", "max_inner", "tolerance", "multigrid_levels", "krylov_vectors", "output_every"});
     (void)euler.enumeration("reconstruction", solver.euler.reconstruction);
     (void)euler.enumeration("gradients", solver.euler.gradients);
     (void)euler.enumeration("limiter", solver.euler.limiter);
@@ -98,6 +98,11 @@ void read_solver(const Field& field, SolverConfig& solver) {
     (void)euler.number("cfl", solver.euler.dual_time.cfl, Range::positive());
     (void)euler.integer("max_inner", solver.euler.dual_time.max_inner, 1, 100000);
     (void)euler.number("tolerance", solver.euler.dual_time.tolerance, Range::positive());
+    // One level: deeper ones broke down in the demo (solver_ranks/README.md, "Inner solvers").
+    if (euler.integer("multigrid_levels", solver.euler.dual_time.multigrid_levels, 0, 1) &&
+        solver.euler.dual_time.multigrid_levels > 0 && solver.euler.dual_time.inner != solver::InnerScheme::lusgs)
+      euler.get("multigrid_levels")->report("0 unless inner is lusgs (the correction is LU-SGS's)",
+                                            std::to_string(solver.euler.dual_time.multigrid_levels));
     (void)euler.integer("krylov_vectors", solver.euler.dual_time.krylov_vectors, 1, 200);
     (void)euler.integer("output_every", solver.euler.output_every, 0, 1 << 30);
     if (euler.text("mesh_preset", solver.euler.mesh_preset) && solver.euler.mesh_preset != "coarse" &&

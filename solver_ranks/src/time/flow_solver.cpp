@@ -41,6 +41,8 @@ FlowSolver::FlowSolver(const Mesh& mesh, const SchemeParams& scheme, const DualT
     newton_.emplace(NewtonKrylovWork{FgmresWork(time.krylov_vectors, n), Field5(n), Field5(n), Field5(n), Field5(n), Field5(n),
                                      PrimitiveField(n), std::vector<double>(n)});
   }
+  if (time.inner == InnerScheme::lusgs && time.multigrid_levels > 0)
+    multigrid_.emplace(mesh_, cell_faces_, time.multigrid_levels);
   update_gradient_matrices();
   for (CellIdx c = 0; c < mesh_.n_cells() && !mesh_.node_zone.empty(); ++c)
     for (std::uint32_t k = mesh_.cells.node_offset[c]; k < mesh_.cells.node_offset[c + 1]; ++k)
@@ -96,6 +98,7 @@ void FlowSolver::set_zone_poses(std::span<const RigidPose> zone_poses) {
   place_zones_at_poses(mesh_, zone_poses, geo_);  // one pose: the single-pose path, bit for bit
   geo_.nodes_prev = geo_.nodes;
   cell_faces_.update_offsets(geo_);
+  if (multigrid_) multigrid_->update_geometry(geo_);
   for (double& v : geo_.vn_grid) v = 0.0;
   for (double& v : geo_.swept) v = 0.0;
   for (double& v : geo_.swept_prev) v = 0.0;
@@ -322,6 +325,11 @@ void FlowSolver::lusgs_iterations(double dt, const BdfCoefficients& bdf, InnerSt
   for (int k = 0; k < time_.max_inner; ++k) {
     st.first_order_faces += unsteady_residual(q_, bdf, dt).first_order_faces;  // prim_ is then q_'s
     if (note_inner_residual(k, st)) return;
+    if (multigrid_) {  // the coarse-grid correction, then the sweeps smooth what it leaves
+      finish_exchange();
+      multigrid_->correct(res_, bc_, scheme_.roe, prm, q_);
+      st.first_order_faces += unsteady_residual(q_, bdf, dt).first_order_faces;
+    }
     lusgs_update(mesh_, geo_, cell_faces_, prim_, spectral_, res_, prm, dq);
     for (int c = 0; c < 5; ++c)
       for (CellIdx i = 0; i < n; ++i) q_.c[c][i] += dq.c[c][i];
@@ -423,6 +431,7 @@ InnerStats FlowSolver::advance_zones(double dt, std::span<const RigidPose> next)
   const BdfCoefficients bdf = (time_.second_order_time && steps_ > 0) ? bdf2 : bdf1;
   move_zones_to_poses(mesh_, next, dt, bdf, geo_);
   cell_faces_.update_offsets(geo_);
+  if (multigrid_) multigrid_->update_geometry(geo_);
   if (interfaces_) interfaces_->update(zone_poses_, geo_);
   if (scheme_.gradients != GradientScheme::green_gauss) update_gradient_matrices();
   InnerStats st;

@@ -22,6 +22,7 @@
 #include "parallel/exchange.hpp"
 #include "time/dual_time.hpp"
 #include "time/fgmres.hpp"
+#include "time/multigrid.hpp"
 #include "time/turned_start.hpp"
 
 #include <optional>
@@ -179,6 +180,7 @@ class FlowSolver {
     double typical_norm = 0.0;  // set on the first step
   };
   std::optional<NewtonKrylovWork> newton_;
+  std::optional<MultigridCorrection> multigrid_;  // lusgs with multigrid_levels > 0
   void update_gradient_matrices();
   std::vector<double> spectral_, dtau_;
   std::vector<PatchForce> forces_;

@@ -72,6 +72,23 @@ TEST_F(Overrides, NewtonKrylovTakesLusgsCflAndAKrylovVectorCount) {
   }
 }
 
+TEST_F(Overrides, MultigridCorrectsLusgsWithOneLevelAtMost) {
+  const Scenario mg = load_scenario(file, {.sets = {"solver.euler.inner=lusgs", "solver.euler.multigrid_levels=1"}});
+  EXPECT_EQ(mg.solver.euler.dual_time.multigrid_levels, 1);
+  EXPECT_EQ(load_scenario(file).solver.euler.dual_time.multigrid_levels, 0);
+  for (const auto& bad : std::vector<std::vector<std::string>>{
+           {"solver.euler.inner=lusgs", "solver.euler.multigrid_levels=2"},
+           {"solver.euler.inner=lusgs", "solver.euler.multigrid_levels=-1"},
+           {"solver.euler.inner=rk2", "solver.euler.multigrid_levels=1"}}) {
+    const auto found = issues({.sets = bad});
+    ASSERT_EQ(found.size(), 1u) << bad[1];
+    EXPECT_EQ(found[0].key, "solver.euler.multigrid_levels") << bad[0];
+  }
+  const auto rk2 = issues({.sets = {"solver.euler.inner=rk2", "solver.euler.multigrid_levels=1"}});
+  ASSERT_EQ(rk2.size(), 1u);
+  EXPECT_NE(rk2[0].expected.find("lusgs"), std::string::npos) << rk2[0].expected;
+}
+
 TEST_F(Overrides, AnEmptyValueRemovesTheKey) {
   // The file's `time.steps: 10` gone, duration_s may take its place (the two exclude each other).
   const Scenario s = load_scenario(file, {.sets = {"time.steps=", "time.duration_s=0.006"}});

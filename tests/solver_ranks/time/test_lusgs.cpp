@@ -163,3 +163,50 @@ TEST(NewtonKrylov, NeedsFewerResidualsThanLusgsAtALargeAcousticCfl) {
     EXPECT_LT(2 * nk_residuals, a.iterations);  // measured: 190 against 515 (1e-2), 371 against 1278 (1e-3)
   }
 }
+
+// The multigrid correction (time/multigrid.hpp) on a box big enough for two coarse levels
+// (23 040 cells: 2 880 and 360), first order so that the converged state is unique.
+struct MultigridStep {
+  fs::InnerStats stats;
+  fs::Field5 q;
+};
+MultigridStep multigrid_step(int levels, double dt, double drop) {
+  static const fs::Mesh box = [] {
+    ft::TempMesh file("lusgs_big_box");
+    ft::write_kuhn_tetra_box(file.path(), 1.0, 0.8, 0.6, 20, 16, 12, 0.25, "wall_all");
+    return fs::load_gmsh_mesh(file.path());
+  }();
+  fs::SchemeParams first_order{};
+  first_order.reconstruction = fs::Reconstruction::first_order;
+  fs::DualTimeParams p = params(fs::InnerScheme::lusgs, 5000, drop);
+  p.multigrid_levels = levels;
+  fs::FlowSolver s(box, first_order, p, stream);
+  s.set_pose(pose_at(0.0));
+  s.set_state(pulse);
+  const fs::InnerStats st = s.advance(dt, pose_at(0.1));
+  return {st, s.conserved()};
+}
+
+TEST(Lusgs, MultigridConvergesToTheSameState) {
+  constexpr double drop = 1e-9;
+  const MultigridStep a = multigrid_step(0, 0.2, drop), b = multigrid_step(1, 0.2, drop), c = multigrid_step(2, 0.2, drop);
+  const fs::CellIdx n = static_cast<fs::CellIdx>(a.q.c[0].size());
+  const double d1 = max_rel_diff(a.q, b.q, n), d2 = max_rel_diff(a.q, c.q, n);
+  std::printf("to %.0e: lusgs %d iterations, 1 level %d, 2 levels %d; max |q - q_lusgs| / max |q| %.2e, %.2e\n", drop,
+              a.stats.iterations, b.stats.iterations, c.stats.iterations, d1, d2);
+  for (const MultigridStep* m : {&a, &b, &c}) ASSERT_LE(m->stats.residual_last, drop * m->stats.residual_first);
+  EXPECT_LT(d1, 5e-8);  // measured 1.6e-8 and 1.5e-8: the tolerance's
+  EXPECT_LT(d2, 5e-8);
+}
+
+TEST(Lusgs, MultigridTakesFewerIterationsOnAStiffStep) {
+  // c dt / h about 40 (the flights' are 100-150): the long waves are what the sweeps leave.
+  constexpr double drop = 1e-2, stiff_dt = 2.0;
+  const MultigridStep a = multigrid_step(0, stiff_dt, drop), b = multigrid_step(1, stiff_dt, drop),
+                      c = multigrid_step(2, stiff_dt, drop);
+  std::printf("to %.0e at dt %.1f: lusgs %d iterations, 1 level %d, 2 levels %d\n", drop, stiff_dt, a.stats.iterations,
+              b.stats.iterations, c.stats.iterations);
+  for (const MultigridStep* m : {&a, &b, &c}) ASSERT_LE(m->stats.residual_last, drop * m->stats.residual_first);
+  EXPECT_LT(2 * b.stats.iterations, a.stats.iterations);  // measured 120, 42, 21
+  EXPECT_LT(c.stats.iterations, b.stats.iterations);
+}

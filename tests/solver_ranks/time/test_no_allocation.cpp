@@ -86,6 +86,22 @@ TEST(TimeLoop, LusgsAndNewtonKrylovStepsAllocateNothing) {
   }
 }
 
+TEST(TimeLoop, MultigridCorrectedLusgsStepsAllocateNothing) {
+  ft::TempMesh file("noalloc_multigrid");
+  ft::write_kuhn_tetra_box(file.path(), 1.0, 1.0, 1.0, 8, 8, 8, 0.2, "farfield", "wall_lid");
+  const fs::Mesh mesh = fs::load_gmsh_mesh(file.path());
+  const fs::Primitive inf{1.0, 0.2, 0.0, 0.0, 1.0 / 1.4};
+  fs::FlowSolver solver(mesh, {}, {.inner = fs::InnerScheme::lusgs, .cfl = 1000.0, .max_inner = 3, .multigrid_levels = 2},
+                        {inf});
+  solver.set_pose({});
+  solver.set_state([&](double x, double, double) { return fs::Primitive{1.0 + 0.1 * x, 0.2, 0.0, 0.0, 0.7}; });
+  allocations = 0;
+  counting = true;
+  for (int n = 1; n <= 3; ++n) (void)solver.advance(0.01, {{0.01 * n, 0.0, 0.0}, fs::axis_angle({0, 0, 1}, 0.02 * n)});
+  counting = false;
+  EXPECT_EQ(allocations.load(), 0);
+}
+
 TEST(TimeLoop, AnActuatorDiskInAConvertingNacelleAllocatesNothing) {
   ft::TempMesh file("noalloc_disk");
   ft::write_kuhn_tetra_box(file.path(), 2.0, 1.0, 2.0, 12, 6, 12, 0.2, "farfield");
