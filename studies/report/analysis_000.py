@@ -179,5 +179,24 @@ def rows(cases, metrics):
 
 
 def notes(cases):
-    """Notes drawn from the runs themselves (none for this study)."""
-    return []
+    """The horizontal drift of each descent, from trajectory.csv: the law holds attitude and descent
+    rate, not position, so whatever horizontal force the air puts on the airframe moves it."""
+    out = []
+    for case in cases:
+        traj, release = case.trajectory, release_s(case)
+        if traj is None or release is None:
+            continue
+        after = traj["time_s"] >= release
+        if after.sum() < 4:
+            continue
+        t = traj["time_s"][after]
+        speed = np.hypot(traj["vx_m_s"][after], traj["vz_m_s"][after])
+        upset = np.nonzero((np.abs(traj["roll_deg"][after]) > pv.DRIFT_UPSET_DEG)
+                           | (np.abs(traj["pitch_deg"][after]) > pv.DRIFT_UPSET_DEG))[0]
+        end = upset[0] if len(upset) else len(t) - 1
+        when = f" (when roll or pitch first passed {pv.DRIFT_UPSET_DEG:.0f}°)" if len(upset) else " (the end)"
+        out.append(f"{case.name}: horizontal speed {speed[end]:.1f} m/s at t* {t_star(case, float(t[end])):.0f}{when}")
+    if not out:
+        return []
+    return ["Horizontal drift in the descent (the paper's law holds attitude and descent rate, not position): "
+            + "; ".join(out) + ". Held in x and z, 000_descent_002 stays stable to the end (README, \"The three studies\")."]

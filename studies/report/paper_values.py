@@ -23,6 +23,7 @@ PITCH_ONSET_T_STAR = 300.0  # §4.1 / Fig. 9: "in both cases, pitch angles start
 # §4.1 gives no pitch magnitudes (Fig. 9 is not in the extracted text); the outcomes are
 # judged by these thresholds on the pitch history of the descent (from release to the end):
 PITCH_ONSET_DEG = 1.0     # onset: first time |pitch - pitch at release| exceeds this
+DRIFT_UPSET_DEG = 5.0     # the drift note: the horizontal speed when |roll| or |pitch| first passes this
 STABLE_MAX_PITCH_DEG = 5.0  # 0.02: "slightly disturbs ... no significant change overall"
 GROWTH_DEG = 0.5          # growth G = max |dpitch| over the last quarter of the descent minus
                           # that over the third quarter; G > this means "still increasing"
