@@ -44,6 +44,10 @@ int run_on_bus(const scenario::Scenario& s, const util::ProcessOptions& opt, int
                  run.global_cells(), ranks, run.mesh().n_owned,
                  run.mesh().n_cells() - run.mesh().n_owned,
                  std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  if (rank == 0 && run.solver().multigrid())
+    for (int l = 0; l < run.solver().multigrid()->levels(); ++l)
+      spdlog::info("multigrid level {}: rank 0's {} owned cells in {} groups", l + 1,
+                   l == 0 ? run.mesh().n_owned : run.solver().multigrid()->cells(l - 1), run.solver().multigrid()->cells(l));
 
   SolverBus bus(s, opt.domain_id >= 0 ? opt.domain_id : s.bus.domain_id, opt.run_id, rank, ranks);
   if (rank == 0) {

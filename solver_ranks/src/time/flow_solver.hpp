@@ -113,6 +113,8 @@ class FlowSolver {
   // impulsive start settles, then the scheme's own). Gradients and halo depth stay as built.
   void set_reconstruction(Reconstruction r) noexcept { scheme_.reconstruction = r; }
   [[nodiscard]] Exchange* exchange() const noexcept { return exchange_; }
+  // The inner iterations' coarse levels (DualTimeParams::multigrid_levels), or null.
+  [[nodiscard]] const MultigridCorrection* multigrid() const noexcept { return multigrid_ ? &*multigrid_ : nullptr; }
 
   // Unlimited least-squares gradients of the current state (owned cells), e.g. for the
   // Q-criterion in output; held in the residual's work gradients, so valid until the next call
