@@ -164,13 +164,19 @@ std::string inner_json(const fs::Mesh& mesh, const Options& o) {
   const char* sep = "";
   // Newton-Krylov only for a differentiable residual: limited, its Newton steps hardly pay
   // (solver_ranks/README.md, "Inner solvers"), and it would take minutes here.
-  std::vector<fs::InnerScheme> schemes{fs::InnerScheme::rk2, fs::InnerScheme::lusgs};
-  if (o.reconstruction != "limited") schemes.push_back(fs::InnerScheme::newton_krylov);
-  for (const auto scheme : schemes) {
+  struct Setting {
+    fs::InnerScheme scheme;
+    int multigrid_levels;
+    const char* name;
+  };
+  std::vector<Setting> settings{{fs::InnerScheme::rk2, 0, "rk2"},
+                                {fs::InnerScheme::lusgs, 0, "lusgs"},
+                                {fs::InnerScheme::lusgs, 1, "lusgs_multigrid_1"}};
+  if (o.reconstruction != "limited") settings.push_back({fs::InnerScheme::newton_krylov, 0, "newton_krylov"});
+  for (const auto& [scheme, levels, name] : settings) {
     const bool implicit = scheme != fs::InnerScheme::rk2;
-    fs::DualTimeParams p{.inner = scheme, .cfl = implicit ? o.lusgs_cfl : 2.5, .max_inner = 400};
+    fs::DualTimeParams p{.inner = scheme, .cfl = implicit ? o.lusgs_cfl : 2.5, .max_inner = 400, .multigrid_levels = levels};
     p.lusgs_omega = o.lusgs_omega;
-    const char* name = scheme == fs::InnerScheme::rk2 ? "rk2" : scheme == fs::InnerScheme::lusgs ? "lusgs" : "newton_krylov";
     js << sep << "\"" << name << "\": {\"cfl\": " << p.cfl;
     fs::DualTimeParams warm = p;
     warm.tolerance = 1e-3;
