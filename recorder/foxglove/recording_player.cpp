@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <map>
 #include <set>
 #include <thread>
@@ -64,8 +65,24 @@ Recording load_recording(const std::filesystem::path& file) {
   return rec;
 }
 
+namespace {
+
+// The recording's step from its run_info, known before the first message is played: a run_info
+// that reached the recorder after the first steps' messages (discovery order) would otherwise
+// leave those stamped with the last state's time instead of step x dt.
+double recorded_dt_s(const Recording& r) {
+  const auto it = r.info.find("dt_s");
+  return it == r.info.end() ? 0.0 : std::strtod(it->second.c_str(), nullptr);
+}
+
+}  // namespace
+
 RecordingPlayer::RecordingPlayer(Recording recording, FoxgloveServer& server, PlaybackOptions options)
-    : rec_(std::move(recording)), server_(server), bridge_(server), speed_(options.speed), paused_(options.paused) {
+    : rec_(std::move(recording)),
+      server_(server),
+      bridge_(server, recorded_dt_s(rec_)),
+      speed_(options.speed),
+      paused_(options.paused) {
   for (const Recording::Topic& t : rec_.topics) bridge_topic_.push_back(bridge_.add_topic(t.dds_type_name, t.channel));
   server_.declare_parameters({{"playback.paused", paused_}, {"playback.speed", speed_}, {"playback.seek_s", 0.0}},
                              [this](const std::string& name, const json& value) { return set_parameter(name, value); });
