@@ -199,4 +199,4 @@ def notes(cases):
     if not out:
         return []
     return ["Horizontal drift in the descent (the paper's law holds attitude and descent rate, not position): "
-            + "; ".join(out) + ". Held in x and z, 000_descent_002 stays stable to the end (README, \"The three studies\")."]
+            + "; ".join(out) + "."]

@@ -276,6 +276,15 @@ class Study000(ReportCase, unittest.TestCase):
         self.assertTrue(verdicts["0.02 c∞: downwash kept ["].startswith("reproduced"))
         self.assertTrue(verdicts["0.04 c∞: downwash gone ("].startswith("differs"))
 
+    def test_drift_noted_from_the_trajectories(self):
+        # The synthetic descents stay level: the note gives the horizontal speed at their end.
+        page = (self.out / "index.html").read_text()
+        self.assertIn("Horizontal drift in the descent", page)
+        for name in ("000_descent_002", "000_descent_004"):
+            traj = read_columns(self.runs / name / "trajectory.csv")
+            speed = math.hypot(traj["vx_m_s"][-1], traj["vz_m_s"][-1])
+            self.assertIn(f"{name}: horizontal speed {speed:.1f} m/s at t* ", page)
+
 
 class CommandLine(unittest.TestCase):
     def test_missing_runs_dir(self):

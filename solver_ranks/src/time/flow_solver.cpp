@@ -326,7 +326,6 @@ void FlowSolver::lusgs_iterations(double dt, const BdfCoefficients& bdf, InnerSt
     st.first_order_faces += unsteady_residual(q_, bdf, dt).first_order_faces;  // prim_ is then q_'s
     if (note_inner_residual(k, st)) return;
     if (multigrid_) {  // the coarse-grid correction, then the sweeps smooth what it leaves
-      finish_exchange();
       multigrid_->correct(res_, bc_, scheme_.roe, prm, q_);
       st.first_order_faces += unsteady_residual(q_, bdf, dt).first_order_faces;
     }
