@@ -67,6 +67,7 @@ endif()
 # The flight: the step protocol written once (src/flight/flight_driver) over a port and a model;
 # the Euler solver's model with its rotor models. No DDS here.
 add_library(flightsim_solver_flight STATIC
+  src/flight/airframe_loads_csv.cpp
   src/flight/flight_driver.cpp
   src/flight/flow_flight.cpp
   src/flight/flow_flight_setup.cpp

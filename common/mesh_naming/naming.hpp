@@ -12,7 +12,8 @@
 //                                             pitch axis, turning by the blade's pitch inside rotor_<R>
 //                                             (zone tree body -> tilt -> spin -> pitch)
 //   2-D groups (faces)   farfield*            far-field boundary (in `body`)
-//                        wall_body*           aircraft surface (in `body`)
+//                        wall_body*           aircraft surface (in `body`); meshgen names it by part,
+//                                             wall_body_<part> (wall_body_wing, wall_body_cabin, ...)
 //                        wall_<R>*            blades and hub of rotor <R> (in `rotor_<R>`)
 //                        interface_<R>_inner  rotor zone side of the sliding interface (in `rotor_<R>`)
 //                        interface_<R>_outer  parent zone side of the same surface (in `body`, or in

@@ -3,6 +3,7 @@
 # cached by a hash of the parameters (issue 4, part 1). No DDS, no MPI.
 add_library(flightsim_meshgen STATIC
   src/meshgen/aircraft_file.cpp
+  src/meshgen/airframe_parts.cpp
   src/meshgen/conformal_model.cpp
   src/meshgen/generate.cpp
   src/meshgen/gmsh_scope.cpp

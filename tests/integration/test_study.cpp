@@ -7,9 +7,12 @@
 #include <sys/wait.h>
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <regex>
+#include <sstream>
+#include <string>
 
 #include "run_helpers.hpp"
 
@@ -142,6 +145,20 @@ TEST(StudyCommand, EveryStudyFileStartsAndEachStudysReportIsWritten) {
       if (!f.is_directory() || f.path().filename() == "report" || f.path().filename() == "logs") continue;
       EXPECT_TRUE(fs::exists(f.path() / "trajectory.csv")) << f.path();
       EXPECT_TRUE(fs::exists(f.path() / "rotor_loads.csv")) << f.path();
+      // The airframe's parts, each with its load; the first step's in still air is none (a
+      // headwind's is the impulsive start's).
+      std::istringstream parts(read_file(f.path() / "airframe_loads.csv"));
+      std::string header, first;
+      std::getline(parts, header), std::getline(parts, first);
+      EXPECT_NE(header.find(std::string(study) == "000" ? "wing_fy_body_n" : "cabin_fx_body_n"), std::string::npos) << header;
+      std::istringstream cells(first);
+      std::string cell;
+      const std::string name = f.path().filename().string();
+      const bool still_air = name.find("headwind") == std::string::npos || name.find("_00kmh") != std::string::npos;
+      for (int column = 0; still_air && std::getline(cells, cell, ','); ++column) {
+        if (column < 2) continue;
+        EXPECT_LT(std::abs(std::stod(cell)), 1e-3) << f.path() << " column " << column;
+      }
     }
   }
   EXPECT_EQ(cases, 27);

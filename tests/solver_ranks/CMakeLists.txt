@@ -216,10 +216,10 @@ if(TARGET flightsim::meshgen)
     LIBS flightsim::solver flightsim::meshgen flightsim_solver_test_support)
 endif()
 
-# The flight driver and its seams (issue 20): no MPI, no DDS.
+# The flight driver and its seams (issue 20), the parts' loads: no DDS.
 flightsim_add_gtest(test_solver_flight_driver
   SOURCES flight/test_flight_driver.cpp
-  LIBS flightsim::solver_flight)
+  LIBS flightsim::solver_flight flightsim_solver_test_support)
 
 # The layering check (cmake/check_layers.cmake) refuses an include up a layer, naming it; the
 # real tree passes it on every build.

@@ -87,6 +87,8 @@ void FlowFlight::resume(const BodyState& at) {
   if (!in.done()) throw CheckpointError("checkpoint " + dir.string() + ": the rotor model's state is longer than this model's");
   first_command_ = false;
   if (writes_rotor_loads()) util::cut_step_csv(setup_.rotor_loads_csv, at.step);
+  if (rank_ == 0 && !setup_.airframe_loads_csv.empty() && std::filesystem::exists(setup_.airframe_loads_csv))
+    util::cut_step_csv(setup_.airframe_loads_csv, at.step);
   open_outputs(RotorLoadsCsv::Mode::append);
   if (rank_ == 0)
     spdlog::info("resumed from {} (step {}, t = {:.6g} s), read and applied in {:.3f} s", dir.string(), at.step, at.time_s,
@@ -105,6 +107,20 @@ bool FlowFlight::writes_rotor_loads() const {
 void FlowFlight::open_outputs(RotorLoadsCsv::Mode csv_mode) {
   angles_.assign(setup_.rotor_names.size(), 0.0), tilts_.assign(setup_.rotor_names.size(), 0.0);
   if (writes_rotor_loads()) csv_.emplace(setup_.rotor_loads_csv, setup_.rotor_names, rotors_->samples_inflow(), csv_mode);
+  airframe_patches_.clear();
+  if (!setup_.airframe_loads_csv.empty()) {
+    const Mesh& mesh = run_.mesh();
+    const std::span<const int> patch_rotor = rotors_->patch_rotor();
+    std::vector<std::string> parts;
+    for (std::size_t k = 0; k < mesh.patches.size(); ++k)
+      if (mesh.patches[k].kind == BoundaryKind::wall && !(k < patch_rotor.size() && patch_rotor[k] >= 0))
+        airframe_patches_.push_back(k), parts.push_back(airframe_part_name(mesh.patches[k].name));
+    // A resumed run whose file is gone (an older run folder) starts it again.
+    const bool append = csv_mode == RotorLoadsCsv::Mode::append && std::filesystem::exists(setup_.airframe_loads_csv);
+    if (rank_ == 0 && !airframe_patches_.empty())
+      airframe_csv_.emplace(setup_.airframe_loads_csv, parts,
+                            append ? AirframeLoadsCsv::Mode::append : AirframeLoadsCsv::Mode::create);
+  }
   if (const auto& f = setup_.fields) {
     sampler_.emplace(run_.mesh(), f->volume, run_.solver().exchange());
     for (const LatticeGeometry& p : f->planes) plane_samplers_.emplace_back(run_.mesh(), p, run_.solver().exchange());
@@ -124,8 +140,18 @@ std::vector<PartLoad> FlowFlight::loads(const BodyState& now) {
   whole_ = summed_over_ranks(l.rotors, solver.exchange(), rotors_->rotor_scalars_per_rank());
   rotors_->rotor_angles(angles_, tilts_);
   if (csv_ && !whole_.empty()) csv_->write(now.step, now.time_s, angles_, tilts_, whole_, setup_.scales);
+  write_airframe_loads(now, l.walls);
   add(timing_.sources_s, clock);
   return part_loads(run_.mesh(), l.walls, rotors_->patch_rotor(), setup_.rotor_names, l.rotors, pose, setup_.scales);
+}
+
+void FlowFlight::write_airframe_loads(const BodyState& now, std::span<const PatchForce> walls) {
+  if (airframe_patches_.empty()) return;
+  const FlowSolver& solver = run_.solver();
+  std::vector<double> sums =
+      gauge_patch_loads(run_.mesh(), solver.geometry(), walls, airframe_patches_, solver.pose(), setup_.scales);
+  if (Exchange* exchange = run_.solver().exchange()) exchange->sum(sums);
+  if (airframe_csv_) airframe_csv_->write(now.step, now.time_s, sums);
 }
 
 void FlowFlight::observe(const BodyState& now) {
@@ -178,6 +204,7 @@ void FlowFlight::checkpoint(const BodyState& now) {
   if (setup_.checkpoint_dir.empty()) return;
   auto clock = Clock::now();
   if (csv_) csv_->flush();
+  if (airframe_csv_) airframe_csv_->flush();
   const std::int64_t step = now.step;
   std::vector<double> state;
   StateWriter out{state};

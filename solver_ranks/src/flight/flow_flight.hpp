@@ -4,8 +4,9 @@
 // state to state, its rotors acting through a rotor model (flight/rotor_model.hpp). Per step:
 // the loads of q^n as named parts, the field lattices (the viewer's) on their cadence, VTU and
 // checkpoints on theirs (the flow and the rotor model's state: resume() goes on from one bit for
-// bit), a row of rotor_loads.csv (rank 0); at the end, where a step's time
+// bit), a row of rotor_loads.csv and of airframe_loads.csv (rank 0); at the end, where a step's time
 // went (solver_timing.json). No DDS: the field slices go to a sink the caller gives.
+#include "flight/airframe_loads_csv.hpp"
 #include "flight/flight_model.hpp"
 #include "flight/rotor_loads_csv.hpp"
 #include "flight/rotor_model.hpp"
@@ -44,6 +45,7 @@ struct FlowFlightSetup {
   std::int64_t output_also_at = -1;                        // and at this step (a captive run's last)
   std::filesystem::path checkpoint_dir{};                  // step_<n>/rank_<r>.ckpt, the last two kept; empty: none
   std::filesystem::path rotor_loads_csv{};                 // rank 0; empty: none
+  std::filesystem::path airframe_loads_csv{};              // rank 0; empty: none
   std::filesystem::path timing_json{};                     // rank 0; empty: none
   std::optional<FieldLattices> fields{};
 };
@@ -76,9 +78,11 @@ class FlowFlight final : public FlightModel {
   };
 
   void make_rotor_model(const RigidPose& pose);
-  // rotor_loads.csv (rank 0), the rotor angle buffers and the field lattices.
+  // rotor_loads.csv and airframe_loads.csv (rank 0), the rotor angle buffers and the field lattices.
   void open_outputs(RotorLoadsCsv::Mode csv_mode);
   [[nodiscard]] bool writes_rotor_loads() const;
+  // Every rank: the airframe's patches summed (collective); rank 0 writes the row.
+  void write_airframe_loads(const BodyState& now, std::span<const PatchForce> walls);
 
   FlowRun& run_;
   FlowFlightSetup setup_;
@@ -87,6 +91,8 @@ class FlowFlight final : public FlightModel {
   bool first_command_ = true;
   std::unique_ptr<RotorModel> rotors_;
   std::optional<RotorLoadsCsv> csv_;
+  std::vector<std::size_t> airframe_patches_;  // wall patches that are not a rotor's; empty: no airframe_loads.csv
+  std::optional<AirframeLoadsCsv> airframe_csv_;
   std::vector<double> angles_, tilts_;
   std::vector<RotorLoad> whole_;
   std::optional<LatticeSampler> sampler_;

@@ -38,6 +38,7 @@ FlowFlightSetup flow_flight_setup(const scenario::Scenario& s, const std::filesy
   if (!out_dir.empty()) {
     setup.checkpoint_dir = out_dir / "checkpoints";  // the whole run's: step_<n>/, every process its part
     setup.rotor_loads_csv = out_dir / "rotor_loads.csv";
+    setup.airframe_loads_csv = out_dir / "airframe_loads.csv";
     setup.timing_json = out_dir / "solver_timing.json";
   }
   if (s.output.field_every > 0) {

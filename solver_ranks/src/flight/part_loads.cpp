@@ -22,4 +22,26 @@ std::vector<PartLoad> part_loads(const Mesh& mesh, std::span<const PatchForce> w
   return out;
 }
 
+std::vector<double> gauge_patch_loads(const Mesh& mesh, const GridGeometry& geo, std::span<const PatchForce> walls,
+                                      std::span<const std::size_t> patches, const RigidPose& pose,
+                                      const ReferenceScales& scales) {
+  const double f = scales.force_n(), m = scales.moment_nm(), p_inf = scales.p_inf();
+  const Rotation rot = rotation_of(pose.attitude);
+  std::vector<double> out;
+  out.reserve(6 * patches.size());
+  for (const std::size_t k : patches) {
+    Vec3 area{}, area_moment{};  // sum n A and sum (x_f - x_cg) x n A, inertial
+    for (FaceIdx face = mesh.patches[k].begin; face < mesh.patches[k].end; ++face) {
+      const Vec3 a = geo.area[face] * Vec3{geo.nx[face], geo.ny[face], geo.nz[face]};
+      area += a;
+      area_moment += cross(Vec3{geo.fx[face], geo.fy[face], geo.fz[face]} - pose.translation, a);
+    }
+    const Vec3 force = walls[k].force_body - p_inf * apply_transposed(rot, area);
+    const Vec3 moment = walls[k].moment_body - p_inf * apply_transposed(rot, area_moment);
+    for (const double v : {f * force.x, f * force.y, f * force.z, m * moment.x, m * moment.y, m * moment.z})
+      out.push_back(v);
+  }
+  return out;
+}
+
 }  // namespace flightsim::solver

@@ -20,4 +20,12 @@ namespace flightsim::solver {
                                                std::span<const RotorLoad> rotors, const RigidPose& pose,
                                                const ReferenceScales& scales);
 
+// Each of `patches`' loads from the gauge pressure p - p_inf, in SI, body axes, six values a
+// patch (fx, fy, fz, mx, my, mz about the pose's origin): an airframe part is an open surface,
+// and the free stream's pressure over it, which sums to zero only over the closed airframe, is
+// no load of the air's doing. This rank's share; `walls` as wall_forces gives them.
+[[nodiscard]] std::vector<double> gauge_patch_loads(const Mesh& mesh, const GridGeometry& geo,
+                                                    std::span<const PatchForce> walls, std::span<const std::size_t> patches,
+                                                    const RigidPose& pose, const ReferenceScales& scales);
+
 }  // namespace flightsim::solver

@@ -5,10 +5,14 @@
 #include "flight/flight_driver.hpp"
 #include "flight/part_loads.hpp"
 #include "flight/rotor_commands.hpp"
+#include "mesh/gmsh_reader.hpp"
+#include "support/test_meshes.hpp"
+#include "time/flow_solver.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 #include <string>
 #include <vector>
 
@@ -182,4 +186,50 @@ TEST(PartLoads, ARotorsWallsAreInItsPartAndItsInertialLoadIsTurnedByTheAttitude)
   EXPECT_EQ(parts[1].part, "FLU");
   EXPECT_NEAR(parts[1].force_inertial_n.y, -2.0 * scales.force_n(), 1e-9 * scales.force_n());
   EXPECT_NEAR(parts[1].force_inertial_n.z, 0.0, 1e-9 * scales.force_n());
+}
+
+// A spheroid's wall in two groups (each an open surface): in still air each half's gauge load
+// vanishes to round-off, though the pressure's own over a half is p_inf times its projected
+// area (pi a b); in a stream the halves' gauge loads still add up to the closed wall's load.
+TEST(PartLoads, EachAirframePartCarriesItsGaugePressureOnly) {
+  constexpr double a = 1.0, b = 0.5;
+  fs::testing::TempMesh file("spheroid_halves");
+  fs::testing::write_spheroid_in_sphere(file.path(), a, b, 8.0, 0.2, 0.4, 2.0, true);
+  const fs::Mesh mesh = fs::load_gmsh_mesh(file.path());
+  std::vector<std::size_t> halves;
+  for (std::size_t k = 0; k < mesh.patches.size(); ++k)
+    if (mesh.patches[k].name.rfind("wall_body_", 0) == 0) halves.push_back(k);
+  ASSERT_EQ(halves.size(), 2u);
+  const fs::ReferenceScales scales{.length_m = 1.0};
+  fs::SchemeParams scheme;
+  scheme.reconstruction = fs::Reconstruction::first_order;
+  fs::DualTimeParams time{.inner = fs::InnerScheme::lusgs, .cfl = 1000.0, .max_inner = 20, .tolerance = 1e-30};
+  const double s = std::sqrt(0.5);
+  const fs::RigidPose pose{{0.3, -0.2, 0.1}, {s, 0.0, s, 0.0}};  // moved and yawed 90°: body axes matter
+  for (const double mach : {0.0, 0.3}) {
+    SCOPED_TRACE(mach);
+    const fs::Primitive inf{1.0, mach, 0.0, 0.0, 1.0 / scheme.roe.gamma};
+    fs::FlowSolver solver(mesh, scheme, time, {inf});
+    solver.set_pose(pose);
+    solver.set_state([&](double, double, double) { return inf; });
+    if (mach > 0.0) (void)solver.advance(1e6, {});
+    const auto walls = solver.wall_forces(pose.translation);
+    const std::vector<double> gauge = fs::gauge_patch_loads(mesh, solver.geometry(), walls, halves, pose, scales);
+    ASSERT_EQ(gauge.size(), 12u);
+    const double p_area = scales.force_n() * scales.p_inf() * std::numbers::pi * a * b;  // p_inf over a half's projection
+    // In still air the raw pressure force on the top half (body y up) is -p_inf pi a b along
+    // body y (the faceted rim's polygon a little less).
+    const double top_sign = mesh.patches[halves[0]].name == "wall_body_top" ? -1.0 : 1.0;
+    if (mach == 0.0) {
+      EXPECT_NEAR(walls[halves[0]].force_body.y * scales.force_n() / p_area, top_sign, 0.02);
+    }
+    for (int c = 0; c < 6; ++c) {
+      const double closed = c < 3 ? (walls[halves[0]].force_body[c] + walls[halves[1]].force_body[c]) * scales.force_n()
+                                  : (walls[halves[0]].moment_body[c - 3] + walls[halves[1]].moment_body[c - 3]) * scales.moment_nm();
+      EXPECT_NEAR(gauge[c] + gauge[6 + c], closed, 1e-12 * p_area) << "component " << c;
+      if (mach == 0.0) {
+        EXPECT_NEAR(gauge[c], 0.0, 1e-12 * p_area) << "component " << c;
+      }
+    }
+  }
 }

@@ -13,6 +13,7 @@
 #include <unistd.h>
 
 #include <cmath>
+#include <map>
 #include <numbers>
 #include <set>
 
@@ -44,9 +45,11 @@ TEST(MeshgenAircraft, OctorotorHasNineZonesAndEightInterfacePairs) {
   std::size_t total = 0;
   for (const auto& [z, n] : cells) total += n;
   EXPECT_EQ(total, st.cells);
-  // The body has a wall group; the far-field sphere sits at 10 L.
-  bool wall = false;
-  for (const auto& g : inv.groups) wall |= g.name == "wall_body" && g.faces > 100;
-  EXPECT_TRUE(wall);
+  // The body's walls are named by part, every surface told apart (no plain wall_body left).
+  std::map<std::string, std::size_t> walls;
+  for (const auto& g : inv.groups)
+    if (g.name.rfind("wall_body", 0) == 0) walls[g.name] = g.faces;
+  EXPECT_EQ(walls.size(), 3u);
+  for (const char* part : {"wall_body_cabin", "wall_body_pylon", "wall_body_arms"}) EXPECT_GT(walls[part], 100u) << part;
   std::filesystem::remove(file);
 }

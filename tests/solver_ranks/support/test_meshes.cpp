@@ -11,6 +11,7 @@
 #include <array>
 #include <atomic>
 #include <map>
+#include <numbers>
 #include <random>
 #include <vector>
 
@@ -249,26 +250,44 @@ void write_sphere_in_box(const std::filesystem::path& file, double a, double r, 
 }
 
 void write_spheroid_in_sphere(const std::filesystem::path& file, double a, double b, double far_radius, double h_wall,
-                              double growth, double h_far) {
+                              double growth, double h_far, bool halves) {
   Session s;
   gmsh::model::add("spheroid");
   namespace occ = gmsh::model::occ;
   const int body = occ::addSphere(0, 0, 0, a);
   occ::dilate({{3, body}}, 0, 0, 0, 1.0, b / a, b / a);
+  gmsh::vectorpair solid{{3, body}};
+  if (halves) {  // cut by the plane y = 0 (a disk in the x-z plane): two solids, two faces
+    const int disk = occ::addDisk(0, 0, 0, 2.0 * a, 2.0 * a);
+    occ::rotate({{2, disk}}, 0, 0, 0, 1, 0, 0, 0.5 * std::numbers::pi);
+    gmsh::vectorpair pieces;
+    std::vector<gmsh::vectorpair> parents;
+    occ::fragment({{3, body}}, {{2, disk}}, pieces, parents);
+    solid.clear();
+    gmsh::vectorpair ring;  // the disk outside the body
+    for (const auto& [d, t] : pieces) (d == 3 ? solid : ring).emplace_back(d, t);
+    occ::remove(ring, true);
+  }
   const int outer = occ::addSphere(0, 0, 0, far_radius);
   gmsh::vectorpair fluid;
   std::vector<gmsh::vectorpair> map;
-  occ::cut({{3, outer}}, {{3, body}}, fluid, map);
+  occ::cut({{3, outer}}, solid, fluid, map);
   occ::synchronize();
   gmsh::vectorpair faces;
   gmsh::model::getBoundary(fluid, faces, false, false, false);
-  std::vector<int> wall, far;
+  std::vector<int> wall, far, top, bottom;
   for (const auto& [d, t] : faces) {
     double x0, y0, z0, x1, y1, z1;
     gmsh::model::getBoundingBox(d, t, x0, y0, z0, x1, y1, z1);
     (x1 - x0 < far_radius ? wall : far).push_back(std::abs(t));
+    if (x1 - x0 < far_radius) (y0 + y1 > 0.0 ? top : bottom).push_back(std::abs(t));
   }
-  gmsh::model::setPhysicalName(2, gmsh::model::addPhysicalGroup(2, wall), "wall_body");
+  if (halves) {
+    gmsh::model::setPhysicalName(2, gmsh::model::addPhysicalGroup(2, top), "wall_body_top");
+    gmsh::model::setPhysicalName(2, gmsh::model::addPhysicalGroup(2, bottom), "wall_body_bottom");
+  } else {
+    gmsh::model::setPhysicalName(2, gmsh::model::addPhysicalGroup(2, wall), "wall_body");
+  }
   gmsh::model::setPhysicalName(2, gmsh::model::addPhysicalGroup(2, far), "farfield");
   gmsh::model::setPhysicalName(3, gmsh::model::addPhysicalGroup(3, {fluid[0].second}), "fluid");
   size_from_wall_distance(wall, h_wall, h_far, (h_far - h_wall) / growth);

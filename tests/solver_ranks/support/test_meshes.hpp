@@ -42,7 +42,8 @@ void write_sphere_in_box(const std::filesystem::path& file, double a, double r, 
 
 // Prolate spheroid with semi-axes a (along x) and b = c ("wall_body") inside a sphere of radius
 // far_radius ("farfield"): size h_wall on the body growing by `growth` per unit distance to h_far.
+// halves: its wall in two groups, "wall_body_top" (y > 0) and "wall_body_bottom" (two parts).
 void write_spheroid_in_sphere(const std::filesystem::path& file, double a, double b, double far_radius, double h_wall,
-                              double growth, double h_far);
+                              double growth, double h_far, bool halves = false);
 
 }  // namespace flightsim::solver::testing

@@ -39,9 +39,10 @@ void build_conformal_model(const MeshRequest& r) {
       throw GeometryError("rotor '" + z.name + "': the conformal layout takes bladeless zones only (resolved blades "
                           "turn: use the sliding layout)");
   const double R_far = r.sizes.far_field_radius_m, tol = 1e-6 * R_far;
-  int body = -1;
-  if (r.body == BodyShape::multicopter) body = add_multicopter_body(r);
-  if (r.body == BodyShape::tiltrotor) body = add_tiltrotor_body(r);
+  Airframe airframe;
+  if (r.body == BodyShape::multicopter) airframe = add_multicopter_body(r);
+  if (r.body == BodyShape::tiltrotor) airframe = add_tiltrotor_body(r);
+  const int body = airframe.volume;
   int fluid = occ::addSphere(0.0, 0.0, 0.0, R_far);
   occ::synchronize();
   const double sphere_volume = volume_of(fluid);
@@ -104,7 +105,7 @@ void build_conformal_model(const MeshRequest& r) {
   physical(3, {outer.front()}, std::string(body_zone_name));
   for (std::size_t i = 0; i < r.rotors.size(); ++i) physical(3, {zone_of_rotor[i]}, rotor_zone_name(r.rotors[i].name));
   physical(2, farfield, std::string(farfield_name));
-  if (body != -1) physical(2, walls, std::string(body_wall_name));
+  if (body != -1) name_body_walls(walls, airframe.parts);
   else if (!walls.empty()) throw GeometryError("unexpected wall surfaces in the body zone");
 
   // A cylinder side only one element tall leaves Gmsh 4.8's surface mesher projecting NaN

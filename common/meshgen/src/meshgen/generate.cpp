@@ -72,9 +72,10 @@ void refuse_tilt_zones_through(int body, const MeshRequest& r) {
 void build_body_zone(const MeshRequest& r) {
   namespace occ = gmsh::model::occ;
   const double R_far = r.sizes.far_field_radius_m, tol = 1e-6 * R_far;
-  int body = -1;
-  if (r.body == BodyShape::multicopter) body = add_multicopter_body(r);
-  if (r.body == BodyShape::tiltrotor) body = add_tiltrotor_body(r);
+  Airframe airframe;
+  if (r.body == BodyShape::multicopter) airframe = add_multicopter_body(r);
+  if (r.body == BodyShape::tiltrotor) airframe = add_tiltrotor_body(r);
+  const int body = airframe.volume;
   const int sphere = occ::addSphere(0.0, 0.0, 0.0, R_far);
   gmsh::vectorpair tools, out;
   double tool_volume = 0.0;
@@ -130,7 +131,7 @@ void build_body_zone(const MeshRequest& r) {
   }
   physical(3, {zone}, std::string(body_zone_name));
   physical(2, farfield, std::string(farfield_name));
-  if (body != -1) physical(2, walls, std::string(body_wall_name));
+  if (body != -1) name_body_walls(walls, airframe.parts);
   else if (!walls.empty()) throw GeometryError("unexpected wall surfaces in the body zone");
   for (std::size_t i = 0; i < r.rotors.size(); ++i) {
     const RotorZoneSpec& z = r.rotors[i];

@@ -14,7 +14,7 @@
 namespace flightsim::meshgen {
 
 // Bumped whenever the geometry or meshing code changes what a request produces.
-inline constexpr int generator_version = 4;  // 2: conformal layout, layout= in the key; 3: wall size from curvature; 4: blade_min_m grows the volume from the surface
+inline constexpr int generator_version = 5;  // 2: conformal layout, layout= in the key; 3: wall size from curvature; 4: blade_min_m grows the volume from the surface; 5: body walls named by part
 
 struct CacheOptions {
   std::filesystem::path dir;   // empty: default_cache_dir()

@@ -69,7 +69,7 @@ int add_straight_wing(const Vec3& le, double chord, double thickness, const Vec3
 
 }  // namespace
 
-int add_multicopter_body(const MeshRequest& r) {
+Airframe add_multicopter_body(const MeshRequest& r) {
   // Rotor axes must be vertical: the cabin and arms are laid out in the x-z plane.
   double zone_bottom = 1e300;
   for (const RotorZoneSpec& z : r.rotors) {
@@ -120,18 +120,26 @@ int add_multicopter_body(const MeshRequest& r) {
   double y_pylon = top;
   for (const Axis& a : axes) y_pylon = std::max(y_pylon, a.y_arm);
   const double pylon_r = 0.15 * lz;
-  parts.push_back(add_rod({0.0, top - 0.2 * (top - bottom), 0.0}, {0.0, y_pylon, 0.0}, pylon_r));
+  const Vec3 pylon_foot{0.0, top - 0.2 * (top - bottom), 0.0}, pylon_head{0.0, y_pylon, 0.0};
+  parts.push_back(add_rod(pylon_foot, pylon_head, pylon_r));
   parts.push_back(occ::addSphere(0.0, y_pylon, 0.0, pylon_r));
+  const double tol = 1e-3 * r.size_m[0];
+  AirframeParts named;
   for (const Axis& a : axes) {
     const double arm_r = std::min(0.2 * a.gap, 0.01 * r.size_m[0]);
-    parts.push_back(add_rod({0.0, a.y_arm, 0.0}, {a.x, a.y_arm, a.z}, arm_r));
+    const Vec3 root{0.0, a.y_arm, 0.0}, tip{a.x, a.y_arm, a.z};
+    parts.push_back(add_rod(root, tip, arm_r));
     parts.push_back(occ::addSphere(a.x, a.y_arm, a.z, arm_r));
-    if (a.y_arm < y_pylon - 1e-9) parts.push_back(add_rod({0.0, a.y_arm, 0.0}, {0.0, y_pylon, 0.0}, arm_r));
+    if (a.y_arm < y_pylon - 1e-9) parts.push_back(add_rod(root, pylon_head, arm_r));
+    named.push_back({"arms", [=](const Vec3& p) { return on_capsule(p, root, tip, arm_r, tol); }});
   }
-  return fuse_all(parts, "multicopter body");
+  named.push_back({"pylon", [=](const Vec3& p) { return on_capsule(p, pylon_foot, pylon_head, pylon_r, tol); }});
+  const Vec3 cabin_lo{-0.5 * lx, bottom, -0.5 * lz}, cabin_hi{0.5 * lx, top, 0.5 * lz};
+  named.push_back({"cabin", [=](const Vec3& p) { return in_box(p, cabin_lo, cabin_hi, tol); }});
+  return {fuse_all(parts, "multicopter body"), std::move(named)};
 }
 
-int add_tiltrotor_body(const MeshRequest& r) {
+Airframe add_tiltrotor_body(const MeshRequest& r) {
   const double L = r.size_m[0];
   double zone_bottom = 1e300, hub_z = 0.0;
   for (const RotorZoneSpec& z : r.rotors) {
@@ -152,13 +160,21 @@ int add_tiltrotor_body(const MeshRequest& r) {
   const double x_hub = r.rotors.front().hub_m[0];
   parts.push_back(add_straight_wing({x_hub + 0.4 * wing_chord, wing_y, -hub_z}, wing_chord, wing_t, {0, 1, 0},
                                     {0, 0, 1}, 2.0 * hub_z));
+  const double tol = 1e-3 * L;
+  AirframeParts named;
   for (const RotorZoneSpec& z : r.rotors) {
     const double bottom = wing_y - 0.6 * wing_chord;
-    parts.push_back(add_rod({z.hub_m[0], bottom, z.hub_m[2]}, {z.hub_m[0], nacelle_top - nacelle_r, z.hub_m[2]},
-                            nacelle_r));
-    parts.push_back(occ::addSphere(z.hub_m[0], nacelle_top - nacelle_r, z.hub_m[2], nacelle_r));
-    parts.push_back(occ::addSphere(z.hub_m[0], bottom, z.hub_m[2], nacelle_r));
+    const Vec3 foot{z.hub_m[0], bottom, z.hub_m[2]}, head{z.hub_m[0], nacelle_top - nacelle_r, z.hub_m[2]};
+    parts.push_back(add_rod(foot, head, nacelle_r));
+    parts.push_back(occ::addSphere(head[0], head[1], head[2], nacelle_r));
+    parts.push_back(occ::addSphere(foot[0], foot[1], foot[2], nacelle_r));
+    named.push_back({"nacelle_" + z.name, [=](const Vec3& p) { return on_capsule(p, foot, head, nacelle_r, tol); }});
   }
+  named.push_back({"fuselage", [=](const Vec3& p) { return on_ellipsoid(p, {0.0, y_f, 0.0}, {a, b, c}, tol); }});
+  const double wing_le = x_hub + 0.4 * wing_chord, half_t = 0.5 * wing_t * wing_chord;
+  named.push_back({"wing", [=](const Vec3& p) {
+                     return in_box(p, {wing_le - wing_chord, wing_y - half_t, -hub_z}, {wing_le, wing_y + half_t, hub_z}, tol);
+                   }});
   // Tail: horizontal stabiliser through the tail cone, fins at its tips.
   const double x_tail = -0.8 * a, tail_chord = 0.085 * L, tail_span = 0.32 * L, fin_h = 0.14 * L;
   parts.push_back(add_straight_wing({x_tail + 0.5 * tail_chord, y_f + 0.3 * b, -0.5 * tail_span}, tail_chord, 0.12,
@@ -168,8 +184,10 @@ int add_tiltrotor_body(const MeshRequest& r) {
     parts.push_back(add_straight_wing({x_tail + 0.5 * tail_chord, y_f + 0.3 * b - 0.3 * fin_h, zf}, tail_chord, 0.12,
                                       {0, 0, 1}, {0, 1, 0}, fin_h));
   }
+  // The horizontal tail and both fins: everything aft of the fuselage's tail cone start.
+  named.push_back({"tail", [=](const Vec3& p) { return p.x < x_tail + 0.5 * tail_chord + tol; }});
   occ::synchronize();
-  return fuse_all(parts, "tiltrotor body");
+  return {fuse_all(parts, "tiltrotor body"), std::move(named)};
 }
 
 }  // namespace flightsim::meshgen

@@ -9,12 +9,18 @@
 // Tiltrotor (V-22-like): an ellipsoidal fuselage (length L, 17 % L high, 15 % L wide), a
 // NACA 0021 wing from nacelle to nacelle on its top, a nacelle under each proprotor zone, a
 // horizontal tail and two fins.
+#include "meshgen/airframe_parts.hpp"
 #include "meshgen/mesh_request.hpp"
 
 namespace flightsim::meshgen {
 
-// One fused solid; returns its volume tag (the model is synchronised).
-[[nodiscard]] int add_multicopter_body(const MeshRequest& r);
-[[nodiscard]] int add_tiltrotor_body(const MeshRequest& r);
+// One fused solid (the model is synchronised) and its parts: multicopter cabin, pylon, arms;
+// tiltrotor fuselage, wing, nacelle_<rotor>, tail.
+struct Airframe {
+  int volume = -1;
+  AirframeParts parts;
+};
+[[nodiscard]] Airframe add_multicopter_body(const MeshRequest& r);
+[[nodiscard]] Airframe add_tiltrotor_body(const MeshRequest& r);
 
 }  // namespace flightsim::meshgen
