@@ -196,7 +196,30 @@ def notes(cases):
         end = upset[0] if len(upset) else len(t) - 1
         when = f" (when roll or pitch first passed {pv.DRIFT_UPSET_DEG:.0f}°)" if len(upset) else " (the end)"
         out.append(f"{case.name}: horizontal speed {speed[end]:.1f} m/s at t* {t_star(case, float(t[end])):.0f}{when}")
-    if not out:
-        return []
-    return ["Horizontal drift in the descent (the paper's law holds attitude and descent rate, not position): "
-            + "; ".join(out) + "."]
+    notes_out = []
+    if out:
+        notes_out.append("Horizontal drift in the descent (the paper's law holds attitude and descent rate, not "
+                         "position): " + "; ".join(out) + ".")
+    parts = [text for text in (airframe_before_release(case) for case in cases) if text]
+    if parts:
+        notes_out.append("The air's load on the airframe's parts over the last second before release "
+                         "(airframe_loads.csv; body axes, x forward, y up): " + "; ".join(parts) + ".")
+    return notes_out
+
+
+def airframe_before_release(case):
+    """Each airframe part's mean force over the last second of the captive trim, largest first:
+    what pushes the released aircraft (a forward force moves it; the download is thrust lost)."""
+    a, release = case.airframe, release_s(case)
+    if a is None or release is None or "time_s" not in a:
+        return ""
+    window = (a["time_s"] >= release - 1.0) & (a["time_s"] < release)
+    if window.sum() < 2:
+        return ""
+    names = [n[: -len("_fx_body_n")] for n in a.names() if n.endswith("_fx_body_n")]
+    mean = {p: (float(np.mean(a[p + "_fx_body_n"][window])), float(np.mean(a[p + "_fy_body_n"][window])))
+            for p in names}
+    shown = sorted(names, key=lambda p: -math.hypot(*mean[p]))
+    fx, fy = sum(v[0] for v in mean.values()), sum(v[1] for v in mean.values())
+    each = ", ".join(f"{p} {mean[p][0] / 1e3:+.1f} kN along x, {mean[p][1] / 1e3:+.1f} kN along y" for p in shown)
+    return f"{case.name}: {each}; the whole airframe {fx / 1e3:+.1f} kN along x, {fy / 1e3:+.1f} kN along y"

@@ -131,6 +131,7 @@ class Case:
     trajectory: Table = None
     control: Table = None
     loads: Table = None
+    airframe: Table = None  # airframe_loads.csv: each airframe part's force and moment (body axes)
 
     @property
     def flown(self):
@@ -151,6 +152,7 @@ class Case:
         self.trajectory = read_csv(self.folder / "trajectory.csv")
         self.control = read_csv(self.folder / "control.csv")
         self.loads = read_csv(self.folder / "rotor_loads.csv")
+        self.airframe = read_csv(self.folder / "airframe_loads.csv")
 
     def release_s(self):
         """Time of the first control.csv row after the leading captive_trim phases (0 without any)."""
@@ -167,12 +169,12 @@ class Case:
 
     def shift_time(self, origin_s):
         """Measure every table's time_s from origin_s (rows before it get negative times)."""
-        for table in (self.trajectory, self.control, self.loads):
+        for table in (self.trajectory, self.control, self.loads, self.airframe):
             if table is not None and "time_s" in table and math.isfinite(origin_s):
                 table.columns["time_s"] = table["time_s"] - origin_s
 
     def thin(self):
-        for name in ("trajectory", "control", "loads"):
+        for name in ("trajectory", "control", "loads", "airframe"):
             table = getattr(self, name)
             if table is not None:
                 setattr(self, name, table.thinned())

@@ -73,6 +73,18 @@ def write_loads(folder, t, thrust, inflow=None, truncate=False):
     write_csv(folder / "rotor_loads.csv", header, cols, truncate)
 
 
+def write_airframe(folder, t, parts):
+    """airframe_loads.csv: per part (fx, fy) in N, the other components zero."""
+    n = len(t)
+    header, cols = ["step", "time_s"], [[str(i) for i in range(n)], t]
+    for part, (fx, fy) in parts.items():
+        header += [f"{part}_{c}" for c in ("fx_body_n", "fy_body_n", "fz_body_n", "mx_body_nm", "my_body_nm",
+                                            "mz_body_nm")]
+        cols += [np.broadcast_to(fx, (n,)), np.broadcast_to(fy, (n,)), np.zeros(n), np.zeros(n), np.zeros(n),
+                 np.zeros(n)]
+    write_csv(folder / "airframe_loads.csv", header, cols)
+
+
 def write_meta(folder, name, scenario, outcome, t):
     (folder / "scenario.yaml").write_text(json.dumps(scenario, indent=1))  # JSON is YAML
     (folder / "summary.json").write_text(json.dumps(
@@ -253,6 +265,7 @@ def descent_case(root, name, mach, dt=0.01, duration=25.0, t_release=5.0):
     wiggle = (500.0 if mach < 0.03 else 4000.0) * np.sin(3.0 * t)
     thrust = {"left": 105600.0 + wiggle, "right": 105600.0 - 0.5 * wiggle}
     write_loads(folder, t, thrust, {"left": 20.0 - 0.3 * after, "right": 20.0 - 0.3 * after})
+    write_airframe(folder, t, {"wing": (8000.0 + 100.0 * np.sin(t), -28000.0), "fuselage": (200.0, -300.0)})
     scenario = {"name": name, "aircraft": {"reference_length_m": 17.48, "mass_kg": 21545.0},
                 "dynamics": {"gravity_m_s2": 9.80665},
                 "mission": {"phases": [{"name": "captive", "kind": "captive_trim", "stop_rotors": []},

@@ -285,6 +285,17 @@ class Study000(ReportCase, unittest.TestCase):
             speed = math.hypot(traj["vx_m_s"][-1], traj["vz_m_s"][-1])
             self.assertIn(f"{name}: horizontal speed {speed:.1f} m/s at t* ", page)
 
+    def test_airframe_parts_noted_before_release(self):
+        # The wing's forward force over the last second before release (4 <= t < 5 s), from
+        # airframe_loads.csv, largest part first, and the whole airframe's.
+        page = (self.out / "index.html").read_text()
+        a = read_columns(self.runs / "000_descent_002" / "airframe_loads.csv")
+        window = [i for i, t in enumerate(a["time_s"]) if 4.0 <= t < 5.0]
+        wing_fx = sum(a["wing_fx_body_n"][i] for i in window) / len(window)
+        self.assertIn(f"000_descent_002: wing {wing_fx / 1e3:+.1f} kN along x, -28.0 kN along y, fuselage +0.2 kN "
+                      f"along x, -0.3 kN along y; the whole airframe {(wing_fx + 200.0) / 1e3:+.1f} kN along x, "
+                      "-28.3 kN along y", page)
+
 
 class CommandLine(unittest.TestCase):
     def test_missing_runs_dir(self):
