@@ -49,8 +49,6 @@ void CellFaces::update_offsets(const GridGeometry& geo) {
 
 namespace {
 
-FaceFrame frame(const GridGeometry& g, FaceIdx f) { return {{g.nx[f], g.ny[f], g.nz[f]}, g.area[f], g.vn_grid[f]}; }
-
 void widen_bounds(Primitive& lo, Primitive& hi, const Primitive& qj) {
   for_each_primitive(lo, qj, [](double& a, double v) { a = std::min(a, v); });
   for_each_primitive(hi, qj, [](double& a, double v) { a = std::max(a, v); });
@@ -109,7 +107,7 @@ void limit_gradients(const Mesh& mesh, const GridGeometry& geo, const PrimitiveF
       const CellIdx j = cf.across[k];
       const FaceIdx f = cf.faces[k];
       widen_bounds(lo, hi, j != CellFaces::boundary ? prim.q[j]
-                                                    : ghost_state(cf.kind[f - n_interior], f, qi, frame(geo, f), bc, gas));
+                                                    : ghost_state(cf.kind[f - n_interior], f, qi, face_frame(geo, f), bc, gas));
     }
     if (solve_first != nullptr) lsq_solve_cell(*solve_first, i, grad.g[i]);
     if (venkat)

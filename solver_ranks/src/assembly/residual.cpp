@@ -7,8 +7,6 @@ namespace {
 
 Vec3 cell_centre(const GridGeometry& g, CellIdx i) { return {g.cx[i], g.cy[i], g.cz[i]}; }
 Vec3 face_centre(const GridGeometry& g, FaceIdx f) { return {g.fx[f], g.fy[f], g.fz[f]}; }
-FaceFrame frame(const GridGeometry& g, FaceIdx f) { return {{g.nx[f], g.ny[f], g.nz[f]}, g.area[f], g.vn_grid[f]}; }
-
 void add_gradient_term(GradientField& grad, CellIdx i, const Primitive& phi, const Vec3& s, double sign) {
   for_each_primitive(grad.g[i], phi, [&](Vec3& g, double v) { g += (sign * v) * s; });
 }
@@ -17,8 +15,6 @@ Primitive blend(const Primitive& a, const Primitive& b, double wa) {
   const double wb = 1.0 - wa;
   return {wa * a.rho + wb * b.rho, wa * a.u + wb * b.u, wa * a.v + wb * b.v, wa * a.w + wb * b.w, wa * a.p + wb * b.p};
 }
-
-bool admissible(const Primitive& q) { return q.rho > 0.0 && q.p > 0.0; }
 
 }  // namespace
 
@@ -50,7 +46,7 @@ void green_gauss_gradients(const Mesh& mesh, const GridGeometry& geo, const Prim
       const Primitive qi = gather_primitive(prim, i);
       Primitive inside = muscl_face_state(qi, old_gradient(i), face_centre(geo, f) - cell_centre(geo, i));
       if (!admissible(inside)) inside = qi;
-      const Primitive phi = blend(inside, ghost_state(p.kind, f, inside, frame(geo, f), bc, gas), 0.5);
+      const Primitive phi = blend(inside, ghost_state(p.kind, f, inside, face_frame(geo, f), bc, gas), 0.5);
       add_gradient_term(grad, i, phi, geo.area[f] * Vec3{geo.nx[f], geo.ny[f], geo.nz[f]}, 1.0);
     }
   for (CellIdx i = 0; i < mesh.n_cells(); ++i) {
@@ -79,7 +75,7 @@ ResidualStats add_interior_fluxes(const Mesh& mesh, const GridGeometry& geo, con
     Primitive left = second ? muscl_face_state(qi, gather_gradient(grad, i), dxi) : qi;
     Primitive right = second ? muscl_face_state(qj, gather_gradient(grad, j), dxj) : qj;
     if (!admissible(left) || !admissible(right)) left = qi, right = qj, ++stats.first_order_faces;
-    const FaceFlux flux = roe_flux(left, right, frame(geo, f), prm.roe);
+    const FaceFlux flux = roe_flux(left, right, face_frame(geo, f), prm.roe);
     add(res, i, flux.f);
     subtract(res, j, flux.f);
     const double s = flux.max_wave_speed * geo.area[f];
@@ -99,7 +95,7 @@ ResidualStats add_boundary_fluxes(const Mesh& mesh, const GridGeometry& geo, con
     if (p.kind == BoundaryKind::interface && bc.interface_fluxes_by_piece) continue;  // SlidingInterfaces
     for (FaceIdx f = p.begin; f < p.end; ++f) {
       const CellIdx i = F.owner[f];
-      const FaceFrame fr = frame(geo, f);
+      const FaceFrame fr = face_frame(geo, f);
       const Primitive qi = gather_primitive(prim, i);
       const Vec3& dxi = geo.owner_offset[f];
       Primitive left = prm.reconstruction != Reconstruction::first_order

@@ -135,7 +135,7 @@ Primitive face_state(const Mesh& mesh, const GridGeometry& geo, const PrimitiveF
   const Primitive& qc = gather_primitive(prim, c);
   if (!grad) return qc;
   const Primitive q = muscl_face_state(qc, gather_gradient(*grad, c), geo.owner_offset[f]);
-  return q.rho > 0.0 && q.p > 0.0 ? q : qc;
+  return admissible(q) ? q : qc;
 }
 
 double seconds_since(std::chrono::steady_clock::time_point t0) {

@@ -15,13 +15,13 @@ void wall_forces(const Mesh& mesh, const GridGeometry& geo, const PrimitiveField
     if (p.kind == BoundaryKind::wall) {
       for (FaceIdx f = p.begin; f < p.end; ++f) {
         const CellIdx i = mesh.faces.owner[f];
-        const FaceFrame fr{{geo.nx[f], geo.ny[f], geo.nz[f]}, geo.area[f], geo.vn_grid[f]};
+        const FaceFrame fr = face_frame(geo, f);
         const Primitive qi = gather_primitive(prim, i);
         const Vec3 xf{geo.fx[f], geo.fy[f], geo.fz[f]};
         Primitive left = prm.reconstruction == Reconstruction::first_order
                              ? qi
                              : muscl_face_state(qi, gather_gradient(grad, i), xf - Vec3{geo.cx[i], geo.cy[i], geo.cz[i]});
-        if (!(left.rho > 0.0 && left.p > 0.0)) left = qi;  // as in the residual
+        if (!admissible(left)) left = qi;  // as in the residual
         const FaceFlux flux = roe_flux(left, ghost_state(p.kind, f, left, fr, bc, gas), fr, prm.roe);
         const Vec3 fo{flux.f.rho_u, flux.f.rho_v, flux.f.rho_w};
         if (!face_force.empty()) face_force[f - mesh.faces.n_interior] = fo;

@@ -8,6 +8,7 @@
 // (vn A)_f = dV_f^{n+1/2} / dt. A uniform flow then stays uniform to round-off.
 #include "mesh/mesh.hpp"
 #include "motion/rigid_pose.hpp"
+#include "numerics/euler_flux.hpp"
 
 #include <span>
 #include <vector>
@@ -27,6 +28,11 @@ struct GridGeometry {
   // swept volumes of the last two pose changes
   std::vector<double> swept, swept_prev;
 };
+
+// Face f as a flux sees it: unit normal out of the owner, area, the grid's normal speed.
+[[nodiscard]] inline FaceFrame face_frame(const GridGeometry& g, FaceIdx f) {
+  return {{g.nx[f], g.ny[f], g.nz[f]}, g.area[f], g.vn_grid[f]};
+}
 
 // Geometry of the mesh at rest in its own frame (vn_grid = 0).
 [[nodiscard]] GridGeometry make_static_geometry(const Mesh& mesh);

@@ -19,6 +19,9 @@ struct GasParams {
 
 constexpr Vec3 velocity(const Primitive& q) noexcept { return {q.u, q.v, q.w}; }
 
+// A state the fluxes can take: positive density and pressure (NaN fails too).
+constexpr bool admissible(const Primitive& q) noexcept { return q.rho > 0.0 && q.p > 0.0; }
+
 constexpr Conserved to_conserved(const Primitive& q, const GasParams& gas) noexcept {
   const double kinetic = 0.5 * q.rho * (q.u * q.u + q.v * q.v + q.w * q.w);
   return {q.rho, q.rho * q.u, q.rho * q.v, q.rho * q.w, q.p / (gas.gamma - 1.0) + kinetic};

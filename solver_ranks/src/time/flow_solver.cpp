@@ -346,7 +346,7 @@ double FlowSolver::admissible_fraction(const Field5& q, const Field5& step, Cell
                         q.c[2][i] + lambda * step.c[2][i], q.c[3][i] + lambda * step.c[3][i],
                         q.c[4][i] + lambda * step.c[4][i]};
       const Primitive p = to_primitive(t, gas_);
-      bad = !(p.rho > 0.0 && p.p > 0.0);
+      bad = !admissible(p);
     }
     if (!(exchange_ ? exchange_->any(bad) : bad)) return lambda;
   }

@@ -7,11 +7,6 @@ namespace flightsim::solver {
 
 namespace {
 
-bool admissible(const Conserved& q, const GasParams& gas) {
-  const Primitive w = to_primitive(q, gas);
-  return w.rho > 0.0 && w.p > 0.0;
-}
-
 // q_coarse = volume means of the finer cells; r_coarse = sums of the finer residuals.
 void restrict_to(const CoarseLevel& level, const std::vector<double>& fine_volume, CellIdx n_fine, const Field5& q_fine,
                  const Field5& r_fine, Field5& q, Field5& r) {
@@ -34,11 +29,9 @@ void inject(const CoarseLevel& level, CellIdx n_fine, const Field5& q0, const Fi
   for (CellIdx i = 0; i < n_fine; ++i) {
     const CellIdx g = level.parent[i];
     const Conserved moved = gather_conserved(q_fine, i) + (gather_conserved(q, g) - gather_conserved(q0, g));
-    if (admissible(moved, gas)) scatter(q_fine, i, moved);
+    if (admissible(to_primitive(moved, gas))) scatter(q_fine, i, moved);
   }
 }
-
-FaceFrame frame(const GridGeometry& g, FaceIdx f) { return {{g.nx[f], g.ny[f], g.nz[f]}, g.area[f], g.vn_grid[f]}; }
 
 void add(Field5& r, CellIdx i, const Conserved& f, double sign) {
   r.c[0][i] += sign * f.rho, r.c[1][i] += sign * f.rho_u, r.c[2][i] += sign * f.rho_v, r.c[3][i] += sign * f.rho_w,
@@ -73,7 +66,7 @@ void MultigridCorrection::residual(int l, const Field5& q, bool with_forcing, co
   std::fill(w.spectral.begin(), w.spectral.end(), 0.0);
   for (FaceIdx f = 0; f < m.faces.n_interior; ++f) {
     const CellIdx i = m.faces.owner[f], j = m.faces.neighbour[f];
-    const FaceFlux flux = roe_flux(w.prim.q[i], w.prim.q[j], frame(g, f), roe);
+    const FaceFlux flux = roe_flux(w.prim.q[i], w.prim.q[j], face_frame(g, f), roe);
     add(w.res, i, flux.f, 1.0);
     add(w.res, j, flux.f, -1.0);
     w.spectral[i] += flux.max_wave_speed * g.area[f];
@@ -82,7 +75,7 @@ void MultigridCorrection::residual(int l, const Field5& q, bool with_forcing, co
   for (const Patch& p : m.patches)
     for (FaceIdx f = p.begin; f < p.end; ++f) {
       const CellIdx i = m.faces.owner[f];
-      const FaceFrame fr = frame(g, f);
+      const FaceFrame fr = face_frame(g, f);
       const FaceFlux flux = roe_flux(w.prim.q[i], ghost_state(p.kind, f, w.prim.q[i], fr, bc, prm.gas), fr, roe);
       add(w.res, i, flux.f, 1.0);
       w.spectral[i] += flux.max_wave_speed * g.area[f];
