@@ -24,8 +24,8 @@ solver:
     cfl: 1000                                # pseudo-time CFL of the inner iterations (rk2: 2.5)
     max_inner: 1                             # inner iterations per step, at most (rk2: 4)
     tolerance: 1e-2                          # inner residual drop that ends a step early
-    multigrid_levels: 1                      # lusgs: a coarse-grid correction each iteration (× 1 with it is as
-                                             # near converged as × 4 without, at × 2's cost: solver_ranks/README.md)
+    multigrid_levels: 3                      # lusgs: a coarse-grid correction each iteration, three levels (× 1 with
+                                             # them is nearer converged than × 4 without, at × 2's cost: solver_ranks/README.md)
     output_every: 25                         # VTU/PVTU of the flow every K steps (flow/flow.pvd)
   actuator_disk:
     tip_loss: true                           # Prandtl tip loss on the blade-element loads

@@ -6,8 +6,9 @@
 #    up to 20 iterations a step (flown again with 40, to show that 20 are converged: what the
 #    flight's outcome does when the iterations double), then LU-SGS x2 (the demo's file until
 #    2026-12-25),
-#    LU-SGS x4, rk2 x4 at CFL 2.5 (the demo's file when issue 25 was filed), and LU-SGS x1 (the
-#    demo's file since) and x2 with one level of multigrid correction;
+#    LU-SGS x4, rk2 x4 at CFL 2.5 (the demo's file when issue 25 was filed), LU-SGS x1 with one
+#    level of multigrid correction (the demo's file on 2026-12-25), x1 and x2 with three levels
+#    (the demo's file since);
 #  - accuracy by scripts/compare_runs.py --phase flu_stop: the demo's phases end on events (the
 #    captive trim ends when lift balances weight), so the runs are compared from the rotor
 #    stop on, each from its own position there; beside it the trimmed rotor speed, when each
@@ -30,7 +31,8 @@ settings=(
   "lusgs_4|$lusgs --set solver.euler.max_inner=4 --set solver.euler.tolerance=1e-2"
   "rk2_4|--set solver.euler.multigrid_levels=0 --set solver.euler.inner=rk2 --set solver.euler.cfl=2.5 --set solver.euler.max_inner=4 --set solver.euler.tolerance=1e-2"
   "lusgs_1_multigrid_1|$lusgs --set solver.euler.max_inner=1 --set solver.euler.tolerance=1e-2 --set solver.euler.multigrid_levels=1"
-  "lusgs_2_multigrid_1|$lusgs --set solver.euler.max_inner=2 --set solver.euler.tolerance=1e-2 --set solver.euler.multigrid_levels=1"
+  "lusgs_1_multigrid_3|$lusgs --set solver.euler.max_inner=1 --set solver.euler.tolerance=1e-2 --set solver.euler.multigrid_levels=3"
+  "lusgs_2_multigrid_3|$lusgs --set solver.euler.max_inner=2 --set solver.euler.tolerance=1e-2 --set solver.euler.multigrid_levels=3"
 )
 if [ "${1:-}" = "--quick" ]; then
   common+=(--set time.duration_s=1.0)

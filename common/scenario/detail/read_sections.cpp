@@ -98,8 +98,8 @@ void read_solver(const Field& field, SolverConfig& solver) {
     (void)euler.number("cfl", solver.euler.dual_time.cfl, Range::positive());
     (void)euler.integer("max_inner", solver.euler.dual_time.max_inner, 1, 100000);
     (void)euler.number("tolerance", solver.euler.dual_time.tolerance, Range::positive());
-    // One level: deeper ones broke down in the demo (solver_ranks/README.md, "Inner solvers").
-    if (euler.integer("multigrid_levels", solver.euler.dual_time.multigrid_levels, 0, 1) &&
+    // Three levels at most: a fourth would have some dozens of cells on the demo's mesh.
+    if (euler.integer("multigrid_levels", solver.euler.dual_time.multigrid_levels, 0, 3) &&
         solver.euler.dual_time.multigrid_levels > 0 && solver.euler.dual_time.inner != solver::InnerScheme::lusgs)
       euler.get("multigrid_levels")->report("0 unless inner is lusgs (the correction is LU-SGS's)",
                                             std::to_string(solver.euler.dual_time.multigrid_levels));

@@ -23,14 +23,38 @@ void restrict_to(const CoarseLevel& level, const std::vector<double>& fine_volum
   }
 }
 
-// q_fine += (q - q0)[parent], cell by cell where the result is a state.
-void inject(const CoarseLevel& level, CellIdx n_fine, const Field5& q0, const Field5& q, const GasParams& gas,
+// The correction of finer cell i is the volume mean of (q - q0)[parent] over i and its face
+// neighbours: one explicit smoothing pass of the piecewise-constant correction, so that a
+// group's edge is no jump (unsmoothed, two and three levels broke down in the demo). q_fine +=
+// it, cell by cell where the result is a state. `weight`: each cell's V plus its neighbours'.
+void inject(const CoarseLevel& level, const Mesh& finer, const std::vector<double>& finer_volume, CellIdx n_fine,
+            const std::vector<double>& weight, const Field5& q0, const Field5& q, const GasParams& gas, Field5& delta,
             Field5& q_fine) {
-  for (CellIdx i = 0; i < n_fine; ++i) {
+  auto coarse_delta = [&](int k, CellIdx i) {
     const CellIdx g = level.parent[i];
-    const Conserved moved = gather_conserved(q_fine, i) + (gather_conserved(q, g) - gather_conserved(q0, g));
+    return finer_volume[i] * (q.c[k][g] - q0.c[k][g]);
+  };
+  for (int k = 0; k < 5; ++k)
+    for (CellIdx i = 0; i < n_fine; ++i) delta.c[k][i] = coarse_delta(k, i);
+  for (FaceIdx f = 0; f < finer.faces.n_interior; ++f) {
+    const CellIdx i = finer.faces.owner[f], j = finer.faces.neighbour[f];
+    if (i >= n_fine || j >= n_fine) continue;
+    for (int k = 0; k < 5; ++k) delta.c[k][i] += coarse_delta(k, j), delta.c[k][j] += coarse_delta(k, i);
+  }
+  for (CellIdx i = 0; i < n_fine; ++i) {
+    const Conserved moved = gather_conserved(q_fine, i) + (1.0 / weight[i]) * gather_conserved(delta, i);
     if (admissible(to_primitive(moved, gas))) scatter(q_fine, i, moved);
   }
+}
+
+// V_i plus the volumes of its face neighbours among the owned cells.
+std::vector<double> smoothing_weights(const Mesh& finer, const std::vector<double>& volume, CellIdx n) {
+  std::vector<double> w(volume.begin(), volume.begin() + n);
+  for (FaceIdx f = 0; f < finer.faces.n_interior; ++f) {
+    const CellIdx i = finer.faces.owner[f], j = finer.faces.neighbour[f];
+    if (i < n && j < n) w[i] += volume[j], w[j] += volume[i];
+  }
+  return w;
 }
 
 void add(Field5& r, CellIdx i, const Conserved& f, double sign) {
@@ -48,6 +72,14 @@ MultigridCorrection::MultigridCorrection(const Mesh& fine, const CellFaces& fine
   }
   fine_volume_ = fine.cells.volume;
   n_fine_ = fine.n_owned;
+  fine_ = &fine;
+  delta_.emplace_back(n_fine_);
+  weight_.push_back(smoothing_weights(fine, fine_volume_, n_fine_));
+  for (std::size_t l = 0; l + 1 < levels_.size(); ++l) {
+    const Mesh& m = levels_[l].mesh;
+    delta_.emplace_back(m.n_owned);
+    weight_.push_back(smoothing_weights(m, m.cells.volume, m.n_owned));
+  }
 }
 
 void MultigridCorrection::update_geometry(const GridGeometry& fine_geo) {
@@ -108,7 +140,8 @@ void MultigridCorrection::cycle(int l, const BoundaryData& bc, const RoeParams& 
     Work& below = work_[l + 1];
     restrict_to(levels_[l + 1], level.mesh.cells.volume, n, w.q, w.res, below.q0, below.forcing);
     cycle(l + 1, bc, roe, prm);
-    inject(levels_[l + 1], n, below.q0, below.q, prm.gas, w.q);
+    inject(levels_[l + 1], level.mesh, level.mesh.cells.volume, n, weight_[l + 1], below.q0, below.q, prm.gas,
+           delta_[l + 1], w.q);
   }
 }
 
@@ -118,7 +151,7 @@ void MultigridCorrection::correct(const Field5& fine_res, const BoundaryData& bc
   Work& top = work_[0];
   restrict_to(levels_[0], fine_volume_, n_fine_, q, fine_res, top.q0, top.forcing);
   cycle(0, bc, roe, prm);
-  inject(levels_[0], n_fine_, top.q0, top.q, prm.gas, q);
+  inject(levels_[0], *fine_, fine_volume_, n_fine_, weight_[0], top.q0, top.q, prm.gas, delta_[0], q);
 }
 
 }  // namespace flightsim::solver

@@ -11,7 +11,9 @@
 //   with R*_l the first-order Roe residual over the coarse faces plus V a0 q / dt (the time
 //   term's history is constant, so in P); one LU-SGS sweep pair (time/lusgs.hpp) per level on
 //   the way down, then the level below corrects it; the correction q_l - q_l^0 is injected
-//   into the finer cells (a cell whose state would lose positivity keeps its own).
+//   into the finer cells after one smoothing pass (each finer cell takes the volume mean over
+//   itself and its face neighbours: a group's edge is then no jump); a cell whose state would
+//   lose positivity keeps its own.
 // On a partition each rank's levels hold only its own cells (no communication: the faces to
 // other ranks' cells keep their fine fluxes through P), as the LU-SGS sweeps do.
 #include "assembly/boundary_conditions.hpp"
@@ -55,6 +57,11 @@ class MultigridCorrection {
   std::vector<Work> work_;
   std::vector<double> fine_volume_;
   CellIdx n_fine_ = 0;
+  const Mesh* fine_ = nullptr;
+  // Per injection target (the fine level, then levels 0 .. L-2): the smoothed correction's
+  // sums, and each cell's volume plus its neighbours' (constant under rigid motion).
+  std::vector<Field5> delta_;
+  std::vector<std::vector<double>> weight_;
 };
 
 }  // namespace flightsim::solver

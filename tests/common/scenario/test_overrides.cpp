@@ -72,12 +72,12 @@ TEST_F(Overrides, NewtonKrylovTakesLusgsCflAndAKrylovVectorCount) {
   }
 }
 
-TEST_F(Overrides, MultigridCorrectsLusgsWithOneLevelAtMost) {
-  const Scenario mg = load_scenario(file, {.sets = {"solver.euler.inner=lusgs", "solver.euler.multigrid_levels=1"}});
-  EXPECT_EQ(mg.solver.euler.dual_time.multigrid_levels, 1);
+TEST_F(Overrides, MultigridCorrectsLusgsWithThreeLevelsAtMost) {
+  const Scenario mg = load_scenario(file, {.sets = {"solver.euler.inner=lusgs", "solver.euler.multigrid_levels=3"}});
+  EXPECT_EQ(mg.solver.euler.dual_time.multigrid_levels, 3);
   EXPECT_EQ(load_scenario(file).solver.euler.dual_time.multigrid_levels, 0);
   for (const auto& bad : std::vector<std::vector<std::string>>{
-           {"solver.euler.inner=lusgs", "solver.euler.multigrid_levels=2"},
+           {"solver.euler.inner=lusgs", "solver.euler.multigrid_levels=4"},
            {"solver.euler.inner=lusgs", "solver.euler.multigrid_levels=-1"},
            {"solver.euler.inner=rk2", "solver.euler.multigrid_levels=1"}}) {
     const auto found = issues({.sets = bad});
