@@ -14,7 +14,9 @@
 #    stop on, each from its own position there; beside it the trimmed rotor speed, when each
 #    phase began, and the stop's outcome (largest roll and pitch, lowest height);
 #  - wall time: the launcher's own (summary.json, start-up and meshing excluded).
-# --quick: 1 s of flight, the reference LU-SGS x4 against x2 only, compared from the start.
+# --quick: 1 s of flight, the reference LU-SGS x4 against x2 and the demo file's own setting
+# (three multigrid levels, which broke down by step 19 before their smoothing), compared from
+# the start.
 # Last line: one JSON object.   scripts/bench_inner.sh BIN_DIR [--quick]
 set -euo pipefail
 bin="$(cd "${1:?usage: bench_inner.sh BIN_DIR [--quick]}" && pwd)"; shift
@@ -37,7 +39,8 @@ settings=(
 if [ "${1:-}" = "--quick" ]; then
   common+=(--set time.duration_s=1.0)
   phase=spin_up
-  settings=("reference_lusgs_4|$lusgs $all_iterations --set solver.euler.max_inner=4" "${settings[2]}")
+  settings=("reference_lusgs_4|$lusgs $all_iterations --set solver.euler.max_inner=4" "${settings[2]}"
+            "demo_file|--set solver.euler.max_inner=1")
 fi
 work="$(mktemp -d /tmp/flightsim-bench-inner-XXXXXX)"
 trap 'rm -rf "$work"' EXIT
