@@ -1,8 +1,9 @@
 // SPDX-License-Identifier: MIT
 #pragma once
-// The per-step CSV files of a run (trajectory.csv, control.csv, rotor_loads.csv) on a resume:
-// cut back to the rows a checkpoint covers, so that the resumed flight appends the rest and the
-// finished file is byte-identical to an uninterrupted run's. A row's first field is its step.
+// The per-step CSV files of a run (trajectory.csv, control.csv, rotor_loads.csv,
+// airframe_loads.csv) on a resume: cut back to the rows a checkpoint covers, so that the
+// resumed flight appends the rest and the finished file is byte-identical to an uninterrupted
+// run's. A row's first field is its step.
 #include <cstdint>
 #include <filesystem>
 

@@ -44,8 +44,8 @@ struct ResumeOptions {
 int run_command(const RunOptions& options);
 
 // `flightsim resume RUN_DIR`: goes on from the run folder's newest complete checkpoint with the
-// scenario.yaml it holds; the finished trajectory.csv, control.csv, rotor_loads.csv and
-// recording are those of an uninterrupted run. Exit 2, changing nothing, when there is no
+// scenario.yaml it holds; the finished trajectory.csv, control.csv, rotor_loads.csv,
+// airframe_loads.csv and recording are those of an uninterrupted run. Exit 2, changing nothing, when there is no
 // usable checkpoint (none, damaged, or of another scenario or rank count).
 int resume_command(const ResumeOptions& options);
 
