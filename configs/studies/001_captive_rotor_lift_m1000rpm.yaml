@@ -19,7 +19,9 @@ solver:
     mesh_preset: coarse                      # meshed and cached by the launcher
     inner: lusgs                             # matrix-free LU-SGS inner iterations, the demo's (rk2 x 4 took twice the time
     cfl: 1000                                # and lagged the converged flight more: solver_ranks/README.md, "Inner solvers")
-    max_inner: 2                             # inner iterations per step, at most (the demo's)
+    max_inner: 1                             # inner iterations per step, at most (the demo's)
+    multigrid_levels: 3                      # a coarse-grid correction each iteration (the demo's; in the time of
+                                             # x 2 without it, nearer converged: solver_ranks/README.md)
     tolerance: 1e-2                          # inner residual drop that ends a step early
     output_every: 0                          # no VTU
 
