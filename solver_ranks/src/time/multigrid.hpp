@@ -28,7 +28,8 @@ namespace flightsim::solver {
 
 class MultigridCorrection {
  public:
-  // Levels below `fine` (its owned cells in `fine_cf`), at most `levels`.
+  // Levels below `fine` (its owned cells in `fine_cf`), at most `levels`. Keeps a reference to
+  // `fine` (its faces smooth the injected correction), which must outlive it, as FlowSolver's.
   MultigridCorrection(const Mesh& fine, const CellFaces& fine_cf, int levels);
 
   [[nodiscard]] int levels() const noexcept { return static_cast<int>(levels_.size()); }
