@@ -2,6 +2,7 @@
 #include "util/step_csv.hpp"
 
 #include <charconv>
+#include <cstdio>
 #include <fstream>
 #include <stdexcept>
 #include <string>
@@ -40,6 +41,12 @@ void cut_step_csv(const std::filesystem::path& file, std::int64_t first_step_to_
     if (!out.flush()) throw std::runtime_error("cannot write " + tmp.string());
   }
   std::filesystem::rename(tmp, file);
+}
+
+void put_csv_field(std::ostream& out, double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, ",%.17g", v);
+  out << buf;
 }
 
 }  // namespace flightsim::util

@@ -6,6 +6,7 @@
 // run's. A row's first field is its step.
 #include <cstdint>
 #include <filesystem>
+#include <ostream>
 
 namespace flightsim::util {
 
@@ -14,5 +15,8 @@ namespace flightsim::util {
 // when the file is missing, a row's step is not a whole number, or a step below the cut is
 // missing (the file does not reach the checkpoint).
 void cut_step_csv(const std::filesystem::path& file, std::int64_t first_step_to_drop);
+
+// Writes ",<v>" with 17 significant digits (a double round-trips exactly): one field of a row.
+void put_csv_field(std::ostream& out, double v);
 
 }  // namespace flightsim::util

@@ -2,8 +2,8 @@
 #include "flight/airframe_loads_csv.hpp"
 
 #include "mesh_naming/naming.hpp"
+#include "util/step_csv.hpp"
 
-#include <cstdio>
 #include <stdexcept>
 
 namespace flightsim::solver {
@@ -28,14 +28,9 @@ AirframeLoadsCsv::AirframeLoadsCsv(const std::filesystem::path& file, const std:
 }
 
 void AirframeLoadsCsv::write(std::int64_t step, double time_s, std::span<const double> loads) {
-  char buf[32];
   out_ << step;
-  std::snprintf(buf, sizeof buf, ",%.17g", time_s);
-  out_ << buf;
-  for (const double v : loads) {
-    std::snprintf(buf, sizeof buf, ",%.17g", v);
-    out_ << buf;
-  }
+  util::put_csv_field(out_, time_s);
+  for (const double v : loads) util::put_csv_field(out_, v);
   out_ << '\n' << std::flush;
 }
 

@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "flight/rotor_loads_csv.hpp"
 
-#include <cstdio>
+#include "util/step_csv.hpp"
+
 #include <limits>
 #include <numbers>
 #include <stdexcept>
@@ -23,14 +24,9 @@ RotorLoadsCsv::RotorLoadsCsv(const std::filesystem::path& file, const std::vecto
 void RotorLoadsCsv::write(std::int64_t step, double time_s, std::span<const double> angle_rad,
                           std::span<const double> tilt_rad, std::span<const RotorLoad> loads,
                           const ReferenceScales& scales) {
-  char buf[32];
-  auto put = [&](double v) {
-    std::snprintf(buf, sizeof buf, ",%.17g", v);
-    out_ << buf;
-  };
+  auto put = [&](double v) { util::put_csv_field(out_, v); };
   out_ << step;
-  std::snprintf(buf, sizeof buf, ",%.17g", time_s);
-  out_ << buf;
+  put(time_s);
   const double f = scales.force_n(), m = scales.moment_nm(), v = scales.speed_to_si(1.0);
   for (std::size_t i = 0; i < loads.size(); ++i) {
     put(i < angle_rad.size() ? angle_rad[i] * 180.0 / std::numbers::pi : 0.0);
