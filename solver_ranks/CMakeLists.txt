@@ -45,6 +45,7 @@ add_library(flightsim_solver STATIC
   src/rotor/resolved_rotor_loads.cpp
   src/rotor/blade_strips.cpp
   src/sampling/lattice_sampler.cpp
+  src/sampling/nearest_centre.cpp
   src/interface/face_bins.cpp
   src/interface/interface_side.cpp
   src/interface/interface_overlap.cpp)

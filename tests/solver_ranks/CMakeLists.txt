@@ -41,7 +41,8 @@ flightsim_add_gtest(test_solver_sod
   LABELS verification)
 
 flightsim_add_gtest(test_solver_assembly
-  SOURCES assembly/test_green_gauss.cpp assembly/test_wall_forces.cpp time/test_breakdown.cpp
+  SOURCES assembly/test_green_gauss.cpp assembly/test_gradients_of_cells.cpp assembly/test_wall_forces.cpp
+          time/test_breakdown.cpp
   LIBS flightsim::solver flightsim_solver_test_support)
 
 flightsim_add_gtest(test_solver_vortex
@@ -165,6 +166,8 @@ flightsim_add_gtest(test_solver_rotor_descent_long
 
 # The viewer's lattice sampled from the flow (issue 8).
 flightsim_solver_mpi_test(test_solver_lattice_sampler SOURCES sampling/test_lattice_sampler.cpp RANKS 1 2 3)
+flightsim_add_gtest(test_solver_nearest_centre SOURCES sampling/test_nearest_centre.cpp
+  LIBS flightsim::solver flightsim_solver_test_support)
 
 # The solver's VTU series read back by VTK's readers (python3-vtk9, from scripts/setup.sh).
 flightsim_solver_mpi_test(test_solver_vtk SOURCES io/test_vtu_opens_in_vtk.cpp RANKS 2 LABELS verification)

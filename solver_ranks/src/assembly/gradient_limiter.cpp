@@ -91,6 +91,26 @@ void limit_cell_venkatakrishnan(const CellFaces& cf, std::uint32_t b, std::uint3
   g.rho = phi.rho * g.rho, g.u = phi.u * g.u, g.v = phi.v * g.v, g.w = phi.w * g.w, g.p = phi.p * g.p;
 }
 
+// Cell i's bounds, the solve if asked, and its limiting.
+inline void limit_cell_gradient(const GridGeometry& geo, const PrimitiveField& prim, const BoundaryData& bc,
+                                const GasParams& gas, const CellFaces& cf, bool venkat, double k3, FaceIdx n_interior,
+                                CellIdx i, GradientField& grad, const LsqMatrices* solve_first) {
+  const Primitive qi = prim.q[i];
+  Primitive lo = qi, hi = qi;
+  const std::uint32_t b = cf.offset[i], e = cf.offset[i + 1];
+  for (std::uint32_t k = b; k < e; ++k) {  // bounds: face neighbours and boundary ghosts
+    const CellIdx j = cf.across[k];
+    const FaceIdx f = cf.faces[k];
+    widen_bounds(lo, hi, j != CellFaces::boundary ? prim.q[j]
+                                                  : ghost_state(cf.kind[f - n_interior], f, qi, face_frame(geo, f), bc, gas));
+  }
+  if (solve_first != nullptr) lsq_solve_cell(*solve_first, i, grad.g[i]);
+  if (venkat)
+    limit_cell_venkatakrishnan(cf, b, e, qi, lo, hi, k3 * geo.volume[i], grad.g[i]);  // (K h)^3, h^3 = V
+  else
+    limit_cell(cf, b, e, qi, lo, hi, grad.g[i]);
+}
+
 }  // namespace
 
 void limit_gradients(const Mesh& mesh, const GridGeometry& geo, const PrimitiveField& prim, const BoundaryData& bc,
@@ -98,23 +118,18 @@ void limit_gradients(const Mesh& mesh, const GridGeometry& geo, const PrimitiveF
                      const LsqMatrices* solve_first) {
   const bool venkat = limiter.kind == LimiterKind::venkatakrishnan;
   const double k3 = limiter.k * limiter.k * limiter.k;
-  const FaceIdx n_interior = mesh.faces.n_interior;
-  for (CellIdx i = 0; i < mesh.n_owned; ++i) {
-    const Primitive qi = prim.q[i];
-    Primitive lo = qi, hi = qi;
-    const std::uint32_t b = cf.offset[i], e = cf.offset[i + 1];
-    for (std::uint32_t k = b; k < e; ++k) {  // bounds: face neighbours and boundary ghosts
-      const CellIdx j = cf.across[k];
-      const FaceIdx f = cf.faces[k];
-      widen_bounds(lo, hi, j != CellFaces::boundary ? prim.q[j]
-                                                    : ghost_state(cf.kind[f - n_interior], f, qi, face_frame(geo, f), bc, gas));
-    }
-    if (solve_first != nullptr) lsq_solve_cell(*solve_first, i, grad.g[i]);
-    if (venkat)
-      limit_cell_venkatakrishnan(cf, b, e, qi, lo, hi, k3 * geo.volume[i], grad.g[i]);  // (K h)^3, h^3 = V
-    else
-      limit_cell(cf, b, e, qi, lo, hi, grad.g[i]);
-  }
+  for (CellIdx i = 0; i < mesh.n_owned; ++i)
+    limit_cell_gradient(geo, prim, bc, gas, cf, venkat, k3, mesh.faces.n_interior, i, grad, solve_first);
+}
+
+void limit_gradients_of_cells(const Mesh& mesh, const GridGeometry& geo, const PrimitiveField& prim,
+                              const BoundaryData& bc, const GasParams& gas, const CellFaces& cf,
+                              const LimiterParams& limiter, std::span<const CellIdx> cells, GradientField& grad,
+                              const LsqMatrices* solve_first) {
+  const bool venkat = limiter.kind == LimiterKind::venkatakrishnan;
+  const double k3 = limiter.k * limiter.k * limiter.k;
+  for (const CellIdx i : cells)
+    limit_cell_gradient(geo, prim, bc, gas, cf, venkat, k3, mesh.faces.n_interior, i, grad, solve_first);
 }
 
 }  // namespace flightsim::solver

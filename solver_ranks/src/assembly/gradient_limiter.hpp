@@ -36,5 +36,10 @@ struct CellFaces {
 void limit_gradients(const Mesh& mesh, const GridGeometry& geo, const PrimitiveField& prim, const BoundaryData& bc,
                      const GasParams& gas, const CellFaces& cf, const LimiterParams& limiter, GradientField& grad,
                      const LsqMatrices* solve_first = nullptr);
+// The same for the owned `cells` only (bit for bit each cell's result of the whole pass).
+void limit_gradients_of_cells(const Mesh& mesh, const GridGeometry& geo, const PrimitiveField& prim,
+                              const BoundaryData& bc, const GasParams& gas, const CellFaces& cf,
+                              const LimiterParams& limiter, std::span<const CellIdx> cells, GradientField& grad,
+                              const LsqMatrices* solve_first = nullptr);
 
 }  // namespace flightsim::solver

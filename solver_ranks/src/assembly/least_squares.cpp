@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "assembly/least_squares.hpp"
 
+#include "assembly/gradient_limiter.hpp"
+
 namespace flightsim::solver {
 
 namespace {
@@ -28,6 +30,29 @@ Primitive difference(const Primitive& a, const Primitive& b) {
 }
 
 FaceFrame frame(const GridGeometry& g, FaceIdx f) { return {{g.nx[f], g.ny[f], g.nz[f]}, g.area[f], g.vn_grid[f]}; }
+
+// Boundary face f's ghost term of its owner i's sums.
+void add_ghost_sum(const GridGeometry& geo, FaceIdx f, BoundaryKind kind, CellIdx i, const Primitive& qi,
+                   const BoundaryData& bc, const GasParams& gas, GradientField& grad) {
+  const Vec3 d = ghost_offset(geo, f, i);
+  add_rhs(grad, i, (1.0 / dot(d, d)) * d, difference(ghost_state(kind, f, qi, frame(geo, f), bc, gas), qi));
+}
+
+// Cell i's sums over its node neighbours.
+PrimitiveGradient stencil_sums(const GridGeometry& geo, const NodeStencil& stencil, const PrimitiveField& prim,
+                               CellIdx i) {
+  const Vec3 xi = cell_centre(geo, i);
+  const Primitive qi = gather_primitive(prim, i);
+  PrimitiveGradient g{};
+  for (std::uint32_t k = stencil.offset[i]; k < stencil.offset[i + 1]; ++k) {
+    const CellIdx j = stencil.cells[k];
+    const Vec3 d = cell_centre(geo, j) - xi;
+    const Vec3 wd = (1.0 / dot(d, d)) * d;
+    const Primitive dq = difference(gather_primitive(prim, j), qi);
+    for_each_primitive(g, dq, [&](Vec3& gk, double v) { gk += v * wd; });
+  }
+  return g;
+}
 
 // The symmetric 3x3 moments of owned cells inverted in place by cofactors (halo rows are partial).
 void invert_moments(CellIdx n_owned, LsqMatrices& lsq) {
@@ -78,19 +103,7 @@ void update_lsq_matrices(const Mesh& mesh, const GridGeometry& geo, const NodeSt
 
 void lsq_add_stencil(const Mesh& mesh, const GridGeometry& geo, const NodeStencil& stencil, const PrimitiveField& prim,
                      GradientField& grad) {
-  for (CellIdx i = 0; i < mesh.n_owned; ++i) {
-    const Vec3 xi = cell_centre(geo, i);
-    const Primitive qi = gather_primitive(prim, i);
-    PrimitiveGradient g{};
-    for (std::uint32_t k = stencil.offset[i]; k < stencil.offset[i + 1]; ++k) {
-      const CellIdx j = stencil.cells[k];
-      const Vec3 d = cell_centre(geo, j) - xi;
-      const Vec3 wd = (1.0 / dot(d, d)) * d;
-      const Primitive dq = difference(gather_primitive(prim, j), qi);
-      for_each_primitive(g, dq, [&](Vec3& gk, double v) { gk += v * wd; });
-    }
-    grad.g[i] = g;
-  }
+  for (CellIdx i = 0; i < mesh.n_owned; ++i) grad.g[i] = stencil_sums(geo, stencil, prim, i);
 }
 
 void lsq_add_interior(const Mesh& mesh, const LsqMatrices& lsq, const PrimitiveField& prim, FaceIdx begin, FaceIdx end,
@@ -109,16 +122,34 @@ void lsq_add_boundary(const Mesh& mesh, const GridGeometry& geo, const Primitive
                       const GasParams& gas, GradientField& grad) {
   const FaceSoA& F = mesh.faces;
   for (const Patch& p : mesh.patches)
-    for (FaceIdx f = p.begin; f < p.end; ++f) {
-      const CellIdx i = F.owner[f];
-      const Primitive qi = gather_primitive(prim, i);
-      const Vec3 d = ghost_offset(geo, f, i);
-      add_rhs(grad, i, (1.0 / dot(d, d)) * d, difference(ghost_state(p.kind, f, qi, frame(geo, f), bc, gas), qi));
+    for (FaceIdx f = p.begin; f < p.end; ++f)
+      add_ghost_sum(geo, f, p.kind, F.owner[f], gather_primitive(prim, F.owner[f]), bc, gas, grad);
+}
+
+void lsq_sums_of_cells(const Mesh& mesh, const GridGeometry& geo, const LsqMatrices& lsq, const CellFaces& cf,
+                       const NodeStencil* stencil, const PrimitiveField& prim, const BoundaryData& bc,
+                       const GasParams& gas, std::span<const CellIdx> cells, GradientField& grad) {
+  const FaceSoA& F = mesh.faces;
+  for (const CellIdx i : cells) {
+    if (stencil != nullptr) grad.g[i] = stencil_sums(geo, *stencil, prim, i);
+    else grad.g[i] = {};
+    const Primitive qi = gather_primitive(prim, i);
+    for (std::uint32_t k = cf.offset[i]; k < cf.offset[i + 1]; ++k) {  // by face index, as the face loops
+      const FaceIdx f = cf.faces[k];
+      if (cf.across[k] == CellFaces::boundary)
+        add_ghost_sum(geo, f, cf.kind[f - F.n_interior], i, qi, bc, gas, grad);
+      else if (stencil == nullptr)
+        add_rhs(grad, i, lsq.weighted_d[f], difference(gather_primitive(prim, F.neighbour[f]), gather_primitive(prim, F.owner[f])));
     }
+  }
 }
 
 void lsq_solve(const Mesh& mesh, const LsqMatrices& lsq, GradientField& grad) {
   for (CellIdx i = 0; i < mesh.n_owned; ++i) lsq_solve_cell(lsq, i, grad.g[i]);
+}
+
+void lsq_solve_cells(const LsqMatrices& lsq, std::span<const CellIdx> cells, GradientField& grad) {
+  for (const CellIdx i : cells) lsq_solve_cell(lsq, i, grad.g[i]);
 }
 
 void lsq_add_boundary_and_solve(const Mesh& mesh, const GridGeometry& geo, const LsqMatrices& lsq,

@@ -10,6 +10,7 @@
 #include "motion/grid_geometry.hpp"
 
 #include <array>
+#include <span>
 #include <vector>
 
 namespace flightsim::solver {
@@ -37,6 +38,14 @@ void lsq_add_interior(const Mesh& mesh, const LsqMatrices& lsq, const PrimitiveF
                       GradientField& grad);
 void lsq_add_boundary(const Mesh& mesh, const GridGeometry& geo, const PrimitiveField& prim, const BoundaryData& bc,
                       const GasParams& gas, GradientField& grad);
+// The sums of lsq_add_interior (or, given `stencil`, of lsq_add_stencil) and lsq_add_boundary
+// for the owned `cells` only, each cell's added in the whole-mesh passes' order (its faces by
+// index), so bit for bit theirs; other cells are left as they are. For loads that read a few
+// cells' gradients (the walls'). The halo primitives must be in place.
+struct CellFaces;  // assembly/gradient_limiter.hpp
+void lsq_sums_of_cells(const Mesh& mesh, const GridGeometry& geo, const LsqMatrices& lsq, const CellFaces& cf,
+                       const NodeStencil* stencil, const PrimitiveField& prim, const BoundaryData& bc,
+                       const GasParams& gas, std::span<const CellIdx> cells, GradientField& grad);
 // grad_i = M_i^{-1} (sum of the weighted differences), for owned cells; one cell at a time for
 // a caller that visits the cells anyway (the limiter).
 inline void lsq_solve_cell(const LsqMatrices& lsq, CellIdx i, PrimitiveGradient& g) {
@@ -47,6 +56,7 @@ inline void lsq_solve_cell(const LsqMatrices& lsq, CellIdx i, PrimitiveGradient&
   solve(g.rho), solve(g.u), solve(g.v), solve(g.w), solve(g.p);
 }
 void lsq_solve(const Mesh& mesh, const LsqMatrices& lsq, GradientField& grad);
+void lsq_solve_cells(const LsqMatrices& lsq, std::span<const CellIdx> cells, GradientField& grad);
 void lsq_add_boundary_and_solve(const Mesh& mesh, const GridGeometry& geo, const LsqMatrices& lsq,
                                 const PrimitiveField& prim, const BoundaryData& bc, const GasParams& gas,
                                 GradientField& grad);

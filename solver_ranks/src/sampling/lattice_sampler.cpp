@@ -2,10 +2,12 @@
 #include "sampling/lattice_sampler.hpp"
 
 #include "numerics/q_criterion.hpp"
+#include "sampling/nearest_centre.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numeric>
 #include <optional>
 #include <tuple>
 
@@ -31,81 +33,12 @@ namespace {
 constexpr double none = std::numeric_limits<double>::max();
 }  // namespace
 
-// Owned cell centres in buckets of about two lattice spacings over the lattice box (with a
-// margin): the nearest centre of a point is searched in growing shells of buckets.
-class CentreBuckets {
- public:
-  CentreBuckets(const Mesh& mesh, const LatticeGeometry& g) {
-    for (int a = 0; a < 3; ++a) {
-      const double sp = a == 0 ? g.spacing.x : a == 1 ? g.spacing.y : g.spacing.z;
-      const double o = a == 0 ? g.origin.x : a == 1 ? g.origin.y : g.origin.z;
-      size_[a] = 2.0 * sp;
-      lo_[a] = o - 4.0 * sp;
-      n_[a] = std::max(1, static_cast<int>(std::ceil(((g.dims[a] - 1) * sp + 8.0 * sp) / size_[a])));
-    }
-    start_.assign(static_cast<std::size_t>(n_[0]) * n_[1] * n_[2] + 1, 0);
-    std::vector<std::size_t> bucket(mesh.n_owned, none_bucket);
-    for (CellIdx i = 0; i < mesh.n_owned; ++i) {
-      const auto b = bucket_of({mesh.cells.cx[i], mesh.cells.cy[i], mesh.cells.cz[i]});
-      if (b) bucket[i] = *b, ++start_[*b + 1];
-    }
-    for (std::size_t b = 1; b < start_.size(); ++b) start_[b] += start_[b - 1];
-    cells_.resize(start_.back());
-    std::vector<std::size_t> fill(start_.begin(), start_.end() - 1);
-    for (CellIdx i = 0; i < mesh.n_owned; ++i)
-      if (bucket[i] != none_bucket) cells_[fill[bucket[i]]++] = i;
-  }
-
-  // Nearest owned centre within 8 shells (of zone `zone` only, if given); (none, 0) if there is none.
-  std::pair<double, CellIdx> nearest(const Mesh& mesh, const Vec3& x, std::optional<ZoneIdx> zone = {}) const {
-    int c[3];
-    const double xa[3] = {x.x, x.y, x.z};
-    for (int a = 0; a < 3; ++a) c[a] = std::clamp(static_cast<int>(std::floor((xa[a] - lo_[a]) / size_[a])), 0, n_[a] - 1);
-    double best = none;
-    CellIdx cell = 0;
-    const double h = std::min({size_[0], size_[1], size_[2]});
-    for (int shell = 0; shell <= 8; ++shell) {
-      if (best < none && (shell - 1) * h > std::sqrt(best)) break;
-      for (int k = c[2] - shell; k <= c[2] + shell; ++k)
-        for (int j = c[1] - shell; j <= c[1] + shell; ++j)
-          for (int i = c[0] - shell; i <= c[0] + shell; ++i) {
-            if (std::max({std::abs(i - c[0]), std::abs(j - c[1]), std::abs(k - c[2])}) != shell) continue;
-            if (i < 0 || j < 0 || k < 0 || i >= n_[0] || j >= n_[1] || k >= n_[2]) continue;
-            const std::size_t b = (static_cast<std::size_t>(k) * n_[1] + j) * n_[0] + i;
-            for (std::size_t m = start_[b]; m < start_[b + 1]; ++m) {
-              const CellIdx e = cells_[m];
-              if (zone && mesh.cells.zone[e] != *zone) continue;
-              const double dx = mesh.cells.cx[e] - x.x, dy = mesh.cells.cy[e] - x.y, dz = mesh.cells.cz[e] - x.z;
-              const double d = dx * dx + dy * dy + dz * dz;
-              if (d < best || (d == best && e < cell)) best = d, cell = e;
-            }
-          }
-    }
-    return {best, cell};
-  }
-
- private:
-  static constexpr std::size_t none_bucket = std::numeric_limits<std::size_t>::max();
-  std::optional<std::size_t> bucket_of(const Vec3& x) const {
-    const double xa[3] = {x.x, x.y, x.z};
-    int c[3];
-    for (int a = 0; a < 3; ++a) {
-      const double f = std::floor((xa[a] - lo_[a]) / size_[a]);
-      if (f < 0.0 || f >= n_[a]) return std::nullopt;
-      c[a] = static_cast<int>(f);
-    }
-    return (static_cast<std::size_t>(c[2]) * n_[1] + c[1]) * n_[0] + c[0];
-  }
-  double lo_[3]{}, size_[3]{};
-  int n_[3]{};
-  std::vector<std::size_t> start_;
-  std::vector<CellIdx> cells_;
-};
-
 LatticeSampler::LatticeSampler(const Mesh& mesh, const LatticeGeometry& g, Exchange* exchange)
-    : geometry_(g), exchange_(exchange), mesh_(mesh), buckets_(std::make_shared<const CentreBuckets>(mesh, g)) {
+    : geometry_(g), exchange_(exchange), mesh_(mesh) {
   const std::size_t n = g.size();
-  const CentreBuckets& buckets = *buckets_;
+  std::vector<CellIdx> owned(mesh.n_owned);
+  std::iota(owned.begin(), owned.end(), CellIdx{0});
+  const NearestCentre all(mesh, owned);
   std::vector<double> dist(n), owner(n);
   std::vector<CellIdx> nearest(n);
   for (int k = 0; k < g.dims[2]; ++k)
@@ -113,7 +46,7 @@ LatticeSampler::LatticeSampler(const Mesh& mesh, const LatticeGeometry& g, Excha
       for (int i = 0; i < g.dims[0]; ++i) {
         const std::size_t p = (static_cast<std::size_t>(k) * g.dims[1] + j) * g.dims[0] + i;
         const Vec3 x{g.origin.x + i * g.spacing.x, g.origin.y + j * g.spacing.y, g.origin.z + k * g.spacing.z};
-        std::tie(dist[p], nearest[p]) = buckets.nearest(mesh, x);
+        std::tie(dist[p], nearest[p]) = all.nearest(x);
       }
   std::vector<double> global(dist);
   const int rank = exchange_ ? exchange_->rank() : 0;
@@ -132,6 +65,15 @@ LatticeSampler::LatticeSampler(const Mesh& mesh, const LatticeGeometry& g, Excha
     } else if (owner[p] == rank) {
       point_.push_back(static_cast<std::uint32_t>(p)), cell_.push_back(nearest[p]);
     }
+  }
+  turning_zones_.assign(turning_zone_.begin(), turning_zone_.end());
+  std::sort(turning_zones_.begin(), turning_zones_.end());
+  turning_zones_.erase(std::unique(turning_zones_.begin(), turning_zones_.end()), turning_zones_.end());
+  for (const ZoneIdx z : turning_zones_) {
+    std::vector<CellIdx> in_zone;
+    for (CellIdx i = 0; i < mesh.n_owned; ++i)
+      if (mesh.cells.zone[i] == z) in_zone.push_back(i);
+    zone_centres_.emplace(z, std::make_shared<const NearestCentre>(mesh, in_zone));
   }
   values_.assign(quantities.size() * n, 0.0);
   const int ranks = exchange_ ? exchange_->size() : 1;
@@ -162,15 +104,22 @@ void LatticeSampler::sample(const Field5& q, const GasParams& gas, const RigidPo
   // Points in turning zones: the zone's cell nearest to where the point is in the zone's own
   // frame, x_zone = R_z^T (T_b + R_b x - T_z), over all ranks (ties to the lower rank).
   const std::size_t nt = turning_point_.size();
-  if (nt > 0) {
+  const auto same = [&](const RigidPose& z) {
+    return z.translation.x == pose.translation.x && z.translation.y == pose.translation.y &&
+           z.translation.z == pose.translation.z && z.attitude.w == pose.attitude.w && z.attitude.x == pose.attitude.x &&
+           z.attitude.y == pose.attitude.y && z.attitude.z == pose.attitude.z;
+  };
+  // While every such zone sits at the body's pose (an actuator disk's zone never turns) each
+  // point is where it was, so the last search's cells hold: it is not repeated. The poses are
+  // the same on every rank, so the ranks agree on whether to search (it is collective).
+  bool at_body = true;
+  for (const ZoneIdx z : turning_zones_) at_body = at_body && (z >= zone_poses.size() || same(zone_poses[z]));
+  const bool search = nt > 0 && !(at_body && searched_at_body_);
+  searched_at_body_ = at_body;
+  if (search) {
     const int rank = exchange_ ? exchange_->rank() : 0;
     distance_.assign(nt, none), owner_.assign(nt, none), nearest_.assign(nt, 0);
     const LatticeGeometry& g = geometry_;
-    const auto same = [&](const RigidPose& z) {
-      return z.translation.x == pose.translation.x && z.translation.y == pose.translation.y &&
-             z.translation.z == pose.translation.z && z.attitude.w == pose.attitude.w && z.attitude.x == pose.attitude.x &&
-             z.attitude.y == pose.attitude.y && z.attitude.z == pose.attitude.z;
-    };
     for (std::size_t m = 0; m < nt; ++m) {
       const std::size_t p = turning_point_[m];
       const int i = static_cast<int>(p % g.dims[0]), j = static_cast<int>(p / g.dims[0] % g.dims[1]),
@@ -183,15 +132,16 @@ void LatticeSampler::sample(const Field5& q, const GasParams& gas, const RigidPo
         x = {dot(Vec3{rz.r0.x, rz.r1.x, rz.r2.x}, world), dot(Vec3{rz.r0.y, rz.r1.y, rz.r2.y}, world),
              dot(Vec3{rz.r0.z, rz.r1.z, rz.r2.z}, world)};
       }
-      std::tie(distance_[m], nearest_[m]) = buckets_->nearest(mesh_, x, turning_zone_[m]);
+      std::tie(distance_[m], nearest_[m]) = zone_centres_.at(turning_zone_[m])->nearest(x);
     }
     std::vector<double> best(distance_);
     if (exchange_) exchange_->min(best);
     for (std::size_t m = 0; m < nt; ++m) owner_[m] = distance_[m] < none && distance_[m] == best[m] ? rank : none;
     if (exchange_) exchange_->min(owner_);
-    for (std::size_t m = 0; m < nt; ++m)
-      if (owner_[m] == rank) write_values(turning_point_[m], nearest_[m], q, gas, rot, grad);
   }
+  const int rank = exchange_ ? exchange_->rank() : 0;
+  for (std::size_t m = 0; m < nt; ++m)
+    if (owner_[m] == rank) write_values(turning_point_[m], nearest_[m], q, gas, rot, grad);
   if (exchange_) exchange_->sum(values_);
 }
 

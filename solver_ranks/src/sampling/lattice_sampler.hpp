@@ -3,8 +3,9 @@
 // Samples the flow onto a regular lattice in body axes for the viewer (issue 8, field_slice):
 // each lattice point takes the values of the cell whose centre is nearest (over all ranks;
 // ties to the lower rank), found once since the grid is the body's. Points in a zone that
-// turns in the body (a resolved rotor, a nacelle) are found again at each sample among that
-// zone's cells, at their place in the zone's own frame, so the picture turns with the blades. Rank r then holds the
+// turns in the body (a resolved rotor, a nacelle) are found again among that zone's cells at
+// each sample where the zone is off the body's pose, at their place in the zone's own frame,
+// so the picture turns with the blades (nearest centres by k-d tree). Rank r then holds the
 // whole lattice summed over ranks and publishes its slab of z-planes (slab()). Values: speed
 // and u, v, w of the air in the inertial frame, u v w in body axes, p, and the Q-criterion
 // from the cell's velocity gradient, all in solver units.
@@ -15,6 +16,7 @@
 #include "parallel/exchange.hpp"
 
 #include <array>
+#include <map>
 #include <memory>
 #include <span>
 #include <string>
@@ -36,7 +38,7 @@ struct LatticeGeometry {
 [[nodiscard]] LatticeGeometry plane_lattice(const LatticeGeometry& volume, int normal_axis, double offset,
                                             std::array<int, 2> dims);
 
-class CentreBuckets;  // the owned cells' centres, binned for nearest-centre searches
+class NearestCentre;  // sampling/nearest_centre.hpp
 
 class LatticeSampler {
  public:
@@ -64,11 +66,13 @@ class LatticeSampler {
   std::vector<CellIdx> cell_;         // and their cells
   std::vector<std::uint32_t> turning_point_;  // points in other zones (every rank), and their zones
   std::vector<ZoneIdx> turning_zone_;
+  std::vector<ZoneIdx> turning_zones_;        // the distinct ones
+  bool searched_at_body_ = false;             // the last search found every such zone at the body's pose
   std::vector<double> values_;
   std::vector<double> distance_, owner_;      // per turning point, scratch of sample()
   std::vector<CellIdx> nearest_;
   std::array<int, 2> slab_{};
-  std::shared_ptr<const CentreBuckets> buckets_;
+  std::map<ZoneIdx, std::shared_ptr<const NearestCentre>> zone_centres_;  // the turning zones' owned cells
   void write_values(std::size_t p, CellIdx c, const Field5& q, const GasParams& gas, const Rotation& rot,
                     const GradientField& grad);
 };

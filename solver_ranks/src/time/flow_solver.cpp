@@ -49,6 +49,12 @@ FlowSolver::FlowSolver(const Mesh& mesh, const SchemeParams& scheme, const DualT
       if (mesh_.node_zone[mesh_.cells.nodes[k]] == shared_zone_node) zone_shares_nodes_[mesh_.cells.zone[c]] = true;
   for (const Patch& p : mesh_.patches)
     if (p.kind == BoundaryKind::interface && uncoupled_interface_.empty()) uncoupled_interface_ = p.name;
+  for (const Patch& p : mesh_.patches)
+    if (p.kind == BoundaryKind::wall)
+      for (FaceIdx f = p.begin; f < p.end; ++f)
+        if (mesh_.faces.owner[f] < mesh_.n_owned) wall_cells_.push_back(mesh_.faces.owner[f]);
+  std::sort(wall_cells_.begin(), wall_cells_.end());
+  wall_cells_.erase(std::unique(wall_cells_.begin(), wall_cells_.end()), wall_cells_.end());
 }
 
 void FlowSolver::set_interfaces(std::span<const InterfaceAxis> axes, bool conservative) {
@@ -172,6 +178,21 @@ void FlowSolver::compute_gradients() {
   start_exchange(grad_);
 }
 
+void FlowSolver::wall_cell_gradients() {
+  const bool nodes = scheme_.gradients == GradientScheme::least_squares_nodes;
+  if (!nodes && scheme_.gradients != GradientScheme::least_squares) {  // Green-Gauss: neighbours' gradients too
+    compute_gradients();
+    finish_exchange();
+    return;
+  }
+  finish_exchange();
+  lsq_sums_of_cells(mesh_, geo_, lsq_, cell_faces_, nodes ? &node_stencil_ : nullptr, prim_, bc_, gas_, wall_cells_, grad_);
+  if (scheme_.reconstruction == Reconstruction::limited)
+    limit_gradients_of_cells(mesh_, geo_, prim_, bc_, gas_, cell_faces_, scheme_.limiter, wall_cells_, grad_, &lsq_);
+  else
+    lsq_solve_cells(lsq_, wall_cells_, grad_);
+}
+
 const GradientField& FlowSolver::state_gradients() {
   update_primitives(q_);
   finish_exchange();
@@ -192,8 +213,7 @@ std::span<const PatchForce> FlowSolver::wall_forces(const Vec3& cg_inertial) {
   finish_exchange();  // compute_gradients finds the halo primitives in place
   check_breakdown();
   refresh_interface_ghosts(false);
-  if (scheme_.reconstruction != Reconstruction::first_order) compute_gradients();
-  finish_exchange();
+  if (scheme_.reconstruction != Reconstruction::first_order) wall_cell_gradients();
   solver::wall_forces(mesh_, geo_, prim_, grad_, bc_, scheme_, pose_, cg_inertial, forces_, face_forces_);
   return forces_;
 }

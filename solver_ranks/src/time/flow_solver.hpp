@@ -136,6 +136,9 @@ class FlowSolver {
   // Gradients of owned cells (finishes the primitive exchange), limited if so configured, then
   // starts their halo exchange.
   void compute_gradients();
+  // The same gradients for the walls' cells only (the loads read no others; the rest and the
+  // halo are left stale until the next residual): compute_gradients' per-cell work, bit for bit.
+  void wall_cell_gradients();
   // Breakdown: update_primitives records the first bad cell; these throw NumericalBreakdown on
   // every rank once any rank has one (check_breakdown reduces over the ranks itself).
   void throw_if_broken(bool anywhere);
@@ -187,6 +190,7 @@ class FlowSolver {
   std::vector<double> spectral_, dtau_;
   std::vector<PatchForce> forces_;
   std::vector<Vec3> face_forces_;  // per boundary face
+  std::vector<CellIdx> wall_cells_;  // owned cells with a wall face, ascending
   std::vector<CellSource> sources_;
   RigidPose pose_{};
   std::vector<RigidPose> zone_poses_;

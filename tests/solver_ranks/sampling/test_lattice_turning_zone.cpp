@@ -80,3 +80,31 @@ TEST(LatticeTurningZone, PointsInATurnedZoneSeeItsCellsWhereTheyAreNow) {
   EXPECT_LT(now, 0.01);
   EXPECT_GT(before, 3.0 * now);
 }
+
+// The search over turning zones' cells is kept while every zone sits at the body's pose (an
+// actuator disk's zone, the flights' common case) and made again once one turns: one sampler
+// kept through rest, rest, a turn and rest again gives a fresh sampler's lattice each time,
+// bit for bit, on 1 and 2 ranks.
+TEST(LatticeTurningZone, ASamplerKeptThroughRestAndTurnsGivesAFreshOnesLattice) {
+  const fs::Mesh& m = global_mesh();
+  fs::RankMesh rm = fs::distribute_mesh(m, MPI_COMM_WORLD);
+  fs::FlowSolver solver(rm.mesh, {}, {}, fs::BoundaryData{{1.0, 0.0, 0.0, 0.0, 1.0 / 1.4}}, rm.exchange.get());
+  solver.set_zone_poses(ft::two_zone_poses(rm.mesh, 0.0, 1.0));
+  solver.set_state([](double x, double y, double z) { return fs::Primitive{1.0, 0.0, 0.0, 0.0, field(x, y, z) / 1.4}; });
+  fs::LatticeSampler kept(rm.mesh, lattice, rm.exchange.get());
+  int differ_from_rest = 0;
+  std::vector<double> at_rest;
+  for (const double angle : {0.0, 0.0, turn, 0.0, 0.0}) {
+    solver.set_zone_poses(ft::two_zone_poses(rm.mesh, angle, 1.0));
+    kept.sample(solver.conserved(), solver.gas(), fs::RigidPose{}, solver.state_gradients(), solver.zone_poses());
+    fs::LatticeSampler fresh(rm.mesh, lattice, rm.exchange.get());
+    fresh.sample(solver.conserved(), solver.gas(), fs::RigidPose{}, solver.state_gradients(), solver.zone_poses());
+    ASSERT_EQ(kept.values().size(), fresh.values().size());
+    std::size_t differ = 0;
+    for (std::size_t p = 0; p < kept.values().size(); ++p) differ += kept.values()[p] != fresh.values()[p];
+    EXPECT_EQ(differ, 0u) << "at " << angle << " rad";
+    if (angle == 0.0 && at_rest.empty()) at_rest = kept.values();
+    if (angle == turn) differ_from_rest = kept.values() != at_rest;
+  }
+  EXPECT_EQ(differ_from_rest, 1);  // the turn is seen (the case is not trivially equal)
+}
