@@ -7,6 +7,7 @@
 #include <iomanip>
 #include <sstream>
 #include <stdexcept>
+#include <utility>
 
 namespace flightsim::solver {
 
@@ -25,23 +26,29 @@ std::uint8_t vtk_type(CellShape s) {
 }
 constexpr int prism_to_vtk[6] = {0, 2, 1, 3, 5, 4};
 
-// Appended raw data: each array is a UInt64 byte count followed by the bytes.
+// Appended raw data: each array is a UInt64 byte count followed by the bytes. The offsets are
+// laid out first (the XML header names them) and the arrays then written straight from where
+// they are (a piece is some ten megabytes: gathering it into one buffer first cost a copy).
 class Appended {
  public:
   template <class T>
   std::uint64_t add(const std::vector<T>& v) {
-    const std::uint64_t at = bytes_.size();
+    const std::uint64_t at = size_;
     const std::uint64_t n = v.size() * sizeof(T);
-    const auto* h = reinterpret_cast<const char*>(&n);
-    bytes_.insert(bytes_.end(), h, h + sizeof n);
-    const auto* d = reinterpret_cast<const char*>(v.data());
-    bytes_.insert(bytes_.end(), d, d + n);
+    arrays_.push_back({reinterpret_cast<const char*>(v.data()), n});
+    size_ += sizeof n + n;
     return at;
   }
-  [[nodiscard]] const std::vector<char>& bytes() const { return bytes_; }
+  void write(std::ostream& o) const {
+    for (const auto& [data, n] : arrays_) {
+      o.write(reinterpret_cast<const char*>(&n), sizeof n);
+      o.write(data, static_cast<std::streamsize>(n));
+    }
+  }
 
  private:
-  std::vector<char> bytes_;
+  std::vector<std::pair<const char*, std::uint64_t>> arrays_;
+  std::uint64_t size_ = 0;
 };
 
 void data_array(std::ostream& o, const char* type, const char* name, int components, std::uint64_t offset) {
@@ -69,6 +76,7 @@ void write_vtu_piece(const std::filesystem::path& file, const Mesh& mesh, const 
     points[3 * v + 2] = length_m * geo.nodes.z[v];
   std::vector<std::int64_t> connectivity, offsets;
   std::vector<std::uint8_t> types;
+  connectivity.reserve(mesh.cells.node_offset[n]), offsets.reserve(n), types.reserve(n);
   for (CellIdx c = 0; c < n; ++c) {
     const std::uint32_t b = mesh.cells.node_offset[c], e = mesh.cells.node_offset[c + 1];
     const bool prism = mesh.cells.shape[c] == CellShape::prism;
@@ -103,7 +111,7 @@ void write_vtu_piece(const std::filesystem::path& file, const Mesh& mesh, const 
   if (!f) throw std::runtime_error("cannot write " + file.string());
   const std::string head = x.str();
   f.write(head.data(), static_cast<std::streamsize>(head.size()));
-  f.write(a.bytes().data(), static_cast<std::streamsize>(a.bytes().size()));
+  a.write(f);
   f << "\n  </AppendedData>\n</VTKFile>\n";
   if (!f) throw std::runtime_error("failed writing " + file.string());
 }
