@@ -24,8 +24,9 @@ solver:
     cfl: 1000                                # pseudo-time CFL of the inner iterations (rk2: 2.5)
     max_inner: 1                             # inner iterations per step, at most (rk2: 4)
     tolerance: 1e-2                          # inner residual drop that ends a step early
-    multigrid_levels: 3                      # lusgs: a coarse-grid correction each iteration, three levels (× 1 with
-                                             # them is nearer converged than × 4 without, at × 2's cost: solver_ranks/README.md)
+    multigrid_levels: 1                      # lusgs: a coarse-grid correction each iteration, 0-3 levels (× 1 with one
+                                             # is nearer converged than rk2 × 4 by every measure in 0.47 of its time; three
+                                             # levels halve the roll peak's error but not the drift's: solver_ranks/README.md)
     output_every: 25                         # VTU/PVTU of the flow every K steps (flow/flow.pvd)
   actuator_disk:
     tip_loss: true                           # Prandtl tip loss on the blade-element loads

@@ -7,16 +7,23 @@
 #    flight's outcome does when the iterations double), then LU-SGS x2 (the demo's file until
 #    2026-12-25),
 #    LU-SGS x4, rk2 x4 at CFL 2.5 (the demo's file when issue 25 was filed), LU-SGS x1 with one
-#    level of multigrid correction (the demo's file on 2026-12-25), x1 and x2 with three levels
-#    (the demo's file since);
+#    level of multigrid correction (the demo's file), x1 and x2 with three levels (001's files:
+#    x1);
 #  - accuracy by scripts/compare_runs.py --phase flu_stop: the demo's phases end on events (the
 #    captive trim ends when lift balances weight), so the runs are compared from the rotor
 #    stop on, each from its own position there; beside it the trimmed rotor speed, when each
 #    phase began, and the stop's outcome (largest roll and pitch, lowest height);
-#  - wall time: the launcher's own (summary.json, start-up and meshing excluded).
-# --quick: 1 s of flight, the reference LU-SGS x4 against x2 and the demo file's own setting
-# (three multigrid levels, which broke down by step 19 before their smoothing), compared from
-# the start.
+#    every run over the same span after the stop, the shortest any has (the one that stops
+#    last: drift grows with the span);
+#  - wall time: the launcher's own (summary.json, start-up and meshing excluded);
+#  - against the filed setting (rk2 x4), per setting: its wall time as a fraction of rk2 x4's
+#    and whether it is at least as near the reference by every measure (position, attitude,
+#    largest rotor thrust and total thrust differences, roll and pitch peaks; not the lowest
+#    height, which follows where the trim ended in its lift band): issue 25's "the demo in
+#    half the time at equal accuracy".
+# --quick: 1 s of flight, the reference LU-SGS x4 against the demo file's own setting and x1
+# with three multigrid levels (001's files' setting, which broke down by step 19 before the
+# levels' smoothing), compared from the start.
 # Last line: one JSON object.   scripts/bench_inner.sh BIN_DIR [--quick]
 set -euo pipefail
 bin="$(cd "${1:?usage: bench_inner.sh BIN_DIR [--quick]}" && pwd)"; shift
@@ -39,8 +46,8 @@ settings=(
 if [ "${1:-}" = "--quick" ]; then
   common+=(--set time.duration_s=1.0)
   phase=spin_up
-  settings=("reference_lusgs_4|$lusgs $all_iterations --set solver.euler.max_inner=4" "${settings[2]}"
-            "demo_file|--set solver.euler.max_inner=1")
+  settings=("reference_lusgs_4|$lusgs $all_iterations --set solver.euler.max_inner=4"
+            "demo_file|--set solver.euler.max_inner=1" "${settings[6]}")
 fi
 work="$(mktemp -d /tmp/flightsim-bench-inner-XXXXXX)"
 trap 'rm -rf "$work"' EXIT
@@ -80,5 +87,17 @@ for n in names:
         entry.update({"phase_start_s": c["reference_phase_start_s"][phase], "outcome": c["reference_outcome"],
                       "trim_rpm_at_phase": c["reference_trim_rpm_at_phase"]})
     out["settings"][n] = entry
+filed = "rk2_4"
+if filed in out["settings"]:
+    measures = ("max_position_diff_m", "max_attitude_diff_deg", "max_rotor_thrust_diff_rel", "rms_total_thrust_diff_rel")
+    peaks = ("max_abs_roll_deg", "max_abs_pitch_deg")
+    def errors(e):
+        return [e[k] for k in measures] + [abs(e["outcome_diff"][k]) for k in peaks]
+    base = out["settings"][filed]
+    for n, e in out["settings"].items():
+        if n in (names[0], filed):
+            continue
+        e["against_rk2_4"] = {"wall_fraction": e["wall_s"] / base["wall_s"],
+                              "as_accurate_by_every_measure": all(a <= b for a, b in zip(errors(e), errors(base)))}
 print(json.dumps(out))
 PY

@@ -26,7 +26,7 @@ function(flightsim_add_gtest name)
   set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES "${label_script}")
 endfunction()
 
-foreach(dir common solver_ranks dynamics_svc control_svc viewer_svc recorder launcher integration replay studies)
+foreach(dir common solver_ranks dynamics_svc control_svc viewer_svc recorder launcher integration replay studies scripts)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt" AND NOT dir IN_LIST FLIGHTSIM_SKIP)
     add_subdirectory(${dir})
   endif()

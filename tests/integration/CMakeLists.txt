@@ -29,11 +29,11 @@ add_test(NAME bench_loop_smoke COMMAND flightsim bench loop --quick)
 set_tests_properties(bench_loop_smoke PROPERTIES LABELS integration RUN_SERIAL TRUE
   PASS_REGULAR_EXPRESSION "\"steps\": 2000")
 # The inner solvers' flight comparison (scripts/bench_inner.sh): 1 s of the demo three times
-# (the last with the demo file's multigrid levels), compared.
+# (the reference, the demo file's setting, three multigrid levels), compared.
 add_test(NAME bench_inner_smoke COMMAND flightsim bench inner --quick)
 set_tests_properties(bench_inner_smoke PROPERTIES LABELS integration RUN_SERIAL TRUE PROCESSORS 2 TIMEOUT 900
   ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;FLIGHTSIM_MESH_CACHE=${CMAKE_BINARY_DIR}/mesh-cache-demo"
-  PASS_REGULAR_EXPRESSION "\"demo_file\": {\"wall_s\"")
+  PASS_REGULAR_EXPRESSION "\"demo_file\": {\"wall_s\".*\"lusgs_1_multigrid_3\": {\"wall_s\"")
 if(TARGET bench_viewer)
   add_test(NAME bench_viewer_smoke COMMAND flightsim bench viewer --quick)
   set_tests_properties(bench_viewer_smoke PROPERTIES LABELS integration
