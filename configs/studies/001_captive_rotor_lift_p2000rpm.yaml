@@ -17,10 +17,10 @@ solver:
   rotor_model: actuator_disk                 # laptop tier: blade-element actuator disks; resolved blades: --tier resolved
   euler:
     mesh_preset: coarse                      # meshed and cached by the launcher
-    inner: lusgs                             # matrix-free LU-SGS inner iterations, the demo's (rk2 x 4 took twice the time
+    inner: lusgs                             # matrix-free LU-SGS inner iterations, as the demo (rk2 x 4 took twice the time
     cfl: 1000                                # and lagged the converged flight more: solver_ranks/README.md, "Inner solvers")
-    max_inner: 1                             # inner iterations per step, at most (the demo's)
-    multigrid_levels: 3                      # a coarse-grid correction each iteration (the demo's; in the time of
+    max_inner: 1                             # inner iterations per step, at most (as the demo)
+    multigrid_levels: 3                      # a coarse-grid correction each iteration, three levels (in the time of
                                              # x 2 without it, nearer converged: solver_ranks/README.md)
     tolerance: 1e-2                          # inner residual drop that ends a step early
     output_every: 0                          # no VTU

@@ -17,7 +17,10 @@ solver:
   rotor_model: actuator_disk                 # laptop tier: blade-element actuator disks; resolved blades: --tier resolved
   euler:
     mesh_preset: coarse                      # meshed and cached by the launcher
-    max_inner: 4                             # inner iterations per step, at most (the demo's)
+    inner: lusgs                             # matrix-free LU-SGS inner iterations, the demo's setting: nearer the
+    cfl: 1000                                # converged flight than rk2 x 4 by every measure in 0.47 of its time, and
+    max_inner: 1                             # this study in 27 min instead of 76 (solver_ranks/README.md, "Inner
+    multigrid_levels: 1                      # solvers"; README, "The three studies")
     tolerance: 1e-2                          # inner residual drop that ends a step early
     output_every: 50                         # VTU of the flow every K steps (flow/flow.pvd)
 
