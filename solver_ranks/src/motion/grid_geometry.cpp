@@ -64,13 +64,8 @@ void place_at_pose(const Mesh& mesh, const RigidPose& pose, GridGeometry& g) {
 void place_zones_at_poses(const Mesh& mesh, std::span<const RigidPose> zone_poses, GridGeometry& g) {
   // One pose for every zone (one given, or all the same, as actuator disks' zones): the rotation
   // matrix once (the common case, and bit-identical to taking it per node).
-  const auto same = [&](const RigidPose& a) {
-    const RigidPose& b = zone_poses[0];
-    return a.translation.x == b.translation.x && a.translation.y == b.translation.y &&
-           a.translation.z == b.translation.z && a.attitude.w == b.attitude.w && a.attitude.x == b.attitude.x &&
-           a.attitude.y == b.attitude.y && a.attitude.z == b.attitude.z;
-  };
-  const bool single = std::all_of(zone_poses.begin(), zone_poses.end(), same);
+  const bool single = std::all_of(zone_poses.begin(), zone_poses.end(),
+                                  [&](const RigidPose& p) { return same_pose(p, zone_poses[0]); });
   const Rotation r0 = rotation_of(zone_poses[0].attitude);
   auto place = [&](ZoneIdx z, const Vec3& x) {
     if (single || z == shared_zone_node) return zone_poses[0].translation + apply(r0, x);

@@ -47,6 +47,13 @@ struct RigidPose {
   Quaternion attitude{};
 };
 
+// The same pose to the bit (not merely the same motion: q and -q differ here), for callers that
+// keep work while a pose has not changed.
+constexpr bool same_pose(const RigidPose& a, const RigidPose& b) noexcept {
+  return a.translation == b.translation && a.attitude.w == b.attitude.w && a.attitude.x == b.attitude.x &&
+         a.attitude.y == b.attitude.y && a.attitude.z == b.attitude.z;
+}
+
 // A child zone turned by `angle` about the line (hub, axis) of its parent's frame, the parent
 // at `parent`: x = T + R_p (hub + R_a (x_child - hub)). The zone tree composes these (DESIGN §4).
 inline RigidPose turned_about(const RigidPose& parent, const Vec3& hub, const Vec3& axis, double angle) noexcept {

@@ -104,20 +104,15 @@ void LatticeSampler::sample(const Field5& q, const GasParams& gas, const RigidPo
   // Points in turning zones: the zone's cell nearest to where the point is in the zone's own
   // frame, x_zone = R_z^T (T_b + R_b x - T_z), over all ranks (ties to the lower rank).
   const std::size_t nt = turning_point_.size();
-  const auto same = [&](const RigidPose& z) {
-    return z.translation.x == pose.translation.x && z.translation.y == pose.translation.y &&
-           z.translation.z == pose.translation.z && z.attitude.w == pose.attitude.w && z.attitude.x == pose.attitude.x &&
-           z.attitude.y == pose.attitude.y && z.attitude.z == pose.attitude.z;
-  };
   // While every such zone sits at the body's pose (an actuator disk's zone never turns) each
   // point is where it was, so the last search's cells hold: it is not repeated. The poses are
   // the same on every rank, so the ranks agree on whether to search (it is collective).
   bool at_body = true;
-  for (const ZoneIdx z : turning_zones_) at_body = at_body && (z >= zone_poses.size() || same(zone_poses[z]));
+  for (const ZoneIdx z : turning_zones_) at_body = at_body && (z >= zone_poses.size() || same_pose(zone_poses[z], pose));
   const bool search = nt > 0 && !(at_body && searched_at_body_);
   searched_at_body_ = at_body;
+  const int rank = exchange_ ? exchange_->rank() : 0;
   if (search) {
-    const int rank = exchange_ ? exchange_->rank() : 0;
     distance_.assign(nt, none), owner_.assign(nt, none), nearest_.assign(nt, 0);
     const LatticeGeometry& g = geometry_;
     for (std::size_t m = 0; m < nt; ++m) {
@@ -125,7 +120,7 @@ void LatticeSampler::sample(const Field5& q, const GasParams& gas, const RigidPo
       const int i = static_cast<int>(p % g.dims[0]), j = static_cast<int>(p / g.dims[0] % g.dims[1]),
                 k = static_cast<int>(p / (static_cast<std::size_t>(g.dims[0]) * g.dims[1]));
       Vec3 x{g.origin.x + i * g.spacing.x, g.origin.y + j * g.spacing.y, g.origin.z + k * g.spacing.z};
-      if (turning_zone_[m] < zone_poses.size() && !same(zone_poses[turning_zone_[m]])) {  // else it is where it was
+      if (turning_zone_[m] < zone_poses.size() && !same_pose(zone_poses[turning_zone_[m]], pose)) {  // else it is where it was
         const RigidPose& z = zone_poses[turning_zone_[m]];
         const Vec3 world = pose.translation + apply(rot, x) - z.translation;
         const Rotation rz = rotation_of(z.attitude);
@@ -139,7 +134,6 @@ void LatticeSampler::sample(const Field5& q, const GasParams& gas, const RigidPo
     for (std::size_t m = 0; m < nt; ++m) owner_[m] = distance_[m] < none && distance_[m] == best[m] ? rank : none;
     if (exchange_) exchange_->min(owner_);
   }
-  const int rank = exchange_ ? exchange_->rank() : 0;
   for (std::size_t m = 0; m < nt; ++m)
     if (owner_[m] == rank) write_values(turning_point_[m], nearest_[m], q, gas, rot, grad);
   if (exchange_) exchange_->sum(values_);

@@ -78,13 +78,8 @@ void FlowSolver::check_zone_poses(std::span<const RigidPose> poses) const {
   if (poses.size() != zone_poses_.size())
     throw std::invalid_argument("expected " + std::to_string(zone_poses_.size()) + " zone poses, got " +
                                 std::to_string(poses.size()));
-  auto same = [](const RigidPose& a, const RigidPose& b) {
-    return a.translation.x == b.translation.x && a.translation.y == b.translation.y &&
-           a.translation.z == b.translation.z && a.attitude.w == b.attitude.w && a.attitude.x == b.attitude.x &&
-           a.attitude.y == b.attitude.y && a.attitude.z == b.attitude.z;
-  };
   for (std::size_t z = 1; z < poses.size(); ++z)
-    if (zone_shares_nodes_[z] && !same(poses[z], poses[0]))
+    if (zone_shares_nodes_[z] && !same_pose(poses[z], poses[0]))
       throw std::invalid_argument("zone \"" + mesh_.zones[z] + "\" shares nodes with another zone (meshed conformal) " +
                                   "and cannot move apart from zone \"" + mesh_.zones[0] + "\"");
 }

@@ -85,7 +85,9 @@ TEST(GradientsOfCells, AreTheWholeMeshPassesGradientsBitForBit) {
       clipped += !same_bits(whole.g[i], unlimited.g[i]);
     }
     EXPECT_EQ(differ, 0u) << "nodes " << c.nodes << ", limited " << c.limited;
-    if (c.limited) EXPECT_GT(clipped, cells.size() / 10) << "the limiter must act for the case to mean something";
+    if (c.limited) {
+      EXPECT_GT(clipped, cells.size() / 10) << "the limiter must act for the case to mean something";
+    }
     EXPECT_EQ(some.g[1].rho.x == 7.0, std::find(cells.begin(), cells.end(), 1) == cells.end());  // others untouched
   }
 }
